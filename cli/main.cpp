@@ -1,0 +1,45 @@
+// kinema-cli: Kinema's operations without a GUI. Exit status 0 on success, 2 on bad input
+// or a bad argument, with a message on stderr that names the file and the problem.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "io/kinema_file.h"
+
+namespace {
+const char* kHelp = R"(usage: kinema-cli COMMAND [ARGS] (kinema-cli COMMAND --help for each)
+
+commands:
+  info FILE [--json]                                   clips, tracks and key counts
+  sample FILE [--clip NAME] (--times T,... | --n N) --json   Kinema's evaluation of clips
+)";
+}
+
+int main(int argc, char** argv)
+{
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        std::cout << kHelp;
+        return args.empty() ? 2 : 0;
+    }
+    const std::string command = args[0];
+    args.erase(args.begin());
+    try {
+        if (command == "info") return kinema::cli::runInfo(args);
+        if (command == "sample") return kinema::cli::runSample(args);
+        std::cerr << "kinema-cli: unknown command \"" << command << "\"\n" << kHelp;
+        return 2;
+    } catch (const kinema::cli::UsageError& e) {
+        std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
+    } catch (const kinema::LoadError& e) {
+        std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
+    } catch (const kinema::IoError& e) {
+        std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
+    } catch (const std::exception& e) {
+        std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
+    }
+    return 2;
+}

@@ -1,0 +1,6 @@
+find_package(Qt6 REQUIRED COMPONENTS Widgets)
+set(CMAKE_AUTOMOC ON)
+add_library(kinema_editor STATIC main_window.cpp main_window.h)
+target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
+add_executable(kinema main.cpp)
+target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)

@@ -1,0 +1,439 @@
+#include "io/kinema_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <set>
+
+#include "io/atomic_file.h"
+#include "model/tangents.h"
+#include "model/validate.h"
+
+namespace kinema {
+
+using nlohmann::json;
+
+namespace {
+
+// --- names used in the file ---
+const char* name(Interpolation i)
+{
+    switch (i) {
+    case Interpolation::Constant: return "constant";
+    case Interpolation::Linear: return "linear";
+    case Interpolation::Cubic: return "cubic";
+    }
+    return "cubic";
+}
+
+const char* name(TangentMode m)
+{
+    switch (m) {
+    case TangentMode::Auto: return "auto";
+    case TangentMode::AutoClamped: return "auto-clamped";
+    case TangentMode::Flat: return "flat";
+    case TangentMode::Linear: return "linear";
+    case TangentMode::Free: return "free";
+    case TangentMode::Broken: return "broken";
+    }
+    return "auto-clamped";
+}
+
+// --- reading, with the JSON path of every value in its error ---
+class Reader {
+public:
+    explicit Reader(std::string source) : source_(std::move(source)) {}
+
+    [[noreturn]] void fail(const std::string& path, const std::string& why) const
+    {
+        throw LoadError(source_ + ": " + (path.empty() ? std::string() : path + ": ") + why);
+    }
+
+    static const char* typeName(const json& j)
+    {
+        switch (j.type()) {
+        case json::value_t::null: return "null";
+        case json::value_t::boolean: return "a boolean";
+        case json::value_t::string: return "a string";
+        case json::value_t::array: return "an array";
+        case json::value_t::object: return "an object";
+        case json::value_t::discarded: return "nothing";
+        default: return "a number";
+        }
+    }
+
+    const json& field(const json& obj, const char* key, const std::string& path) const
+    {
+        auto it = obj.find(key);
+        if (it == obj.end()) fail(join(path, key), "missing");
+        return *it;
+    }
+
+    const json* optional(const json& obj, const char* key) const
+    {
+        auto it = obj.find(key);
+        return it == obj.end() ? nullptr : &*it;
+    }
+
+    const json& object(const json& j, const std::string& path) const
+    {
+        if (!j.is_object()) fail(path, std::string("expected an object, got ") + typeName(j));
+        return j;
+    }
+
+    const json& array(const json& j, const std::string& path) const
+    {
+        if (!j.is_array()) fail(path, std::string("expected an array, got ") + typeName(j));
+        return j;
+    }
+
+    double number(const json& j, const std::string& path) const
+    {
+        if (!j.is_number()) fail(path, std::string("expected a number, got ") + typeName(j));
+        const double v = j.get<double>();
+        if (!std::isfinite(v)) fail(path, "not a finite number");
+        return v;
+    }
+
+    std::string string(const json& j, const std::string& path) const
+    {
+        if (!j.is_string()) fail(path, std::string("expected a string, got ") + typeName(j));
+        return j.get<std::string>();
+    }
+
+    NodeId id(const json& j, const std::string& path) const
+    {
+        if (!j.is_number_unsigned() || j.get<std::uint64_t>() > 0xffffffffu)
+            fail(path, std::string("expected a node id (a whole number >= 1), got ") + typeName(j));
+        return static_cast<NodeId>(j.get<std::uint64_t>());
+    }
+
+    glm::dvec3 vec3(const json& j, const std::string& path) const
+    {
+        if (!j.is_array() || j.size() != 3) fail(path, "expected an array of 3 numbers");
+        return {number(j[0], path + "[0]"), number(j[1], path + "[1]"), number(j[2], path + "[2]")};
+    }
+
+    Quat quat(const json& j, const std::string& path) const
+    {
+        if (!j.is_array() || j.size() != 4) fail(path, "expected an array of 4 numbers (x, y, z, w)");
+        return {number(j[0], path + "[0]"), number(j[1], path + "[1]"), number(j[2], path + "[2]"),
+                number(j[3], path + "[3]")};
+    }
+
+    template <class E, std::size_t N>
+    E choice(const json& j, const std::string& path, const std::pair<E, const char*> (&options)[N]) const
+    {
+        const std::string text = string(j, path);
+        std::string known;
+        for (const auto& [value, label] : options) {
+            if (text == label) return value;
+            known += (known.empty() ? "" : ", ") + std::string(label);
+        }
+        fail(path, "\"" + text + "\" is not one of " + known);
+    }
+
+    static std::string join(const std::string& path, const char* key) { return path.empty() ? key : path + "." + key; }
+    static std::string at(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+private:
+    std::string source_;
+};
+
+constexpr std::pair<Interpolation, const char*> kInterpolations[] = {
+    {Interpolation::Constant, "constant"}, {Interpolation::Linear, "linear"}, {Interpolation::Cubic, "cubic"}};
+constexpr std::pair<TangentMode, const char*> kTangentModes[] = {
+    {TangentMode::Auto, "auto"}, {TangentMode::AutoClamped, "auto-clamped"}, {TangentMode::Flat, "flat"},
+    {TangentMode::Linear, "linear"}, {TangentMode::Free, "free"}, {TangentMode::Broken, "broken"}};
+constexpr std::pair<EulerOrder, const char*> kOrders[] = {
+    {EulerOrder::XYZ, "XYZ"}, {EulerOrder::YZX, "YZX"}, {EulerOrder::ZXY, "ZXY"},
+    {EulerOrder::XZY, "XZY"}, {EulerOrder::YXZ, "YXZ"}, {EulerOrder::ZYX, "ZYX"}};
+constexpr std::pair<TrackKind, const char*> kKinds[] = {
+    {TrackKind::Translation, "translation"}, {TrackKind::Scale, "scale"},
+    {TrackKind::EulerRotation, "euler"},     {TrackKind::QuatRotation, "rotation"},
+    {TrackKind::Weights, "weights"},         {TrackKind::Property, "property"}};
+
+void checkTime(const Reader& r, double time, const double* previous, const std::string& path)
+{
+    if (previous && !(time > *previous)) r.fail(path, "not greater than the previous key");
+}
+
+Curve readCurve(const Reader& r, const json& j, const std::string& path)
+{
+    r.object(j, path);
+    const std::string keysPath = Reader::join(path, "keys");
+    const json& keys = r.array(r.field(j, "keys", path), keysPath);
+    Curve curve;
+    curve.keys.reserve(keys.size());
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        const std::string kp = Reader::at(keysPath, k);
+        const json& jk = r.object(keys[k], kp);
+        Key key;
+        key.time = r.number(r.field(jk, "time", kp), Reader::join(kp, "time"));
+        checkTime(r, key.time, curve.keys.empty() ? nullptr : &curve.keys.back().time, Reader::join(kp, "time"));
+        key.value = r.number(r.field(jk, "value", kp), Reader::join(kp, "value"));
+        if (auto* v = r.optional(jk, "interpolation")) key.interpolation = r.choice(*v, Reader::join(kp, "interpolation"), kInterpolations);
+        if (auto* v = r.optional(jk, "tangent")) key.tangentMode = r.choice(*v, Reader::join(kp, "tangent"), kTangentModes);
+        if (auto* v = r.optional(jk, "in")) key.inSlope = r.number(*v, Reader::join(kp, "in"));
+        if (auto* v = r.optional(jk, "out")) key.outSlope = r.number(*v, Reader::join(kp, "out"));
+        // A free key written with one slope has in == out.
+        if (key.tangentMode == TangentMode::Free && !r.optional(jk, "in")) key.inSlope = key.outSlope;
+        if (key.tangentMode == TangentMode::Free && !r.optional(jk, "out")) key.outSlope = key.inSlope;
+        curve.keys.push_back(key);
+    }
+    // Slopes of Auto, AutoClamped, Flat and Linear keys are derived state: recompute them
+    // so that a hand-written or older file cannot disagree with its own modes.
+    updateTangents(curve);
+    return curve;
+}
+
+QuatCurve readQuatCurve(const Reader& r, const json& j, const std::string& path)
+{
+    QuatCurve curve;
+    if (auto* v = r.optional(j, "interpolation")) curve.interpolation = r.choice(*v, Reader::join(path, "interpolation"), kInterpolations);
+    const std::string keysPath = Reader::join(path, "keys");
+    const json& keys = r.array(r.field(j, "keys", path), keysPath);
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        const std::string kp = Reader::at(keysPath, k);
+        const json& jk = r.object(keys[k], kp);
+        QuatKey key;
+        key.time = r.number(r.field(jk, "time", kp), Reader::join(kp, "time"));
+        checkTime(r, key.time, curve.keys.empty() ? nullptr : &curve.keys.back().time, Reader::join(kp, "time"));
+        key.value = r.quat(r.field(jk, "value", kp), Reader::join(kp, "value"));
+        if (norm(key.value) == 0) r.fail(Reader::join(kp, "value"), "a zero quaternion is not a rotation");
+        if (auto* v = r.optional(jk, "in")) key.inTangent = r.quat(*v, Reader::join(kp, "in"));
+        if (auto* v = r.optional(jk, "out")) key.outTangent = r.quat(*v, Reader::join(kp, "out"));
+        curve.keys.push_back(key);
+    }
+    return curve;
+}
+
+Track readTrack(const Reader& r, const json& j, const std::string& path, const Scene& scene)
+{
+    r.object(j, path);
+    Track track;
+    track.node = r.id(r.field(j, "node", path), Reader::join(path, "node"));
+    if (scene.indexOf(track.node) < 0) r.fail(Reader::join(path, "node"), "no node with id " + std::to_string(track.node));
+    track.kind = r.choice(r.field(j, "kind", path), Reader::join(path, "kind"), kKinds);
+    if (auto* v = r.optional(j, "name")) track.name = r.string(*v, Reader::join(path, "name"));
+    if (track.kind == TrackKind::QuatRotation) {
+        track.rotation = readQuatCurve(r, j, path);
+        return track;
+    }
+    if (track.kind == TrackKind::EulerRotation)
+        if (auto* v = r.optional(j, "order")) track.order = r.choice(*v, Reader::join(path, "order"), kOrders);
+    if (track.kind == TrackKind::Property) {
+        track.property = r.string(r.field(j, "property", path), Reader::join(path, "property"));
+        if (track.property.size() < 2 || track.property[0] != '.')
+            r.fail(Reader::join(path, "property"), "\"" + track.property + "\" is not a three.js property path like \".material.opacity\"");
+    }
+    const std::string cp = Reader::join(path, "curves");
+    const json& curves = r.array(r.field(j, "curves", path), cp);
+    const auto required = requiredCurveCount(track.kind);
+    if (required && curves.size() != *required)
+        r.fail(cp, "a " + std::string(toString(track.kind)) + " track needs " + std::to_string(*required) +
+                       " curves, not " + std::to_string(curves.size()));
+    if (curves.empty()) r.fail(cp, "a weights track needs a curve per morph target");
+    for (std::size_t c = 0; c < curves.size(); ++c) track.curves.emplace_back(readCurve(r, curves[c], Reader::at(cp, c)));
+    return track;
+}
+
+Scene readScene(const Reader& r, const json& j)
+{
+    r.object(j, "scene");
+    const json& nodes = r.array(r.field(j, "nodes", "scene"), "scene.nodes");
+    Scene scene;
+    std::set<NodeId> ids;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const std::string np = Reader::at("scene.nodes", i);
+        const json& jn = r.object(nodes[i], np);
+        Node node;
+        node.id = r.id(r.field(jn, "id", np), Reader::join(np, "id"));
+        if (node.id == kNoNode) r.fail(Reader::join(np, "id"), "node ids start at 1");
+        if (!ids.insert(node.id).second) r.fail(Reader::join(np, "id"), "id " + std::to_string(node.id) + " is used twice");
+        if (auto* v = r.optional(jn, "name")) node.name = r.string(*v, Reader::join(np, "name"));
+        if (auto* v = r.optional(jn, "parent"); v && !v->is_null()) node.parent = r.id(*v, Reader::join(np, "parent"));
+        if (auto* v = r.optional(jn, "translation")) node.translation = r.vec3(*v, Reader::join(np, "translation"));
+        if (auto* v = r.optional(jn, "rotation")) node.rotation = r.quat(*v, Reader::join(np, "rotation"));
+        if (auto* v = r.optional(jn, "scale")) node.scale = r.vec3(*v, Reader::join(np, "scale"));
+        if (auto* v = r.optional(jn, "weights")) {
+            const std::string wp = Reader::join(np, "weights");
+            r.array(*v, wp);
+            for (std::size_t w = 0; w < v->size(); ++w) node.weights.push_back(r.number((*v)[w], Reader::at(wp, w)));
+        }
+        scene.nodes.push_back(std::move(node));
+    }
+    for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+        const NodeId parent = scene.nodes[i].parent;
+        if (parent != kNoNode && scene.indexOf(parent) < 0)
+            r.fail(Reader::join(Reader::at("scene.nodes", i), "parent"), "no node with id " + std::to_string(parent));
+    }
+    return scene;
+}
+
+// Version 1 (the pre-release layout) referred to nodes by their index: nodes had no
+// "id", parents were indices, and tracks had "nodeIndex". Version 2 gives every node a
+// stable id (index + 1 for migrated files) so that tracks survive reordering.
+void migrateV1(const Reader& r, json& doc)
+{
+    if (!doc.contains("scene") || !doc["scene"].is_object() || !doc["scene"].contains("nodes") ||
+        !doc["scene"]["nodes"].is_array())
+        return;  // the v2 reader reports what is missing
+    json& nodes = doc["scene"]["nodes"];
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        json& node = nodes[i];
+        if (!node.is_object()) continue;
+        node["id"] = i + 1;
+        if (auto it = node.find("parent"); it != node.end() && it->is_number_integer()) {
+            const auto p = it->get<long long>();
+            const std::string path = Reader::join(Reader::at("scene.nodes", i), "parent");
+            if (p < -1 || p >= static_cast<long long>(nodes.size())) r.fail(path, "no node with index " + std::to_string(p));
+            *it = p < 0 ? json(nullptr) : json(p + 1);
+        }
+    }
+    if (!doc.contains("clips") || !doc["clips"].is_array()) return;
+    for (std::size_t c = 0; c < doc["clips"].size(); ++c) {
+        json& clip = doc["clips"][c];
+        if (!clip.is_object() || !clip.contains("tracks") || !clip["tracks"].is_array()) continue;
+        for (std::size_t t = 0; t < clip["tracks"].size(); ++t) {
+            json& track = clip["tracks"][t];
+            if (!track.is_object() || !track.contains("nodeIndex")) continue;
+            const std::string path = "clips[" + std::to_string(c) + "].tracks[" + std::to_string(t) + "].nodeIndex";
+            const json& index = track["nodeIndex"];
+            if (!index.is_number_unsigned() || index.get<std::uint64_t>() >= nodes.size())
+                r.fail(path, "not the index of a node");
+            track["node"] = index.get<std::uint64_t>() + 1;
+            track.erase("nodeIndex");
+        }
+    }
+}
+
+json writeCurve(const Curve& curve)
+{
+    json keys = json::array();
+    for (const Key& k : curve.keys)
+        keys.push_back({{"time", k.time}, {"value", k.value}, {"in", k.inSlope}, {"out", k.outSlope},
+                        {"interpolation", name(k.interpolation)}, {"tangent", name(k.tangentMode)}});
+    return {{"keys", keys}};
+}
+
+json writeQuat(const Quat& q) { return json::array({q.x, q.y, q.z, q.w}); }
+json writeVec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+}  // namespace
+
+Document parseKinema(const std::string& text, const std::string& source)
+{
+    const Reader r(source);
+    json doc;
+    try {
+        doc = json::parse(text);
+    } catch (const json::parse_error& e) {
+        // Report a line and column, not just a byte offset.
+        std::size_t line = 1, column = 1;
+        for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+            if (text[i] == '\n') {
+                ++line;
+                column = 1;
+            } else {
+                ++column;
+            }
+        }
+        r.fail("", "not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(column));
+    }
+    r.object(doc, "(top level)");
+    const json* format = r.optional(doc, "format");
+    if (!format || !format->is_string() || format->get<std::string>() != "kinema")
+        r.fail("format", "missing or not \"kinema\": this is not a Kinema document");
+    const json& version = r.field(doc, "version", "");
+    if (!version.is_number_integer()) r.fail("version", std::string("expected a whole number, got ") + Reader::typeName(version));
+    const long long v = version.get<long long>();
+    if (v > kKinemaFormatVersion)
+        r.fail("version", "format version " + std::to_string(v) + " is newer than this Kinema reads (" +
+                              std::to_string(kKinemaFormatVersion) + "): open it with a newer Kinema");
+    if (v < 1) r.fail("version", "format version " + std::to_string(v) + " does not exist");
+    if (v == 1) migrateV1(r, doc);
+
+    Document result;
+    result.scene = readScene(r, r.field(doc, "scene", ""));
+    const Scene& scene = *result.scene;
+    const json& clips = r.array(r.field(doc, "clips", ""), "clips");
+    for (std::size_t c = 0; c < clips.size(); ++c) {
+        const std::string cp = Reader::at("clips", c);
+        const json& jc = r.object(clips[c], cp);
+        Clip clip;
+        clip.name = r.string(r.field(jc, "name", cp), Reader::join(cp, "name"));
+        if (clip.name.empty()) r.fail(Reader::join(cp, "name"), "a clip needs a name");
+        if (result.clipIndex(clip.name) >= 0) r.fail(Reader::join(cp, "name"), "\"" + clip.name + "\" is used by an earlier clip");
+        clip.duration = r.number(r.field(jc, "duration", cp), Reader::join(cp, "duration"));
+        if (clip.duration < 0) r.fail(Reader::join(cp, "duration"), "negative");
+        if (auto* f = r.optional(jc, "fps")) {
+            clip.fps = r.number(*f, Reader::join(cp, "fps"));
+            if (clip.fps <= 0) r.fail(Reader::join(cp, "fps"), "not a positive number");
+        }
+        const std::string tp = Reader::join(cp, "tracks");
+        const json& tracks = r.array(r.field(jc, "tracks", cp), tp);
+        for (std::size_t t = 0; t < tracks.size(); ++t) clip.tracks.emplace_back(readTrack(r, tracks[t], Reader::at(tp, t), scene));
+        result.clips.emplace_back(std::move(clip));
+    }
+    // Whatever the reader did not check field by field (a parent cycle, say).
+    for (const Problem& p : validate(result)) {
+        if (p.what.find("unit quaternion") != std::string::npos) continue;  // accepted; diagnose reports it
+        r.fail(p.where, p.what);
+    }
+    return result;
+}
+
+std::string toKinemaJson(const Document& doc)
+{
+    json nodes = json::array();
+    for (const Node& n : doc.scene->nodes) {
+        json jn = {{"id", n.id}, {"name", n.name}, {"translation", writeVec3(n.translation)},
+                   {"rotation", writeQuat(n.rotation)}, {"scale", writeVec3(n.scale)}};
+        jn["parent"] = n.parent == kNoNode ? json(nullptr) : json(n.parent);
+        if (!n.weights.empty()) jn["weights"] = n.weights;
+        nodes.push_back(std::move(jn));
+    }
+    json clips = json::array();
+    for (const auto& clip : doc.clips) {
+        json tracks = json::array();
+        for (const auto& tp : clip->tracks) {
+            const Track& t = *tp;
+            json jt = {{"node", t.node}, {"kind", std::string(toString(t.kind))}};
+            if (!t.name.empty()) jt["name"] = t.name;
+            if (t.kind == TrackKind::QuatRotation) {
+                jt["interpolation"] = name(t.rotation->interpolation);
+                json keys = json::array();
+                for (const QuatKey& k : t.rotation->keys)
+                    keys.push_back({{"time", k.time}, {"value", writeQuat(k.value)}, {"in", writeQuat(k.inTangent)},
+                                    {"out", writeQuat(k.outTangent)}});
+                jt["keys"] = std::move(keys);
+            } else {
+                if (t.kind == TrackKind::EulerRotation) jt["order"] = std::string(toString(t.order));
+                if (t.kind == TrackKind::Property) jt["property"] = t.property;
+                json curves = json::array();
+                for (const auto& c : t.curves) curves.push_back(writeCurve(*c));
+                jt["curves"] = std::move(curves);
+            }
+            tracks.push_back(std::move(jt));
+        }
+        clips.push_back({{"name", clip->name}, {"duration", clip->duration}, {"fps", clip->fps}, {"tracks", tracks}});
+    }
+    json out = {{"format", "kinema"}, {"version", kKinemaFormatVersion}, {"scene", {{"nodes", nodes}}}, {"clips", clips}};
+    return out.dump(1) + "\n";
+}
+
+Document loadKinema(const std::string& path)
+{
+    std::string text;
+    try {
+        text = readFile(path);
+    } catch (const IoError& e) {
+        throw LoadError(e.what());
+    }
+    return parseKinema(text, path);
+}
+
+void saveKinema(const Document& doc, const std::string& path) { writeFileAtomically(path, toKinemaJson(doc)); }
+
+}  // namespace kinema

@@ -1,0 +1,12 @@
+#include "model/document.h"
+
+namespace kinema {
+
+int Document::clipIndex(const std::string& name) const
+{
+    for (std::size_t i = 0; i < clips.size(); ++i)
+        if (clips[i]->name == name) return static_cast<int>(i);
+    return -1;
+}
+
+}  // namespace kinema
