@@ -288,7 +288,7 @@ void migrateV1(const Reader& r, json& doc)
             const auto p = it->get<long long>();
             const std::string path = Reader::join(Reader::at("scene.nodes", i), "parent");
             if (p < -1 || p >= static_cast<long long>(nodes.size())) r.fail(path, "no node with index " + std::to_string(p));
-            *it = p < 0 ? json(nullptr) : json(p + 1);
+            *it = p < 0 ? json(nullptr) : json(static_cast<std::uint64_t>(p + 1));
         }
     }
     if (!doc.contains("clips") || !doc["clips"].is_array()) return;
@@ -340,6 +340,11 @@ Document parseKinema(const std::string& text, const std::string& source)
             }
         }
         r.fail("", "not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(column));
+    } catch (const json::exception& e) {
+        // nlohmann reports numbers beyond double's range (1e999) this way.
+        const std::string what = e.what();
+        const auto bracket = what.find("] ");
+        r.fail("", "not valid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
     }
     r.object(doc, "(top level)");
     const json* format = r.optional(doc, "format");
