@@ -1,0 +1,11 @@
+# Qt Test, offscreen: widget tests need no display (GL views will need xvfb-run).
+if(NOT TARGET kinema_editor)
+  return()
+endif()
+find_package(Qt6 REQUIRED COMPONENTS Test)
+set(CMAKE_AUTOMOC ON)
+add_executable(main_window_test main_window_test.cpp)
+target_link_libraries(main_window_test PRIVATE kinema_editor Qt6::Test kinema_warnings)
+target_compile_definitions(main_window_test PRIVATE KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME main_window_test COMMAND main_window_test)
+set_tests_properties(main_window_test PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
