@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -28,7 +29,11 @@ std::string slurp(const std::string& path)
 
 Result cli(const std::string& args)
 {
-    const std::string out = ::testing::TempDir() + "/cli.out", err = ::testing::TempDir() + "/cli.err";
+    // ctest runs tests in parallel: each test gets its own output files.
+    const std::string base = ::testing::TempDir() + "/cli-" +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" +
+                             std::to_string(::getpid());
+    const std::string out = base + ".out", err = base + ".err";
     const std::string command = std::string(KINEMA_CLI) + " " + args + " >" + out + " 2>" + err;
     const int raw = std::system(command.c_str());
     Result r;
