@@ -10,7 +10,13 @@ namespace kinema::cli {
 int runInfo(const std::vector<std::string>& args);
 int runSample(const std::vector<std::string>& args);
 
-// Loads any document the CLI accepts (.kinema for now), or throws LoadError naming the file.
-Document loadAnyDocument(const std::string& path);
+struct LoadOptions {
+    bool allowOutsideUris = false;  // --allow-outside-uris
+    bool quiet = false;             // no import warnings on stderr
+};
+
+// Loads a .kinema document, or imports a .gltf/.glb (its warnings go to stderr). Throws
+// LoadError or ImportError naming the file.
+Document loadAnyDocument(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace kinema::cli

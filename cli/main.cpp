@@ -7,6 +7,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
+#include "io/gltf_import.h"
 #include "io/kinema_file.h"
 
 namespace {
@@ -35,6 +36,8 @@ int main(int argc, char** argv)
     } catch (const kinema::cli::UsageError& e) {
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const kinema::LoadError& e) {
+        std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
+    } catch (const kinema::ImportError& e) {
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const kinema::IoError& e) {
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";

@@ -1,0 +1,479 @@
+#include "io/gltf_import.h"
+
+#include <nlohmann/json.hpp>
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sys/stat.h>
+
+#include "io/atomic_file.h"
+#include "io/detail/glb.h"
+#include "io/detail/gltf_accessor.h"
+#include "io/detail/gltf_uri.h"
+#include "model/rotation.h"
+#include "model/tangents.h"
+
+namespace kinema {
+
+namespace {
+
+using gltf::AccessorData;
+
+std::string lower(std::string s)
+{
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string folderOf(const std::string& path)
+{
+    const auto slash = path.find_last_of('/');
+    if (slash == std::string::npos) return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// tinygltf's file access: no shell expansion (its default ExpandFilePath uses wordexp),
+// and only the files our URI check allowed.
+struct FileAccess {
+    std::set<std::string> allowed;
+};
+
+bool fileExists(const std::string& path, void*)
+{
+    struct stat st;
+    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string expandPath(const std::string& path, void*) { return path; }
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user)
+{
+    const auto* access = static_cast<const FileAccess*>(user);
+    if (!access->allowed.count(path)) {
+        if (err) *err += "not loaded: " + path + "\n";
+        return false;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        if (err) *err += "cannot open " + path + "\n";
+        return false;
+    }
+    out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return true;
+}
+
+bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsigned char>&, void*)
+{
+    if (err) *err += "import never writes files\n";
+    return false;
+}
+
+// Kinema never needs pixels; images are kept as the file has them.
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*)
+{
+    return true;
+}
+
+std::string oneLine(std::string s)
+{
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    std::replace(s.begin(), s.end(), '\n', ';');
+    return s;
+}
+
+class Importer {
+public:
+    Importer(std::string path, const GltfImportOptions& options) : path_(std::move(path)), options_(options) {}
+
+    GltfImport run()
+    {
+        std::string bytes;
+        try {
+            bytes = readFile(path_);
+        } catch (const IoError& e) {
+            throw ImportError(e.what());
+        }
+        const bool glb = gltf::looksLikeGlb(bytes);
+        std::string_view jsonText = bytes;
+        if (glb) {
+            try {
+                jsonText = gltf::parseGlb(bytes).json;
+            } catch (const gltf::GlbError& e) {
+                fail(e.what());
+            }
+        }
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(jsonText);
+        } catch (const nlohmann::json::exception& e) {
+            fail(std::string("not valid JSON: ") + e.what());
+        }
+        if (!j.is_object()) fail("the JSON is not an object");
+        checkUris(j);
+        loadWithTinygltf(bytes, glb);
+        buildScene();
+        buildClips();
+        GltfImport result;
+        result.doc = std::move(doc_);
+        result.warnings = std::move(warnings_);
+        return result;
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& why) const { throw ImportError(path_ + ": " + why); }
+    void warn(const std::string& what) { warnings_.push_back(path_ + ": " + what); }
+
+    void checkUris(const nlohmann::json& j)
+    {
+        const std::string base = folderOf(path_);
+        for (const char* kind : {"buffers", "images"}) {
+            auto it = j.find(kind);
+            if (it == j.end() || !it->is_array()) continue;
+            for (std::size_t i = 0; i < it->size(); ++i) {
+                const auto& item = (*it)[i];
+                if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
+                const std::string uri = item["uri"].get<std::string>();
+                const std::string who = std::string(kind) + "[" + std::to_string(i) + "].uri";
+                const gltf::UriCheck check = gltf::checkUri(uri);
+                switch (check.kind) {
+                case gltf::UriKind::Data: continue;
+                case gltf::UriKind::Remote: fail(who + ": \"" + uri + "\" is not a local file; Kinema reads no network addresses");
+                case gltf::UriKind::Invalid: fail(who + ": \"" + uri + "\" is not a valid URI (" + check.why + ")");
+                case gltf::UriKind::Outside:
+                    if (!options_.allowOutsideUris)
+                        fail(who + ": \"" + uri + "\" leaves the file's folder; pass --allow-outside-uris to read it anyway");
+                    break;
+                case gltf::UriKind::Inside: break;
+                }
+                access_.allowed.insert(check.absolute ? check.path : base + "/" + check.path);
+            }
+        }
+    }
+
+    void loadWithTinygltf(const std::string& bytes, bool glb)
+    {
+        tinygltf::TinyGLTF loader;
+        loader.SetImageLoader(skipImage, nullptr);
+        tinygltf::FsCallbacks fs{fileExists, expandPath, readWholeFile, writeWholeFile, &access_};
+        loader.SetFsCallbacks(fs);
+        std::string err, twarn;
+        const std::string base = folderOf(path_);
+        const bool ok = glb ? loader.LoadBinaryFromMemory(&model_, &err, &twarn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                          static_cast<unsigned int>(bytes.size()), base)
+                            : loader.LoadASCIIFromString(&model_, &err, &twarn, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
+        if (!ok) fail(oneLine(err.empty() ? "tinygltf could not read the file" : err));
+        if (!twarn.empty()) warn(oneLine(twarn));
+    }
+
+    // --- scene ---
+    void buildScene()
+    {
+        Scene scene;
+        const std::size_t n = model_.nodes.size();
+        std::vector<int> parent(n, -1);
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto& children = model_.nodes[i].children;
+            for (std::size_t c = 0; c < children.size(); ++c) {
+                const int child = children[c];
+                const std::string who = "nodes[" + std::to_string(i) + "].children[" + std::to_string(c) + "]";
+                if (child < 0 || static_cast<std::size_t>(child) >= n) fail(who + ": node " + std::to_string(child) + " does not exist");
+                if (static_cast<std::size_t>(child) == i) fail(who + ": a node cannot be its own child");
+                if (parent[static_cast<std::size_t>(child)] >= 0)
+                    fail(who + ": node " + std::to_string(child) + " is already a child of node " +
+                         std::to_string(parent[static_cast<std::size_t>(child)]));
+                parent[static_cast<std::size_t>(child)] = static_cast<int>(i);
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) {  // a cycle would hang three.js's traversal
+            std::size_t steps = 0;
+            for (int p = parent[i]; p >= 0 && steps <= n; p = parent[static_cast<std::size_t>(p)]) ++steps;
+            if (steps > n) fail("nodes[" + std::to_string(i) + "]: is its own ancestor");
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const tinygltf::Node& g = model_.nodes[i];
+            Node node;
+            node.id = static_cast<NodeId>(i + 1);
+            node.name = g.name;
+            node.parent = parent[i] < 0 ? kNoNode : static_cast<NodeId>(parent[i] + 1);
+            restTransform(g, node, "nodes[" + std::to_string(i) + "]");
+            node.weights = restWeights(g);
+            scene.nodes.push_back(std::move(node));
+        }
+        doc_.scene = std::move(scene);
+    }
+
+    void restTransform(const tinygltf::Node& g, Node& node, const std::string& who)
+    {
+        auto finite = [&](const std::vector<double>& v, const char* what) {
+            for (double x : v)
+                if (!std::isfinite(x)) fail(who + "." + what + ": not a finite number");
+        };
+        finite(g.matrix, "matrix");
+        finite(g.translation, "translation");
+        finite(g.rotation, "rotation");
+        finite(g.scale, "scale");
+        if (g.matrix.size() == 16) {
+            decompose(g.matrix, node);
+            return;
+        }
+        if (g.translation.size() == 3) node.translation = {g.translation[0], g.translation[1], g.translation[2]};
+        if (g.rotation.size() == 4) node.rotation = {g.rotation[0], g.rotation[1], g.rotation[2], g.rotation[3]};
+        if (g.scale.size() == 3) node.scale = {g.scale[0], g.scale[1], g.scale[2]};
+    }
+
+    // three.js Matrix4.decompose (column-major te): column lengths are the scale, a
+    // negative determinant flips x, and the rotation comes from the normalised columns.
+    static void decompose(const std::vector<double>& te, Node& node)
+    {
+        auto len = [&](int c) { return std::sqrt(te[c * 4] * te[c * 4] + te[c * 4 + 1] * te[c * 4 + 1] + te[c * 4 + 2] * te[c * 4 + 2]); };
+        double sx = len(0);
+        const double sy = len(1), sz = len(2);
+        const double det = te[0] * (te[5] * te[10] - te[9] * te[6]) - te[4] * (te[1] * te[10] - te[9] * te[2]) +
+                           te[8] * (te[1] * te[6] - te[5] * te[2]);
+        if (det < 0) sx = -sx;
+        node.translation = {te[12], te[13], te[14]};
+        const double inv[3] = {1 / sx, 1 / sy, 1 / sz};
+        Mat3 m;
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) m.m[r][c] = te[c * 4 + r] * inv[c];
+        node.rotation = quatFromMatrix(m);
+        node.scale = {sx, sy, sz};
+    }
+
+    std::size_t morphTargetCount(const tinygltf::Node& g) const
+    {
+        if (g.mesh < 0 || static_cast<std::size_t>(g.mesh) >= model_.meshes.size()) return 0;
+        const auto& mesh = model_.meshes[static_cast<std::size_t>(g.mesh)];
+        return mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
+    }
+
+    // three.js: morphTargetInfluences start at 0, mesh.weights apply, node.weights override.
+    std::vector<double> restWeights(const tinygltf::Node& g) const
+    {
+        const std::size_t n = morphTargetCount(g);
+        std::vector<double> w(n, 0.0);
+        if (n == 0) return w;
+        const auto& mesh = model_.meshes[static_cast<std::size_t>(g.mesh)];
+        const std::vector<double>& given = !g.weights.empty() ? g.weights : mesh.weights;
+        for (std::size_t i = 0; i < n && i < given.size(); ++i) w[i] = std::isfinite(given[i]) ? given[i] : 0.0;
+        return w;
+    }
+
+    // --- animations ---
+    AccessorData accessor(int index, const std::string& who, const char* role)
+    {
+        try {
+            return gltf::readAccessor(model_, index);
+        } catch (const gltf::AccessorError& e) {
+            fail(who + ": " + role + " " + e.what());
+        }
+    }
+
+    void buildClips()
+    {
+        std::set<std::string> names;
+        for (std::size_t a = 0; a < model_.animations.size(); ++a) {
+            const tinygltf::Animation& anim = model_.animations[a];
+            Clip clip;
+            clip.name = anim.name.empty() ? "animation_" + std::to_string(a) : anim.name;
+            if (names.count(clip.name)) {
+                std::string unique;
+                for (int k = 1; names.count(unique = clip.name + "_" + std::to_string(k)); ++k) {
+                }
+                warn("animations[" + std::to_string(a) + "]: the name \"" + clip.name + "\" is used by an earlier animation; the clip is called \"" + unique + "\"");
+                clip.name = unique;
+            }
+            names.insert(clip.name);
+            std::set<std::pair<int, std::string>> targets;
+            for (std::size_t c = 0; c < anim.channels.size(); ++c) {
+                auto track = buildTrack(a, c, targets);
+                if (track) clip.tracks.emplace_back(std::move(*track));
+            }
+            clip.duration = lastKeyTime(clip);
+            doc_.clips.emplace_back(std::move(clip));
+        }
+    }
+
+    std::optional<Track> buildTrack(std::size_t a, std::size_t c, std::set<std::pair<int, std::string>>& targets)
+    {
+        const tinygltf::Animation& anim = model_.animations[a];
+        const tinygltf::AnimationChannel& ch = anim.channels[c];
+        const std::string cw = "animations[" + std::to_string(a) + "].channels[" + std::to_string(c) + "]";
+        if (ch.target_node < 0) {
+            warn(cw + ": has no target node (an extension such as KHR_animation_pointer?); skipped, as three.js's GLTFLoader skips it");
+            return std::nullopt;
+        }
+        if (static_cast<std::size_t>(ch.target_node) >= model_.nodes.size())
+            fail(cw + ".target.node: node " + std::to_string(ch.target_node) + " does not exist");
+        const std::string& path = ch.target_path;
+        TrackKind kind;
+        if (path == "translation")
+            kind = TrackKind::Translation;
+        else if (path == "rotation")
+            kind = TrackKind::QuatRotation;
+        else if (path == "scale")
+            kind = TrackKind::Scale;
+        else if (path == "weights")
+            kind = TrackKind::Weights;
+        else {
+            warn(cw + ".target.path: \"" + path + "\" is not translation, rotation, scale or weights; skipped");
+            return std::nullopt;
+        }
+        if (!targets.insert({ch.target_node, path}).second) {
+            warn(cw + ": animates the " + path + " of node " + std::to_string(ch.target_node) +
+                 " a second time (glTF forbids it; three.js would average the two); only the first channel is kept");
+            return std::nullopt;
+        }
+        const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(ch.target_node)];
+        if (node.matrix.size() == 16 && kind != TrackKind::Weights)
+            warn(cw + ": targets node " + std::to_string(ch.target_node) + ", which has a matrix (glTF forbids animating it); three.js decomposes the matrix and plays the channel, and so does Kinema");
+        if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= anim.samplers.size())
+            fail(cw + ".sampler: sampler " + std::to_string(ch.sampler) + " does not exist");
+        const tinygltf::AnimationSampler& s = anim.samplers[static_cast<std::size_t>(ch.sampler)];
+        const std::string sw = "animations[" + std::to_string(a) + "].samplers[" + std::to_string(ch.sampler) + "]";
+
+        Interpolation interpolation;
+        if (s.interpolation.empty() || s.interpolation == "LINEAR")
+            interpolation = Interpolation::Linear;
+        else if (s.interpolation == "STEP")
+            interpolation = Interpolation::Constant;
+        else if (s.interpolation == "CUBICSPLINE")
+            interpolation = Interpolation::Cubic;
+        else
+            fail(sw + ".interpolation: \"" + s.interpolation + "\" is not LINEAR, STEP or CUBICSPLINE");
+
+        const AccessorData input = accessor(s.input, sw, "input");
+        const std::string iw = sw + ": input accessor " + std::to_string(s.input);
+        if (input.components != 1 || input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || input.normalized)
+            fail(iw + ": key times must be FLOAT SCALAR, not " + std::string(gltf::componentTypeName(input.componentType)) + " " +
+                 gltf::typeName(model_.accessors[static_cast<std::size_t>(s.input)].type));
+        const std::vector<double>& times = input.values;
+        for (std::size_t k = 1; k < times.size(); ++k)
+            if (!(times[k] > times[k - 1])) fail(iw + ": times not increasing at index " + std::to_string(k));
+        if (times.front() < 0)
+            warn(iw + ": times start before 0 (" + std::to_string(times.front()) + " s; glTF forbids it); kept, as three.js plays them");
+        const auto& inAcc = model_.accessors[static_cast<std::size_t>(s.input)];
+        if (inAcc.minValues.empty() || inAcc.maxValues.empty()) warn(iw + ": has no min/max (glTF requires them)");
+        if (interpolation == Interpolation::Cubic && times.size() < 2)
+            warn(sw + ": CUBICSPLINE with one key (glTF needs at least 2); it plays as a constant");
+
+        const AccessorData output = accessor(s.output, sw, "output");
+        const std::string ow = sw + ": output accessor " + std::to_string(s.output);
+        const int wantComponents = kind == TrackKind::QuatRotation ? 4 : kind == TrackKind::Weights ? 1 : 3;
+        const bool floatOrNormalized = output.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+                                       (output.normalized && output.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+        const bool typeOk = output.components == wantComponents &&
+                            (kind == TrackKind::Translation || kind == TrackKind::Scale ? output.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT
+                                                                                        : floatOrNormalized);
+        if (!typeOk)
+            fail(ow + ": " + path + " values must be " +
+                 (kind == TrackKind::QuatRotation ? "VEC4 FLOAT or normalized BYTE/SHORT"
+                  : kind == TrackKind::Weights    ? "SCALAR FLOAT or normalized BYTE/SHORT"
+                                                  : "VEC3 FLOAT") +
+                 ", not " + (output.normalized ? "normalized " : "") + gltf::componentTypeName(output.componentType) + " " +
+                 gltf::typeName(model_.accessors[static_cast<std::size_t>(s.output)].type));
+        if (output.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || output.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+            if (kind == TrackKind::QuatRotation) fail(ow + ": rotation values must be signed (BYTE or SHORT) when normalized");
+
+        std::size_t perKey = 1;
+        if (kind == TrackKind::Weights) {
+            perKey = morphTargetCount(node);
+            if (perKey == 0) {
+                warn(cw + ": animates weights of node " + std::to_string(ch.target_node) + ", which has no morph targets; skipped");
+                return std::nullopt;
+            }
+        }
+        const std::size_t parts = interpolation == Interpolation::Cubic ? 3 : 1;
+        const std::size_t expected = times.size() * parts * perKey;
+        if (output.count != expected)
+            fail(ow + ": has " + std::to_string(output.count) + " elements; " + std::to_string(times.size()) + " keys" +
+                 (parts == 3 ? " of CUBICSPLINE (in-tangent, value, out-tangent)" : "") +
+                 (perKey > 1 ? " of " + std::to_string(perKey) + " morph targets" : "") + " need " + std::to_string(expected));
+
+        Track track = makeTrack(static_cast<NodeId>(ch.target_node + 1), kind, perKey);
+        // element(k, part, target): glTF stores CUBICSPLINE as in-tangents, values,
+        // out-tangents per key, each with one entry per morph target.
+        auto at = [&](std::size_t k, std::size_t part, std::size_t target, std::size_t comp) {
+            const std::size_t element = (k * parts + part) * perKey + target;
+            return output.values[element * static_cast<std::size_t>(output.components) + comp];
+        };
+        const std::size_t valuePart = parts == 3 ? 1 : 0;
+        if (kind == TrackKind::QuatRotation) {
+            QuatCurve curve;
+            curve.interpolation = interpolation;
+            for (std::size_t k = 0; k < times.size(); ++k) {
+                QuatKey key;
+                key.time = times[k];
+                auto quat = [&](std::size_t part) { return Quat{at(k, part, 0, 0), at(k, part, 0, 1), at(k, part, 0, 2), at(k, part, 0, 3)}; };
+                key.value = quat(valuePart);
+                if (parts == 3) {
+                    key.inTangent = quat(0);
+                    key.outTangent = quat(2);
+                }
+                if (norm(key.value) == 0) fail(ow + ": key " + std::to_string(k) + " is a zero quaternion, which is no rotation");
+                if (std::abs(norm(key.value) - 1) > 5e-3 && !nonUnitWarned_.count(s.output)) {
+                    nonUnitWarned_.insert(s.output);
+                    warn(ow + ": key " + std::to_string(k) + " is not a unit quaternion (length " + std::to_string(norm(key.value)) +
+                         "); kept as it is, as three.js plays it");
+                }
+                curve.keys.push_back(key);
+            }
+            track.rotation = std::move(curve);
+            return track;
+        }
+        const std::size_t curves = kind == TrackKind::Weights ? perKey : 3;
+        for (std::size_t ci = 0; ci < curves; ++ci) {
+            const std::size_t target = kind == TrackKind::Weights ? ci : 0;
+            const std::size_t comp = kind == TrackKind::Weights ? 0 : ci;
+            Curve curve;
+            for (std::size_t k = 0; k < times.size(); ++k) {
+                Key key;
+                key.time = times[k];
+                key.value = at(k, valuePart, target, comp);
+                key.interpolation = interpolation;
+                if (parts == 3) {
+                    key.inSlope = at(k, 0, target, comp);
+                    key.outSlope = at(k, 2, target, comp);
+                    key.tangentMode = key.inSlope == key.outSlope ? TangentMode::Free : TangentMode::Broken;
+                } else {
+                    // Slopes do not shape LINEAR or STEP segments; these modes give the
+                    // matching straight or flat handles if the user later makes them cubic.
+                    key.tangentMode = interpolation == Interpolation::Linear ? TangentMode::Linear : TangentMode::Flat;
+                }
+                curve.keys.push_back(key);
+            }
+            updateTangents(curve);
+            track.curves[ci] = std::move(curve);
+        }
+        return track;
+    }
+
+    std::string path_;
+    GltfImportOptions options_;
+    FileAccess access_;
+    tinygltf::Model model_;
+    Document doc_;
+    std::vector<std::string> warnings_;
+    std::set<int> nonUnitWarned_;
+};
+
+}  // namespace
+
+bool isGltfPath(const std::string& path)
+{
+    const std::string p = lower(path);
+    auto ends = [&](const char* ext) {
+        const std::size_t n = std::char_traits<char>::length(ext);
+        return p.size() >= n && p.compare(p.size() - n, n, ext) == 0;
+    };
+    return ends(".gltf") || ends(".glb");
+}
+
+GltfImport importGltf(const std::string& path, const GltfImportOptions& options) { return Importer(path, options).run(); }
+
+}  // namespace kinema
