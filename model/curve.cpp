@@ -17,7 +17,7 @@ double evaluate(const Curve& curve, double t, double fallback)
 {
     const auto& keys = curve.keys;
     if (keys.empty()) return fallback;
-    if (!(t > keys.front().time)) return keys.front().value;  // also catches NaN t
+    if (!(t >= keys.front().time)) return keys.front().value;  // before the first key, or NaN
     if (t >= keys.back().time) return keys.back().value;
     const std::size_t k = segmentAt(keys, t);
     const Key& a = keys[k];

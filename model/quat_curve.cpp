@@ -19,7 +19,7 @@ Quat evaluate(const QuatCurve& curve, double t, const Quat& fallback)
 {
     const auto& keys = curve.keys;
     if (keys.empty()) return fallback;
-    if (!(t > keys.front().time)) return keys.front().value;
+    if (!(t >= keys.front().time)) return keys.front().value;  // before the first key, or NaN
     if (t >= keys.back().time) return keys.back().value;
     const std::size_t k = quatSegmentAt(keys, t);
     const QuatKey& a = keys[k];

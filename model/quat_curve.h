@@ -5,7 +5,8 @@
 // - Constant (STEP): the key at the segment's start;
 // - Linear: Quaternion.slerpFlat (shortest path);
 // - Cubic (CUBICSPLINE): componentwise Hermite, then normalised (no sign handling);
-// - outside [t_0, t_n) and exactly at t_n: the stored key, not renormalised.
+// - before t_0, and from t_n on: the stored key, not renormalised; exactly at t_0 the first
+//   segment with s = 0 (so Cubic gives normalize(v_0)), as three.js's Interpolant does.
 #include <vector>
 
 #include "model/curve.h"

@@ -1,0 +1,15 @@
+# Conformance against three.js r187 itself: each test generates inputs in C++, runs a Node
+# script from this folder (node_modules installed by `make test` through npm ci) and
+# compares Kinema's numbers with three.js's. Node or node_modules missing is a failure.
+add_library(kinema_conformance_support STATIC node_runner.cpp gltf_channels.cpp)
+target_include_directories(kinema_conformance_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(kinema_conformance_support PUBLIC nlohmann_json::nlohmann_json kinema_model PRIVATE kinema_warnings)
+target_compile_definitions(kinema_conformance_support PRIVATE
+  KINEMA_CONFORMANCE_DIR="${KINEMA_CONFORMANCE_DIR}"
+  KINEMA_NODE="${KINEMA_NODE}")
+
+set(conformance_libs kinema_conformance_support kinema_model kinema_graph nlohmann_json::nlohmann_json)
+kinema_test(conformance_rotation_test SOURCES rotation_test.cpp LIBS ${conformance_libs})
+kinema_test(conformance_slerp_test SOURCES slerp_test.cpp LIBS ${conformance_libs})
+kinema_test(conformance_gltf_interpolant_test SOURCES gltf_interpolant_test.cpp LIBS ${conformance_libs})
+kinema_test(conformance_mixer_blend_test SOURCES mixer_blend_test.cpp LIBS ${conformance_libs})
