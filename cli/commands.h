@@ -9,6 +9,8 @@ namespace kinema::cli {
 // Each returns the process exit status; errors go to stderr.
 int runInfo(const std::vector<std::string>& args);
 int runSample(const std::vector<std::string>& args);
+int runImport(const std::vector<std::string>& args);
+int runExport(const std::vector<std::string>& args);
 
 struct LoadOptions {
     bool allowOutsideUris = false;  // --allow-outside-uris

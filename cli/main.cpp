@@ -7,6 +7,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
+#include "io/gltf_export.h"
 #include "io/gltf_import.h"
 #include "io/kinema_file.h"
 
@@ -16,6 +17,9 @@ const char* kHelp = R"(usage: kinema-cli COMMAND [ARGS] (kinema-cli COMMAND --he
 commands:
   info FILE [--json]                                   clips, tracks and key counts
   sample FILE [--clip NAME] (--times T,... | --n N) --json   Kinema's evaluation of clips
+  import IN.gltf|IN.glb -o DOC.kinema                  a glTF file into a document
+  export IN -o OUT.glb|OUT.gltf [--mode cubic|linear|step] [--fps N] [--tolerance DEG] [--json]
+FILE and IN may be .kinema, .gltf or .glb.
 )";
 }
 
@@ -31,11 +35,15 @@ int main(int argc, char** argv)
     try {
         if (command == "info") return kinema::cli::runInfo(args);
         if (command == "sample") return kinema::cli::runSample(args);
+        if (command == "import") return kinema::cli::runImport(args);
+        if (command == "export") return kinema::cli::runExport(args);
         std::cerr << "kinema-cli: unknown command \"" << command << "\"\n" << kHelp;
         return 2;
     } catch (const kinema::cli::UsageError& e) {
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const kinema::LoadError& e) {
+        std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
+    } catch (const kinema::GltfExportError& e) {
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const kinema::ImportError& e) {
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";

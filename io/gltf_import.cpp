@@ -118,6 +118,11 @@ public:
         loadWithTinygltf(bytes, glb);
         buildScene();
         buildClips();
+        SourceAsset source;
+        source.gltfJson = j.dump();  // canonical, so a .kinema round trip compares equal
+        source.folder = folderOf(path_);
+        for (const auto& buffer : model_.buffers) source.buffers.emplace_back(buffer.data.begin(), buffer.data.end());
+        doc_.source = std::move(source);
         GltfImport result;
         result.doc = std::move(doc_);
         result.warnings = std::move(warnings_);

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "io/atomic_file.h"
+#include "io/detail/base64.h"
 #include "model/tangents.h"
 #include "model/validate.h"
 
@@ -381,6 +382,23 @@ Document parseKinema(const std::string& text, const std::string& source)
         for (std::size_t t = 0; t < tracks.size(); ++t) clip.tracks.emplace_back(readTrack(r, tracks[t], Reader::at(tp, t), scene));
         result.clips.emplace_back(std::move(clip));
     }
+    if (auto* src = r.optional(doc, "source")) {
+        r.object(*src, "source");
+        SourceAsset asset;
+        const json& g = r.object(r.field(*src, "gltf", "source"), "source.gltf");
+        asset.gltfJson = g.dump();
+        if (auto* f = r.optional(*src, "folder")) asset.folder = r.string(*f, "source.folder");
+        const json& buffers = r.array(r.field(*src, "buffers", "source"), "source.buffers");
+        for (std::size_t i = 0; i < buffers.size(); ++i) {
+            auto bytes = base64Decode(r.string(buffers[i], Reader::at("source.buffers", i)));
+            if (!bytes) r.fail(Reader::at("source.buffers", i), "not base64");
+            asset.buffers.push_back(std::move(*bytes));
+        }
+        const std::size_t nodes = g.contains("nodes") && g["nodes"].is_array() ? g["nodes"].size() : 0;
+        if (nodes != result.scene->nodes.size())
+            r.fail("source.gltf.nodes", "has " + std::to_string(nodes) + " nodes; the scene has " + std::to_string(result.scene->nodes.size()));
+        result.source = std::move(asset);
+    }
     // Whatever the reader did not check field by field (a parent cycle, say).
     for (const Problem& p : validate(result)) {
         if (p.what.find("unit quaternion") != std::string::npos) continue;  // accepted; diagnose reports it
@@ -425,6 +443,11 @@ std::string toKinemaJson(const Document& doc)
         clips.push_back({{"name", clip->name}, {"duration", clip->duration}, {"fps", clip->fps}, {"tracks", tracks}});
     }
     json out = {{"format", "kinema"}, {"version", kKinemaFormatVersion}, {"scene", {{"nodes", nodes}}}, {"clips", clips}};
+    if (!doc.source->empty()) {
+        json buffers = json::array();
+        for (const std::string& b : doc.source->buffers) buffers.push_back(base64Encode(b));
+        out["source"] = {{"gltf", json::parse(doc.source->gltfJson)}, {"buffers", buffers}, {"folder", doc.source->folder}};
+    }
     return out.dump(1) + "\n";
 }
 

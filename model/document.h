@@ -1,9 +1,11 @@
 #pragma once
-// A document: the scene and its clips (graphs arrive with the blend-graph issue). A plain
+// A document: the scene, its clips (graphs arrive with the blend-graph issue) and, for an
+// imported file, what Kinema keeps of it unedited. A plain
 // value whose parts are shared between copies (model/cow.h), so a History snapshot costs
 // only what an edit changed.
 #include <vector>
 
+#include "model/asset.h"
 #include "model/clip.h"
 #include "model/cow.h"
 #include "model/scene.h"
@@ -13,6 +15,7 @@ namespace kinema {
 struct Document {
     Cow<Scene> scene;
     std::vector<Cow<Clip>> clips;
+    Cow<SourceAsset> source;  // empty unless the document was imported from glTF
     bool operator==(const Document&) const = default;
 
     // -1 when no clip has this name.

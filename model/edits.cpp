@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "model/tangents.h"
+#include "model/validate.h"
 
 namespace kinema {
 
@@ -41,6 +42,8 @@ void requireFinite(const QuatKey& k)
     requireFinite(k.time, "key time");
     requireFinite(k.value, "key value");
     if (norm(k.value) == 0) throw EditError("key value is a zero quaternion");
+    // validate()'s tolerance: an edit must not make a document that validate() rejects.
+    if (std::abs(norm(k.value) - 1) > 1e-3) throw EditError("key value is not a unit quaternion");
     requireFinite(k.inTangent, "key in-tangent");
     requireFinite(k.outTangent, "key out-tangent");
 }
@@ -150,11 +153,18 @@ void insertSorted(std::vector<K>& keys, K key)
         keys.insert(it, std::move(key));
 }
 
-// Keeps a key's current slopes from now on, as Free (in == out) or Broken.
+// Keeps a key's current slopes from now on, as Free (in == out) or Broken. A Free key
+// whose slopes were just set apart becomes Broken, so Free always means in == out.
 void freezeSlopes(Key& key)
 {
-    if (derivesSlopes(key.tangentMode))
+    if (derivesSlopes(key.tangentMode) || key.tangentMode == TangentMode::Free)
         key.tangentMode = key.inSlope == key.outSlope ? TangentMode::Free : TangentMode::Broken;
+}
+
+// The first problem validate() finds, as an EditError.
+void requireValid(const std::vector<Problem>& problems)
+{
+    if (!problems.empty()) throw EditError(problems.front().where + ": " + problems.front().what);
 }
 
 }  // namespace
@@ -211,21 +221,24 @@ Document insertKeyOnCurve(Document doc, CurveRef ref, double t)
                           : key.interpolation == Interpolation::Linear ? TangentMode::Linear
                                                                        : TangentMode::Flat;
     }
+    auto found = std::lower_bound(keys.begin(), keys.end(), t,
+                                  [](const Key& k, double time) { return k.time < time; });
+    // A key is already there: nothing to insert, and nothing is copied (the result shares).
+    if (found != keys.end() && found->time == t) return doc;
+    const std::size_t at = static_cast<std::size_t>(found - keys.begin());
+    // From here `before` and `keys` may dangle: editCurve replaces the storage they refer to.
     Curve& curve = editCurve(doc, ref);
     auto& ks = curve.keys;
-    auto it = std::lower_bound(ks.begin(), ks.end(), t, [](const Key& k, double time) { return k.time < time; });
-    if (it != ks.end() && it->time == t) return doc;  // a key is already there: nothing to insert
-    const std::size_t at = static_cast<std::size_t>(it - ks.begin());
-    ks.insert(it, key);
+    ks.insert(ks.begin() + static_cast<long>(at), key);
     // The neighbours keep the slopes they had, so the segments beside the new key keep
     // their shape; past the ends the old end key must not bend the new flat segment.
     if (at > 0) {
-        freezeSlopes(ks[at - 1]);
         if (at + 1 == ks.size()) ks[at - 1].outSlope = 0;
+        freezeSlopes(ks[at - 1]);
     }
     if (at + 1 < ks.size()) {
-        freezeSlopes(ks[at + 1]);
         if (at == 0) ks[at + 1].inSlope = 0;
+        freezeSlopes(ks[at + 1]);
     }
     updateTangents(curve);
     return doc;
@@ -346,6 +359,7 @@ Document addTrack(Document doc, std::size_t clip, Track track)
     if (track.kind == TrackKind::Weights && track.curves.empty())
         throw EditError("a weights track needs a curve per morph target");
     if (doc.scene->indexOf(track.node) < 0) throw EditError("no node with id " + std::to_string(track.node));
+    requireValid(validate(track, *doc.scene, "the new track (" + describe(track, *doc.scene) + ")"));
     editClip(doc, clip).tracks.emplace_back(std::move(track));
     return doc;
 }
@@ -369,6 +383,8 @@ Document addClip(Document doc, Clip clip)
     if (clip.name.empty()) throw EditError("a clip needs a name");
     if (doc.clipIndex(clip.name) >= 0) throw EditError("a clip named \"" + clip.name + "\" exists already");
     requireFinite(clip.duration, "clip duration");
+    if (clip.duration < 0) throw EditError("clip duration is negative");
+    requireValid(validate(clip, *doc.scene));
     doc.clips.emplace_back(std::move(clip));
     return doc;
 }

@@ -78,6 +78,8 @@ Document setQuatKey(Document doc, TrackRef ref, std::size_t index, QuatKey key);
 Document setQuatInterpolation(Document doc, TrackRef ref, Interpolation interpolation);
 
 // --- tracks and clips ---
+// addTrack and addClip refuse a track or clip that validate() would report against the
+// document's scene (model/validate.h), so valid edits keep a document valid.
 Document addTrack(Document doc, std::size_t clip, Track track);
 Document removeTrack(Document doc, TrackRef ref);
 Document renameTrack(Document doc, TrackRef ref, std::string name);

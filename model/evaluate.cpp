@@ -23,7 +23,8 @@ ClipBinding bindClip(const Scene& scene, const Clip& clip)
 {
     ClipBinding binding;
     binding.nodeIndex.reserve(clip.tracks.size());
-    for (const auto& track : clip.tracks) binding.nodeIndex.push_back(scene.indexOf(track->node));
+    const NodeLookup lookup(scene);
+    for (const auto& track : clip.tracks) binding.nodeIndex.push_back(lookup.indexOf(track->node));
     return binding;
 }
 
@@ -92,8 +93,9 @@ Pose sampleClip(const Scene& scene, const Clip& clip, double t)
 std::vector<int> animatedNodes(const Scene& scene, const Clip& clip)
 {
     std::vector<int> nodes;
+    const NodeLookup lookup(scene);
     for (const auto& track : clip.tracks) {
-        const int index = scene.indexOf(track->node);
+        const int index = lookup.indexOf(track->node);
         if (index >= 0) nodes.push_back(index);
     }
     std::sort(nodes.begin(), nodes.end());

@@ -18,4 +18,16 @@ NodeId Scene::nextFreeId() const
     return maxId + 1;
 }
 
+NodeLookup::NodeLookup(const Scene& scene)
+{
+    index_.reserve(scene.nodes.size());
+    for (std::size_t i = 0; i < scene.nodes.size(); ++i) index_.emplace(scene.nodes[i].id, static_cast<int>(i));
+}
+
+int NodeLookup::indexOf(NodeId id) const
+{
+    auto it = index_.find(id);
+    return it == index_.end() ? -1 : it->second;
+}
+
 }  // namespace kinema

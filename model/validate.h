@@ -8,7 +8,7 @@
 //   translation, scale and Euler; at least 1 for weights; 1 for a property, whose path
 //   starts with '.'); a quaternion track has no scalar curves and others no quaternion
 //   keys.
-// - Clip: a non-empty name; a finite duration >= 0; every track valid.
+// - Clip: a non-empty name; a finite duration >= 0; a finite fps > 0; every track valid.
 // - Document: every node id unique and non-zero, every parent an existing node and no
 //   parent cycle; clip names unique; every clip valid.
 #include <string>

@@ -13,3 +13,10 @@ kinema_test(conformance_rotation_test SOURCES rotation_test.cpp LIBS ${conforman
 kinema_test(conformance_slerp_test SOURCES slerp_test.cpp LIBS ${conformance_libs})
 kinema_test(conformance_gltf_interpolant_test SOURCES gltf_interpolant_test.cpp LIBS ${conformance_libs})
 kinema_test(conformance_mixer_blend_test SOURCES mixer_blend_test.cpp LIBS ${conformance_libs})
+
+# Real files and exports: kinema-cli against three.js's GLTFLoader + AnimationMixer and the
+# Khronos validator.
+add_library(kinema_sample_compare STATIC sample_compare.cpp)
+target_link_libraries(kinema_sample_compare PUBLIC nlohmann_json::nlohmann_json PRIVATE kinema_warnings)
+kinema_test(conformance_gltf_playback_test SOURCES gltf_playback_test.cpp LIBS kinema_sample_compare)
+add_dependencies(conformance_gltf_playback_test kinema-cli)

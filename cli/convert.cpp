@@ -1,0 +1,124 @@
+// kinema-cli import and export.
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "io/gltf_export.h"
+#include "io/gltf_import.h"
+#include "io/kinema_file.h"
+
+namespace kinema::cli {
+
+namespace {
+const char* kImportHelp = R"(usage: kinema-cli import IN.gltf|IN.glb -o DOC.kinema [--allow-outside-uris] [--json]
+
+Imports every animation of a glTF file into a Kinema document, keeping the file's data
+exactly; meshes, materials, skins and the rest are kept so that export writes them back.
+Warnings (problems three.js plays through) go to stderr, or into the JSON with --json.
+  --allow-outside-uris   read buffers and images outside the file's folder
+)";
+
+const char* kExportHelp = R"(usage: kinema-cli export IN(.kinema|.gltf|.glb) -o OUT(.glb|.gltf) [--mode cubic|linear|step]
+           [--fps N] [--tolerance DEG] [--clip NAME] [--format gltf] [--json]
+
+Writes glTF that three.js plays as Kinema shows it, and reports per track the keys written
+and the largest deviation from the document (units; degrees for rotations).
+  --mode cubic     exact CUBICSPLINE (default); all-constant tracks as STEP, all-linear as LINEAR
+  --mode linear    every track sampled at --fps (default 30) plus every key time, LINEAR
+  --mode step      the key times, STEP
+  --tolerance DEG  Euler -> quaternion bound in cubic mode (default 0.01)
+  --clip NAME      only this clip
+  --json           print the report as JSON
+)";
+
+nlohmann::json reportJson(const GltfExportReport& report)
+{
+    nlohmann::json tracks = nlohmann::json::array();
+    for (const TrackExport& t : report.tracks)
+        tracks.push_back({{"clip", t.clip}, {"node", t.node}, {"nodeName", t.nodeName}, {"property", t.property},
+                          {"interpolation", t.interpolation}, {"keys", t.keys}, {"deviation", t.deviation}, {"unit", t.unit},
+                          {"skipped", t.skipped}, {"notes", t.notes}});
+    return {{"tracks", tracks}, {"warnings", report.warnings}, {"maxDeviation", report.maxDeviation(false)},
+            {"maxDeviationDegrees", report.maxDeviation(true)}};
+}
+
+void printReport(const GltfExportReport& report, const std::string& out)
+{
+    std::cout << "wrote " << out << "\n";
+    for (const TrackExport& t : report.tracks) {
+        std::cout << "  clip \"" << t.clip << "\" node " << t.node << " \"" << t.nodeName << "\" " << t.property << ": ";
+        if (t.skipped)
+            std::cout << "skipped";
+        else
+            std::cout << t.keys << " keys " << t.interpolation << ", deviation " << t.deviation << (t.unit == "deg" ? " deg" : "");
+        std::cout << "\n";
+        for (const auto& n : t.notes) std::cout << "    " << n << "\n";
+    }
+    for (const auto& w : report.warnings) std::cout << "warning: " << w << "\n";
+}
+}  // namespace
+
+int runImport(const std::vector<std::string>& argv)
+{
+    Args args(argv, {"output"}, {"json", "help", "allow-outside-uris"});
+    if (args.has("help")) {
+        std::cout << kImportHelp;
+        return 0;
+    }
+    if (args.positional().size() != 1 || !args.has("output")) throw UsageError("import takes IN and -o OUT\n" + std::string(kImportHelp));
+    const std::string& in = args.positional()[0];
+    if (!isGltfPath(in)) throw UsageError(in + ": import reads .gltf or .glb files");
+    GltfImportOptions options;
+    options.allowOutsideUris = args.has("allow-outside-uris");
+    const GltfImport imported = importGltf(in, options);
+    const std::string out = *args.value("output");
+    saveKinema(imported.doc, out);
+    if (args.has("json")) {
+        std::cout << nlohmann::json({{"output", out}, {"clips", imported.doc.clips.size()}, {"warnings", imported.warnings}}).dump(2) << "\n";
+    } else {
+        for (const auto& w : imported.warnings) std::cerr << "warning: " << w << "\n";
+        std::cout << "wrote " << out << ": " << imported.doc.scene->nodes.size() << " nodes, " << imported.doc.clips.size() << " clips\n";
+    }
+    return 0;
+}
+
+int runExport(const std::vector<std::string>& argv)
+{
+    Args args(argv, {"output", "mode", "fps", "tolerance", "clip", "format"}, {"json", "help", "allow-outside-uris"});
+    if (args.has("help")) {
+        std::cout << kExportHelp;
+        return 0;
+    }
+    if (args.positional().size() != 1 || !args.has("output")) throw UsageError("export takes IN and -o OUT\n" + std::string(kExportHelp));
+    GltfExportOptions options;
+    if (auto mode = args.value("mode")) {
+        if (*mode == "cubic")
+            options.mode = gltf::ExportMode::Cubic;
+        else if (*mode == "linear")
+            options.mode = gltf::ExportMode::Linear;
+        else if (*mode == "step")
+            options.mode = gltf::ExportMode::Step;
+        else
+            throw UsageError("--mode: \"" + *mode + "\" is not cubic, linear or step");
+    }
+    if (auto fps = args.value("fps")) options.fps = parseNumber(*fps, "fps");
+    if (auto tol = args.value("tolerance")) options.toleranceDegrees = parseNumber(*tol, "tolerance");
+    if (auto clip = args.value("clip")) options.clip = *clip;
+    if (auto format = args.value("format"); format && *format != "gltf")
+        throw UsageError("--format: \"" + *format + "\" is not supported yet (gltf)");
+    LoadOptions load;
+    load.allowOutsideUris = args.has("allow-outside-uris");
+    load.quiet = args.has("json");
+    const Document doc = loadAnyDocument(args.positional()[0], load);
+    const std::string out = *args.value("output");
+    const GltfExportReport report = exportGltf(doc, out, options);
+    if (args.has("json"))
+        std::cout << reportJson(report).dump(2) << "\n";
+    else
+        printReport(report, out);
+    return 0;
+}
+
+}  // namespace kinema::cli

@@ -1,0 +1,605 @@
+#include "io/detail/sampler_build.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <set>
+
+#include "model/evaluate.h"
+#include "model/rotation.h"
+
+namespace kinema::gltf {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRampSeconds = 1e-3;  // how long a step among cubic segments ramps
+constexpr double kMaxQuatStep = kPi / 2;  // keys further apart than this get a key between
+
+// Key times are doubles in the document and float32 in the file. A key where the value
+// steps (STEP keys, the end of a ramp) is rounded down, so that at the document's key time
+// the file has stepped too; other keys round to nearest. Times stay strictly increasing.
+std::vector<float> fileTimes(const std::vector<double>& times, const std::vector<char>& roundDown)
+{
+    std::vector<float> out;
+    out.reserve(times.size());
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        float f = static_cast<float>(times[i]);
+        if (i < roundDown.size() && roundDown[i] && static_cast<double>(f) > times[i]) f = std::nextafter(f, -INFINITY);
+        if (!out.empty() && f <= out.back()) f = std::nextafter(out.back(), INFINITY);
+        out.push_back(f);
+    }
+    return out;
+}
+
+// One curve around time t: the value (right-continuous), the left limit, and the one-sided
+// slopes d/dt. Only a constant segment can make value != leftValue (a step at its end key).
+struct Probe {
+    double value = 0, leftValue = 0, left = 0, right = 0;
+};
+
+double segmentSlope(const std::vector<Key>& keys, std::size_t k, double t)
+{
+    const Key& a = keys[k];
+    const Key& b = keys[k + 1];
+    const double td = b.time - a.time;
+    switch (a.interpolation) {
+    case Interpolation::Constant: return 0;
+    case Interpolation::Linear: return (b.value - a.value) / td;
+    case Interpolation::Cubic: {
+        const double s = (t - a.time) / td;
+        const double d0 = 6 * s * s - 6 * s, d1 = 3 * s * s - 4 * s + 1, d3 = 3 * s * s - 2 * s;
+        return (d0 * a.value + d1 * td * a.outSlope - d0 * b.value + d3 * td * b.inSlope) / td;
+    }
+    }
+    return 0;
+}
+
+Probe probe(const Curve& curve, double t, double rest)
+{
+    const auto& keys = curve.keys;
+    Probe p;
+    if (keys.empty()) {
+        p.value = p.leftValue = rest;
+        return p;
+    }
+    p.value = evaluate(curve, t);
+    p.leftValue = p.value;
+    const std::size_t n = keys.size();
+    if (n < 2) return p;
+    if (t >= keys.front().time && t < keys.back().time) p.right = segmentSlope(keys, segmentAt(keys, t), t);
+    if (t > keys.front().time && t <= keys.back().time) {
+        // The segment that ends at or contains t from the left.
+        auto it = std::lower_bound(keys.begin(), keys.end(), t, [](const Key& k, double time) { return k.time < time; });
+        const std::size_t k = static_cast<std::size_t>(it - keys.begin()) - 1;
+        p.left = segmentSlope(keys, k, t);
+        if (keys[k].interpolation == Interpolation::Constant) p.leftValue = keys[k].value;
+    }
+    return p;
+}
+
+std::vector<double> mergedKeyTimes(const Track& track)
+{
+    std::set<double> times;
+    for (const auto& c : track.curves)
+        for (const Key& k : c->keys) times.insert(k.time);
+    for (const QuatKey& k : track.rotation->keys) times.insert(k.time);
+    return {times.begin(), times.end()};
+}
+
+bool allSegments(const Track& track, Interpolation interpolation)
+{
+    for (const auto& c : track.curves)
+        for (std::size_t k = 0; k + 1 < c->keys.size(); ++k)
+            if (c->keys[k].interpolation != interpolation) return false;
+    return true;
+}
+
+std::vector<double> restComponents(const Track& track, const Node& node)
+{
+    switch (track.kind) {
+    case TrackKind::Translation: return {node.translation.x, node.translation.y, node.translation.z};
+    case TrackKind::Scale: return {node.scale.x, node.scale.y, node.scale.z};
+    case TrackKind::EulerRotation: {
+        const glm::dvec3 e = eulerFromQuat(node.rotation, track.order);
+        return {e.x, e.y, e.z};
+    }
+    case TrackKind::Weights: {
+        std::vector<double> w(track.curves.size(), 0.0);
+        for (std::size_t i = 0; i < w.size() && i < node.weights.size(); ++i) w[i] = node.weights[i];
+        return w;
+    }
+    default: return std::vector<double>(track.curves.size(), 0.0);
+    }
+}
+
+// Where a curve steps (its left limit differs from its value), a key just before the step
+// lets CUBICSPLINE/LINEAR ramp over a millisecond instead of the whole segment.
+struct Timeline {
+    std::vector<double> times;
+    std::vector<char> rampEnd;  // times[i] ends a ramp that starts at times[i - 1]
+};
+
+Timeline withRamps(const Track& track, const std::vector<double>& rest, std::vector<double> times, std::vector<std::string>& notes)
+{
+    Timeline tl;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        const double t = times[i];
+        bool steps = false;
+        for (std::size_t c = 0; c < track.curves.size(); ++c) {
+            const Probe p = probe(*track.curves[c], t, rest[c]);
+            if (p.leftValue != p.value) steps = true;
+        }
+        if (steps && i > 0) {
+            const double previous = tl.times.back();
+            const double start = t - std::min(kRampSeconds, (t - previous) / 4);
+            if (start > previous && start < t) {
+                tl.times.push_back(start);
+                tl.rampEnd.push_back(0);
+                notes.push_back("a step at " + std::to_string(t) + " s cannot be written exactly; it ramps over the " +
+                                std::to_string(t - start) + " s before it");
+            }
+            tl.times.push_back(t);
+            tl.rampEnd.push_back(1);
+            continue;
+        }
+        tl.times.push_back(t);
+        tl.rampEnd.push_back(0);
+    }
+    return tl;
+}
+
+// Which of `keys` (a superset of the timeline's times) end a ramp.
+template <class K>
+std::vector<char> rampEnds(const std::vector<K>& keys, const Timeline& tl)
+{
+    std::vector<char> out(keys.size(), 0);
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        while (j < tl.times.size() && tl.times[j] < keys[i].t) ++j;
+        if (j < tl.times.size() && tl.times[j] == keys[i].t) out[i] = tl.rampEnd[j];
+    }
+    return out;
+}
+
+std::vector<double> fpsGrid(double t0, double t1, double fps, const std::vector<double>& keep)
+{
+    std::set<double> times(keep.begin(), keep.end());
+    const long first = static_cast<long>(std::ceil(t0 * fps)), last = static_cast<long>(std::floor(t1 * fps));
+    for (long i = first; i <= last; ++i) times.insert(static_cast<double>(i) / fps);
+    return {times.begin(), times.end()};
+}
+
+void push(std::vector<float>& out, const Quat& q)
+{
+    out.push_back(static_cast<float>(q.x));
+    out.push_back(static_cast<float>(q.y));
+    out.push_back(static_cast<float>(q.z));
+    out.push_back(static_cast<float>(q.w));
+}
+
+// --- vectors: translation, scale, weights ---
+SamplerData buildVector(const Track& track, const Node& node, const SamplerOptions& options)
+{
+    SamplerData out;
+    out.components = static_cast<int>(track.curves.size());
+    const std::vector<double> rest = restComponents(track, node);
+    std::vector<double> times = mergedKeyTimes(track);
+    if (times.empty()) return out;
+    const std::size_t n = track.curves.size();
+    auto valuesAt = [&](double t) {
+        for (std::size_t c = 0; c < n; ++c) out.values.push_back(static_cast<float>(probe(*track.curves[c], t, rest[c]).value));
+    };
+    if (options.mode == ExportMode::Step || times.size() == 1 || (options.mode == ExportMode::Cubic && allSegments(track, Interpolation::Constant))) {
+        out.interpolation = Interpolation::Constant;
+        for (double t : times) valuesAt(t);
+        out.times = fileTimes(times, std::vector<char>(times.size(), 1));
+        return out;
+    }
+    if (options.mode == ExportMode::Linear || allSegments(track, Interpolation::Linear)) {
+        out.interpolation = Interpolation::Linear;
+        if (options.mode == ExportMode::Linear) times = fpsGrid(times.front(), times.back(), options.fps, times);
+        const Timeline tl = withRamps(track, rest, times, out.notes);
+        for (double t : tl.times) valuesAt(t);
+        out.times = fileTimes(tl.times, tl.rampEnd);
+        return out;
+    }
+    // CUBICSPLINE: between consecutive merged times every curve is one polynomial piece,
+    // so its end values and one-sided slopes give it back exactly.
+    out.interpolation = Interpolation::Cubic;
+    const Timeline tl = withRamps(track, rest, times, out.notes);
+    const std::size_t keys = tl.times.size();
+    out.times = fileTimes(tl.times, tl.rampEnd);
+    for (std::size_t i = 0; i < keys; ++i) {
+        const double t = tl.times[i];
+        std::vector<float> in(n), value(n), outT(n);
+        for (std::size_t c = 0; c < n; ++c) {
+            const Probe p = probe(*track.curves[c], t, rest[c]);
+            double left = p.left, right = p.right;
+            if (tl.rampEnd[i] && p.leftValue != p.value) left = (p.value - p.leftValue) / (t - tl.times[i - 1]);
+            if (i + 1 < keys && tl.rampEnd[i + 1]) {
+                const Probe next = probe(*track.curves[c], tl.times[i + 1], rest[c]);
+                if (next.leftValue != next.value) right = (next.value - next.leftValue) / (tl.times[i + 1] - t);
+            }
+            in[c] = static_cast<float>(i == 0 ? 0.0 : left);
+            value[c] = static_cast<float>(p.value);
+            outT[c] = static_cast<float>(i + 1 == keys ? 0.0 : right);
+        }
+        out.values.insert(out.values.end(), in.begin(), in.end());
+        out.values.insert(out.values.end(), value.begin(), value.end());
+        out.values.insert(out.values.end(), outT.begin(), outT.end());
+    }
+    return out;
+}
+
+// --- rotations ---
+Quat axisQuat(int axis, double angle)
+{
+    Quat q{0, 0, 0, std::cos(angle / 2)};
+    (axis == 0 ? q.x : axis == 1 ? q.y : q.z) = std::sin(angle / 2);
+    return q;
+}
+
+Quat axisQuatDerivative(int axis, double angle)
+{
+    Quat q{0, 0, 0, -std::sin(angle / 2) / 2};
+    (axis == 0 ? q.x : axis == 1 ? q.y : q.z) = std::cos(angle / 2) / 2;
+    return q;
+}
+
+std::array<int, 3> axesOf(EulerOrder order)
+{
+    const std::string_view s = toString(order);
+    return {s[0] - 'X', s[1] - 'X', s[2] - 'X'};
+}
+
+// d/dt of quatFromEuler(e(t)): q = qA * qB * qC for order "ABC" (intrinsic, as three.js).
+Quat eulerQuatDerivative(const glm::dvec3& e, const glm::dvec3& de, EulerOrder order)
+{
+    const auto ax = axesOf(order);
+    Quat q[3], d[3];
+    for (int i = 0; i < 3; ++i) {
+        q[i] = axisQuat(ax[static_cast<std::size_t>(i)], e[ax[static_cast<std::size_t>(i)]]);
+        d[i] = axisQuatDerivative(ax[static_cast<std::size_t>(i)], e[ax[static_cast<std::size_t>(i)]]) * de[ax[static_cast<std::size_t>(i)]];
+    }
+    return multiply(multiply(d[0], q[1]), q[2]) + multiply(multiply(q[0], d[1]), q[2]) + multiply(multiply(q[0], q[1]), d[2]);
+}
+
+Quat hermiteQuat(const Quat& a, const Quat& outA, const Quat& b, const Quat& inB, double td, double s)
+{
+    return normalize(Quat{hermite(a.x, outA.x, b.x, inB.x, td, s), hermite(a.y, outA.y, b.y, inB.y, td, s),
+                          hermite(a.z, outA.z, b.z, inB.z, td, s), hermite(a.w, outA.w, b.w, inB.w, td, s)});
+}
+
+struct RotKey {
+    double t;
+    Quat q, in, out;
+};
+
+// Keys on one hemisphere: each key's dot with the previous one is >= 0; a negated key
+// has its tangents negated with it, which is the same rotation curve.
+int hemisphere(std::vector<RotKey>& keys)
+{
+    int flips = 0;
+    for (std::size_t i = 1; i < keys.size(); ++i)
+        if (dot(keys[i - 1].q, keys[i].q) < 0) {
+            keys[i].q = -keys[i].q;
+            keys[i].in = -keys[i].in;
+            keys[i].out = -keys[i].out;
+            ++flips;
+        }
+    return flips;
+}
+
+SamplerData writeRotation(const std::vector<RotKey>& keys, Interpolation interpolation, const std::vector<char>& roundDown = {})
+{
+    SamplerData out;
+    out.components = 4;
+    out.interpolation = interpolation;
+    std::vector<double> times;
+    for (const RotKey& k : keys) times.push_back(k.t);
+    out.times = fileTimes(times, interpolation == Interpolation::Constant ? std::vector<char>(times.size(), 1) : roundDown);
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        if (interpolation == Interpolation::Cubic) push(out.values, i == 0 ? Quat{0, 0, 0, 0} : keys[i].in);
+        push(out.values, keys[i].q);
+        if (interpolation == Interpolation::Cubic) push(out.values, i + 1 == keys.size() ? Quat{0, 0, 0, 0} : keys[i].out);
+    }
+    return out;
+}
+
+// Slerp plays the short way: where samples are 90 degrees or more apart, add samples so
+// that the authored path is the one played.
+std::vector<RotKey> densify(std::vector<RotKey> keys, const std::function<Quat(double)>& exact, std::vector<std::string>& notes)
+{
+    std::vector<RotKey> out;
+    int added = 0;
+    std::function<void(const RotKey&, const RotKey&, int)> split = [&](const RotKey& a, const RotKey& b, int depth) {
+        if (depth < 24 && angleBetween(a.q, b.q) >= kMaxQuatStep) {
+            const double m = (a.t + b.t) / 2;
+            if (m > a.t && m < b.t) {
+                RotKey mid{m, exact(m), {}, {}};
+                if (dot(mid.q, a.q) < 0) mid.q = -mid.q;
+                ++added;
+                split(a, mid, depth + 1);
+                out.push_back(mid);
+                split(mid, b, depth + 1);
+                return;
+            }
+        }
+    };
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        if (i > 0) split(out.back(), keys[i], 0);
+        out.push_back(keys[i]);
+    }
+    if (added) notes.push_back(std::to_string(added) + " keys added where rotations were 90 degrees or more apart, so slerp follows the authored path");
+    return out;
+}
+
+SamplerData buildEuler(const Track& track, const Node& node, const SamplerOptions& options)
+{
+    const std::vector<double> rest = restComponents(track, node);
+    std::vector<double> times = mergedKeyTimes(track);
+    SamplerData empty;
+    empty.components = 4;
+    if (times.empty()) return empty;
+    auto angles = [&](double t) {
+        return glm::dvec3(probe(*track.curves[0], t, rest[0]).value, probe(*track.curves[1], t, rest[1]).value,
+                          probe(*track.curves[2], t, rest[2]).value);
+    };
+    auto exact = [&](double t) { return quatFromEuler(angles(t), track.order); };
+    std::vector<std::string> notes;
+
+    if (options.mode == ExportMode::Step || times.size() == 1 || (options.mode == ExportMode::Cubic && allSegments(track, Interpolation::Constant))) {
+        std::vector<RotKey> keys;
+        for (double t : times) keys.push_back({t, exact(t), {}, {}});
+        hemisphere(keys);
+        SamplerData out = writeRotation(keys, Interpolation::Constant);
+        return out;
+    }
+    if (options.mode == ExportMode::Linear) {
+        times = fpsGrid(times.front(), times.back(), options.fps, times);
+        const Timeline tl = withRamps(track, rest, times, notes);
+        std::vector<RotKey> keys;
+        for (double t : tl.times) {
+            keys.push_back({t, exact(t), {}, {}});
+            if (keys.size() > 1 && dot(keys[keys.size() - 2].q, keys.back().q) < 0) keys.back().q = -keys.back().q;
+        }
+        keys = densify(std::move(keys), exact, notes);
+        SamplerData out = writeRotation(keys, Interpolation::Linear, rampEnds(keys, tl));
+        out.notes = std::move(notes);
+        return out;
+    }
+
+    // CUBICSPLINE from the Euler motion: exact values and derivatives at every key, and
+    // keys added until Hermite-then-normalise follows the Euler motion within tolerance.
+    const Timeline tl = withRamps(track, rest, times, notes);
+    auto key = [&](double t) {
+        glm::dvec3 e, left, right;
+        for (int c = 0; c < 3; ++c) {
+            const Probe p = probe(*track.curves[static_cast<std::size_t>(c)], t, rest[static_cast<std::size_t>(c)]);
+            e[c] = p.value;
+            left[c] = p.left;
+            right[c] = p.right;
+        }
+        return RotKey{t, quatFromEuler(e, track.order), eulerQuatDerivative(e, left, track.order),
+                      eulerQuatDerivative(e, right, track.order)};
+    };
+    std::vector<RotKey> keys;
+    for (double t : tl.times) keys.push_back(key(t));
+    // A ramp is a straight chord between its two keys (same hemisphere first).
+    for (std::size_t i = 1; i < keys.size(); ++i) {
+        if (!tl.rampEnd[i]) continue;
+        if (dot(keys[i - 1].q, keys[i].q) < 0) {
+            keys[i].q = -keys[i].q;
+            keys[i].in = -keys[i].in;
+            keys[i].out = -keys[i].out;
+        }
+        const double td = keys[i].t - keys[i - 1].t;
+        const Quat chord = (keys[i].q + -keys[i - 1].q) * (1 / td);
+        keys[i - 1].out = chord;
+        keys[i].in = chord;
+    }
+    const double tolerance = options.toleranceDegrees * kPi / 180;
+    std::vector<RotKey> refined;
+    int added = 0;
+    std::function<void(const RotKey&, const RotKey&, int)> refine = [&](const RotKey& a, const RotKey& b, int depth) {
+        const double td = b.t - a.t;
+        double worst = 0;
+        Quat bq = b.q, bin = b.in;
+        if (dot(a.q, bq) < 0) {
+            bq = -bq;
+            bin = -bin;
+        }
+        for (int s = 1; s < 32; ++s) {
+            const double t = a.t + td * s / 32;
+            worst = std::max(worst, angleBetween(exact(t), hermiteQuat(a.q, a.out, bq, bin, td, s / 32.0)));
+        }
+        // Half the tolerance here leaves room for float32 rounding and for samples between these.
+        if (depth < 24 && (worst > tolerance / 2 || angleBetween(a.q, b.q) >= kMaxQuatStep)) {
+            const double m = (a.t + b.t) / 2;
+            if (m > a.t && m < b.t) {
+                RotKey mid = key(m);
+                ++added;
+                refine(a, mid, depth + 1);
+                refined.push_back(mid);
+                refine(mid, b, depth + 1);
+            }
+        }
+    };
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        if (i > 0 && !tl.rampEnd[i]) refine(refined.back(), keys[i], 0);
+        refined.push_back(keys[i]);
+    }
+    if (added) notes.push_back(std::to_string(added) + " keys added so the quaternion curve follows the Euler motion within " +
+                               std::to_string(options.toleranceDegrees) + " degrees");
+    hemisphere(refined);
+    SamplerData out = writeRotation(refined, Interpolation::Cubic, rampEnds(refined, tl));
+    out.notes = std::move(notes);
+    return out;
+}
+
+SamplerData buildQuat(const Track& track, const SamplerOptions& options)
+{
+    const QuatCurve& curve = *track.rotation;
+    SamplerData empty;
+    empty.components = 4;
+    if (curve.keys.empty()) return empty;
+    std::vector<std::string> notes;
+    if (options.mode == ExportMode::Linear && curve.keys.size() > 1) {
+        std::vector<double> times;
+        for (const QuatKey& k : curve.keys) times.push_back(k.time);
+        times = fpsGrid(times.front(), times.back(), options.fps, times);
+        std::vector<RotKey> keys;
+        for (double tt : times) {
+            keys.push_back({tt, evaluate(curve, tt), {}, {}});
+            if (keys.size() > 1 && dot(keys[keys.size() - 2].q, keys.back().q) < 0) keys.back().q = -keys.back().q;
+        }
+        // A STEP curve jumps at its keys: ramp from just before each key.
+        if (curve.interpolation == Interpolation::Constant) {
+            std::vector<RotKey> ramped;
+            for (std::size_t i = 0; i < keys.size(); ++i) {
+                if (i > 0) {
+                    const double start = keys[i].t - std::min(kRampSeconds, (keys[i].t - keys[i - 1].t) / 4);
+                    if (start > ramped.back().t && start < keys[i].t && !(evaluate(curve, start) == keys[i].q))
+                        ramped.push_back({start, evaluate(curve, start), {}, {}});
+                }
+                ramped.push_back(keys[i]);
+            }
+            keys = std::move(ramped);
+            hemisphere(keys);
+            notes.push_back("STEP keys written as LINEAR ramps over the millisecond before each key");
+        }
+        keys = densify(std::move(keys), [&](double t) { return evaluate(curve, t); }, notes);
+        std::vector<char> down(keys.size(), 0);
+        if (curve.interpolation == Interpolation::Constant)
+            for (std::size_t i = 0; i < keys.size(); ++i)
+                down[i] = std::any_of(curve.keys.begin(), curve.keys.end(), [&](const QuatKey& k) { return k.time == keys[i].t; });
+        SamplerData out = writeRotation(keys, Interpolation::Linear, down);
+        out.notes = std::move(notes);
+        return out;
+    }
+    std::vector<RotKey> keys;
+    for (const QuatKey& k : curve.keys) keys.push_back({k.time, k.value, k.inTangent, k.outTangent});
+    const Interpolation interpolation = options.mode == ExportMode::Step ? Interpolation::Constant : curve.interpolation;
+    const int flips = hemisphere(keys);
+    if (flips && interpolation == Interpolation::Cubic)
+        notes.push_back(std::to_string(flips) + " keys negated (with their tangents) to keep consecutive keys on one hemisphere; "
+                                                "the document's cubic segments across those keys swung the long way");
+    SamplerData out = writeRotation(keys, interpolation);
+    out.notes = std::move(notes);
+    return out;
+}
+
+// The angle between two rotations from the chord |a - b| (q and -q agree): acos near 1
+// cannot resolve angles below ~1e-7 rad, the chord can.
+double preciseAngle(const Quat& a, const Quat& b)
+{
+    const Quat na = normalize(a), nb = normalize(b);
+    const Quat d = dot(na, nb) < 0 ? na + nb : na + -nb;
+    return 4 * std::asin(std::min(1.0, norm(d) / 2));
+}
+
+}  // namespace
+
+SamplerData buildSampler(const Track& track, const Node& node, const SamplerOptions& options)
+{
+    switch (track.kind) {
+    case TrackKind::Translation:
+    case TrackKind::Scale:
+    case TrackKind::Weights: return buildVector(track, node, options);
+    case TrackKind::EulerRotation: return buildEuler(track, node, options);
+    case TrackKind::QuatRotation: return buildQuat(track, options);
+    case TrackKind::Property: break;
+    }
+    return {};
+}
+
+Track trackFromSampler(const SamplerData& data, NodeId node, TrackKind kind)
+{
+    const std::size_t comps = static_cast<std::size_t>(data.components);
+    Track track = makeTrack(node, kind == TrackKind::EulerRotation ? TrackKind::QuatRotation : kind, comps);
+    const std::size_t parts = data.interpolation == Interpolation::Cubic ? 3 : 1;
+    auto at = [&](std::size_t k, std::size_t part, std::size_t c) { return static_cast<double>(data.values[(k * parts + part) * comps + c]); };
+    const std::size_t valuePart = parts == 3 ? 1 : 0;
+    if (track.kind == TrackKind::QuatRotation) {
+        QuatCurve curve;
+        curve.interpolation = data.interpolation;
+        for (std::size_t k = 0; k < data.times.size(); ++k) {
+            auto q = [&](std::size_t part) { return Quat{at(k, part, 0), at(k, part, 1), at(k, part, 2), at(k, part, 3)}; };
+            QuatKey key{static_cast<double>(data.times[k]), q(valuePart), {0, 0, 0, 0}, {0, 0, 0, 0}};
+            if (parts == 3) {
+                key.inTangent = q(0);
+                key.outTangent = q(2);
+            }
+            curve.keys.push_back(key);
+        }
+        track.rotation = std::move(curve);
+        return track;
+    }
+    for (std::size_t c = 0; c < comps; ++c) {
+        Curve curve;
+        for (std::size_t k = 0; k < data.times.size(); ++k) {
+            Key key;
+            key.time = static_cast<double>(data.times[k]);
+            key.value = at(k, valuePart, c);
+            key.interpolation = data.interpolation;
+            key.tangentMode = TangentMode::Broken;
+            if (parts == 3) {
+                key.inSlope = at(k, 0, c);
+                key.outSlope = at(k, 2, c);
+            }
+            curve.keys.push_back(key);
+        }
+        track.curves[c] = std::move(curve);
+    }
+    return track;
+}
+
+double deviation(const Track& original, const Track& written, const Node& node, double t0, double t1)
+{
+    std::set<double> times{t0, t1};
+    const std::vector<double> originalTimes = mergedKeyTimes(original), writtenTimes = mergedKeyTimes(written);
+    // Dense enough to find the peak of a cubic between keys, within a fixed budget.
+    const std::size_t segments = originalTimes.size() + writtenTimes.size() + 1;
+    const int perSegment = static_cast<int>(std::clamp<std::size_t>(200000 / segments, 4, 64));
+    auto addSegments = [&](const std::vector<double>& keyTimes) {
+        for (std::size_t i = 0; i < keyTimes.size(); ++i) {
+            times.insert(keyTimes[i]);
+            // Just before a key is where a step (or a STEP export of a slope) differs most.
+            times.insert(keyTimes[i] - std::max(1e-9, 1e-7 * std::abs(keyTimes[i])));
+            if (i + 1 < keyTimes.size())
+                for (int s = 1; s < perSegment; ++s) times.insert(keyTimes[i] + (keyTimes[i + 1] - keyTimes[i]) * s / perSegment);
+        }
+    };
+    addSegments(originalTimes);
+    addSegments(writtenTimes);
+    NodePose rest;
+    rest.translation = node.translation;
+    rest.rotation = node.rotation;
+    rest.scale = node.scale;
+    rest.weights = node.weights;
+    double worst = 0;
+    for (double t : times) {
+        if (t < t0 || t > t1) continue;
+        NodePose a = rest, b = rest;
+        applyTrack(original, t, a);
+        applyTrack(written, t, b);
+        switch (original.kind) {
+        case TrackKind::Translation:
+        case TrackKind::Scale: {
+            const glm::dvec3 d = original.kind == TrackKind::Translation ? a.translation - b.translation : a.scale - b.scale;
+            worst = std::max({worst, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+            break;
+        }
+        case TrackKind::EulerRotation:
+        case TrackKind::QuatRotation: worst = std::max(worst, preciseAngle(a.rotation, b.rotation) * 180 / kPi); break;
+        case TrackKind::Weights:
+            for (std::size_t i = 0; i < a.weights.size() && i < b.weights.size(); ++i) worst = std::max(worst, std::abs(a.weights[i] - b.weights[i]));
+            break;
+        case TrackKind::Property: break;
+        }
+    }
+    return worst;
+}
+
+}  // namespace kinema::gltf
