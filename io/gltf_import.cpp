@@ -14,6 +14,7 @@
 #include "io/atomic_file.h"
 #include "io/detail/glb.h"
 #include "io/detail/gltf_accessor.h"
+#include "io/detail/gltf_check.h"
 #include "io/detail/gltf_uri.h"
 #include "model/rotation.h"
 #include "model/tangents.h"
@@ -49,7 +50,17 @@ bool fileExists(const std::string& path, void*)
     return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-std::string expandPath(const std::string& path, void*) { return path; }
+// tinygltf joins the file's folder and the URI even when the URI is an absolute path the
+// user allowed: give such a path back as it is.
+std::string expandPath(const std::string& path, void* user)
+{
+    const auto* access = static_cast<const FileAccess*>(user);
+    for (const std::string& allowed : access->allowed)
+        if (!allowed.empty() && allowed[0] == '/' && path.size() > allowed.size() &&
+            path.compare(path.size() - allowed.size(), allowed.size(), allowed) == 0 && path[path.size() - allowed.size() - 1] == '/')
+            return allowed;
+    return path;
+}
 
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user)
 {
@@ -100,13 +111,18 @@ public:
         }
         const bool glb = gltf::looksLikeGlb(bytes);
         std::string_view jsonText = bytes;
+        bool hasBin = false;
         if (glb) {
             try {
-                jsonText = gltf::parseGlb(bytes).json;
+                const gltf::GlbChunks chunks = gltf::parseGlb(bytes);
+                jsonText = chunks.json;
+                hasBin = !chunks.bin.empty();
             } catch (const gltf::GlbError& e) {
                 fail(e.what());
             }
         }
+        // JSON forbids a byte order mark; three.js's JSON.parse would reject the file.
+        if (jsonText.size() >= 3 && jsonText.substr(0, 3) == "\xEF\xBB\xBF") fail("the JSON starts with a byte order mark, which glTF forbids");
         nlohmann::json j;
         try {
             j = nlohmann::json::parse(jsonText);
@@ -114,8 +130,10 @@ public:
             fail(std::string("not valid JSON: ") + e.what());
         }
         if (!j.is_object()) fail("the JSON is not an object");
+        for (const std::string& p : gltf::checkStructure(j, glb, hasBin)) warn(p);
         checkUris(j);
         loadWithTinygltf(bytes, glb);
+        for (const std::string& p : gltf::checkData(j, model_)) warn(p);
         buildScene();
         buildClips();
         SourceAsset source;
@@ -172,7 +190,12 @@ private:
                                                           static_cast<unsigned int>(bytes.size()), base)
                             : loader.LoadASCIIFromString(&model_, &err, &twarn, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
         if (!ok) fail(oneLine(err.empty() ? "tinygltf could not read the file" : err));
-        if (!twarn.empty()) warn(oneLine(twarn));
+        if (!twarn.empty()) {
+            // tinygltf says "image[0]"; Kinema names objects as the JSON does, "images[0]".
+            std::string text = oneLine(twarn);
+            for (std::size_t at = text.find("image["); at != std::string::npos; at = text.find("image[", at + 7)) text.insert(at + 5, "s");
+            warn(text);
+        }
     }
 
     // --- scene ---

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "model/rotation.h"
 #include "model/tangents.h"
 #include "model/validate.h"
 
@@ -169,6 +170,24 @@ void requireValid(const std::vector<Problem>& problems)
 
 }  // namespace
 
+double restComponent(const Document& doc, CurveRef ref)
+{
+    const Track& track = trackAt(doc, ref.trackRef());
+    const int index = doc.scene->indexOf(track.node);
+    if (index < 0) return 0;
+    const Node& node = doc.scene->nodes[static_cast<std::size_t>(index)];
+    const int c = static_cast<int>(ref.curve);
+    switch (track.kind) {
+    case TrackKind::Translation: return c < 3 ? node.translation[c] : 0;
+    case TrackKind::Scale: return c < 3 ? node.scale[c] : 1;
+    case TrackKind::EulerRotation: return c < 3 ? eulerFromQuat(node.rotation, track.order)[c] : 0;
+    case TrackKind::Weights: return ref.curve < node.weights.size() ? node.weights[ref.curve] : 0;
+    case TrackKind::QuatRotation:
+    case TrackKind::Property: return 0;
+    }
+    return 0;
+}
+
 const Clip& clipAt(const Document& doc, std::size_t clip)
 {
     if (clip >= doc.clips.size()) throw EditError("no clip " + std::to_string(clip));
@@ -205,7 +224,8 @@ Document insertKeyOnCurve(Document doc, CurveRef ref, double t)
     const Curve& before = curveAt(doc, ref);
     Key key;
     key.time = t;
-    key.value = evaluate(before, t);
+    // An empty curve shows the node's rest value; the first key starts from there.
+    key.value = evaluate(before, t, restComponent(doc, ref));
     const auto& keys = before.keys;
     if (keys.empty() || t < keys.front().time || t > keys.back().time) {
         // Outside the keys the curve holds its end value: a flat linear segment keeps it.

@@ -43,6 +43,10 @@ const Clip& clipAt(const Document& doc, std::size_t clip);
 const Track& trackAt(const Document& doc, TrackRef ref);
 const Curve& curveAt(const Document& doc, CurveRef ref);
 
+// The value a curve with no keys shows: its node's rest translation, scale, Euler angle
+// (in the track's order) or morph weight; 0 for a property.
+double restComponent(const Document& doc, CurveRef ref);
+
 // --- keys of scalar curves ---
 // Inserts `key` in time order; an existing key at exactly that time is replaced.
 Document insertKey(Document doc, CurveRef ref, Key key);

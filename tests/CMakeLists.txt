@@ -9,8 +9,10 @@ find_program(KINEMA_NODE node)
 
 # kinema_test(NAME SOURCES a.cpp b.cpp LIBS lib...): one GoogleTest executable per unit,
 # registered with ctest test by test.
+# WHOLE: one ctest entry for the whole executable (for suites of many tiny cases, where a
+# process per case would cost more than the cases).
 function(kinema_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "WHOLE" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main kinema_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -20,7 +22,11 @@ function(kinema_test name)
     KINEMA_CONFORMANCE_DIR="${KINEMA_CONFORMANCE_DIR}"
     KINEMA_NODE="${KINEMA_NODE}"
     KINEMA_CLI="$<TARGET_FILE:kinema-cli>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  if(T_WHOLE)
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
 endfunction()
 
 set(KINEMA_TEST_DIRS "model;io;cli;conformance;editor" CACHE STRING "Test folders to build")

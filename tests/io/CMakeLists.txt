@@ -1,2 +1,21 @@
 kinema_test(kinema_file_test SOURCES kinema_file_test.cpp LIBS kinema_io)
 kinema_test(atomic_file_test SOURCES atomic_file_test.cpp LIBS kinema_io)
+
+# The validator's test files through import, with AddressSanitizer and UBSan: model/ and
+# io/ are compiled again with the sanitizers into this one executable.
+find_package(TinyGLTF CONFIG REQUIRED)
+set(kinema_sanitize -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+set(kinema_sanitized_sources)
+foreach(lib kinema_model kinema_graph kinema_io)
+  get_target_property(srcs ${lib} SOURCES)
+  get_target_property(dir ${lib} SOURCE_DIR)
+  foreach(s ${srcs})
+    list(APPEND kinema_sanitized_sources ${dir}/${s})
+  endforeach()
+endforeach()
+kinema_test(gltf_bad_input_test WHOLE SOURCES gltf_bad_input_test.cpp ${kinema_sanitized_sources}
+  LIBS glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+# GCC 12 reports false maybe-uninitialized warnings in std::regex under ASan.
+target_compile_options(gltf_bad_input_test PRIVATE ${kinema_sanitize} -Wno-maybe-uninitialized)
+target_link_options(gltf_bad_input_test PRIVATE ${kinema_sanitize})
+kinema_test(gltf_uri_test SOURCES gltf_uri_test.cpp LIBS kinema_io)

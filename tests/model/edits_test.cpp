@@ -811,3 +811,37 @@ TEST(Edits, ClipAndTrackEditsShareTheRest)
 
 }  // namespace
 }  // namespace kinema
+
+namespace kinema {
+namespace {
+
+TEST(InsertKeyOnCurveRest, AnEmptyCurveStartsFromTheNodesRestValue)
+{
+    // Node at rest (0, 5, 0) scaled (1, 2, 1), rotated 0.5 rad about X (Euler ZYX keeps x = 0.5).
+    Document doc;
+    Scene scene;
+    Node node;
+    node.id = 1;
+    node.name = "arm";
+    node.translation = {0, 5, 0};
+    node.scale = {1, 2, 1};
+    node.rotation = {std::sin(0.25), 0, 0, std::cos(0.25)};
+    scene.nodes.push_back(node);
+    doc.scene = scene;
+    Clip clip;
+    clip.name = "c";
+    clip.duration = 1;
+    clip.tracks.emplace_back(makeTrack(1, TrackKind::Translation));
+    clip.tracks.emplace_back(makeTrack(1, TrackKind::Scale));
+    Track euler = makeTrack(1, TrackKind::EulerRotation);
+    euler.order = EulerOrder::ZYX;
+    clip.tracks.emplace_back(euler);
+    doc.clips.emplace_back(clip);
+
+    EXPECT_DOUBLE_EQ(curveAt(insertKeyOnCurve(doc, {0, 0, 1}, 0.5), {0, 0, 1}).keys.at(0).value, 5.0);
+    EXPECT_DOUBLE_EQ(curveAt(insertKeyOnCurve(doc, {0, 1, 1}, 0.5), {0, 1, 1}).keys.at(0).value, 2.0);
+    EXPECT_NEAR(curveAt(insertKeyOnCurve(doc, {0, 2, 0}, 0.5), {0, 2, 0}).keys.at(0).value, 0.5, 1e-15);
+}
+
+}  // namespace
+}  // namespace kinema

@@ -1,0 +1,24 @@
+#pragma once
+// The structural rules of glTF 2.0 that Kinema checks in parts of a file it does not
+// interpret (meshes, materials, cameras, skins, ...): required properties, types, empty
+// arrays, references, and the simple value rules. Import keeps such content unchanged, so
+// a problem here is a warning that names the object, not a refusal; the Khronos
+// validator has the complete rule set.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace tinygltf {
+class Model;
+}
+
+namespace kinema::gltf {
+
+// Each message is "<object>: <what>", the object in JSON-path form: "meshes[4].primitives[1]".
+std::vector<std::string> checkStructure(const nlohmann::json& gltf, bool glb, bool glbHasBin);
+
+// Rules that need the loaded buffers: buffer lengths, accessor ranges, min/max and values.
+std::vector<std::string> checkData(const nlohmann::json& gltf, const tinygltf::Model& model);
+
+}  // namespace kinema::gltf
