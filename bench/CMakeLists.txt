@@ -1,14 +1,22 @@
-# kinema-bench: Google Benchmark programs for model/, one file per idea. The figures and
-# the command that produced them are in docs/PERFORMANCE.md.
+# kinema-bench: Google Benchmark programs for model/ and io/, one file per idea. The
+# figures and the command that produced them are in docs/PERFORMANCE.md.
 find_package(benchmark REQUIRED)
+
+# The synthetic data, shared by kinema-bench and kinema-gltf-fixture.
+add_library(kinema_bench_fixtures STATIC fixtures.cpp gltf_fixture.cpp)
+target_link_libraries(kinema_bench_fixtures PUBLIC kinema_model kinema_io PRIVATE kinema_warnings)
+target_include_directories(kinema_bench_fixtures PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_executable(kinema-bench
   alloc_counter.cpp
-  fixtures.cpp
   curve_sampling.cpp
   pose_evaluation.cpp
   bind_clip.cpp
-  edit_undo.cpp)
-target_link_libraries(kinema-bench PRIVATE kinema_model benchmark::benchmark benchmark::benchmark_main
-  kinema_warnings)
-target_include_directories(kinema-bench PRIVATE ${PROJECT_SOURCE_DIR})
+  edit_undo.cpp
+  gltf_io.cpp)
+target_link_libraries(kinema-bench PRIVATE kinema_bench_fixtures kinema_model kinema_io
+  benchmark::benchmark benchmark::benchmark_main kinema_warnings)
+
+# Writes the glTF throughput fixture for bench/gltf_side_by_side.sh (three.js parses it).
+add_executable(kinema-gltf-fixture make_gltf_fixture.cpp)
+target_link_libraries(kinema-gltf-fixture PRIVATE kinema_bench_fixtures kinema_warnings)

@@ -27,9 +27,9 @@ Curve makeCurve(std::size_t keys, Interpolation interpolation, double spacing, R
     return curve;
 }
 
-QuatCurve makeQuatCurve(std::size_t keys, Interpolation interpolation, double spacing, Rng& rng)
+QuatCurve makeQuatCurve(std::size_t keys, Interpolation interpolation, double spacing, Rng& rng, double stepRadians)
 {
-    std::normal_distribution<double> angle(0.0, 0.15);
+    std::normal_distribution<double> angle(0.0, stepRadians);
     QuatCurve curve;
     curve.interpolation = interpolation;
     curve.keys.reserve(keys);

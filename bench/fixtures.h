@@ -21,8 +21,8 @@ using Rng = std::mt19937_64;
 Curve makeCurve(std::size_t keys, Interpolation interpolation, double spacing, Rng& rng);
 
 // `keys` unit quaternions at times 0, spacing, ...; each a small random rotation from the
-// previous one.
-QuatCurve makeQuatCurve(std::size_t keys, Interpolation interpolation, double spacing, Rng& rng);
+// previous one (Euler XYZ angles with standard deviation `stepRadians`).
+QuatCurve makeQuatCurve(std::size_t keys, Interpolation interpolation, double spacing, Rng& rng, double stepRadians = 0.15);
 
 // `nodes` nodes with ids 1..nodes in a binary-tree hierarchy.
 Scene makeScene(std::size_t nodes);
