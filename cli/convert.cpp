@@ -1,6 +1,8 @@
 // kinema-cli import and export.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 
 #include "cli/args.h"
@@ -8,6 +10,7 @@
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
 #include "io/kinema_file.h"
+#include "io/three_json_export.h"
 
 namespace kinema::cli {
 
@@ -20,8 +23,8 @@ Warnings (problems three.js plays through) go to stderr, or into the JSON with -
   --allow-outside-uris   read buffers and images outside the file's folder
 )";
 
-const char* kExportHelp = R"(usage: kinema-cli export IN(.kinema|.gltf|.glb) -o OUT(.glb|.gltf) [--mode cubic|linear|step]
-           [--fps N] [--tolerance DEG] [--clip NAME] [--format gltf] [--json]
+const char* kExportHelp = R"(usage: kinema-cli export IN(.kinema|.gltf|.glb) -o OUT(.glb|.gltf|.json) [--mode cubic|linear|step]
+           [--fps N] [--tolerance DEG] [--clip NAME] [--format gltf|three-json] [--json]
 
 Writes glTF that three.js plays as Kinema shows it, and reports per track the keys written
 and the largest deviation from the document (units; degrees for rotations).
@@ -31,7 +34,16 @@ and the largest deviation from the document (units; degrees for rotations).
   --tolerance DEG  Euler -> quaternion bound in cubic mode (default 0.01)
   --clip NAME      only this clip
   --json           print the report as JSON
+  --format three-json  the clips as three.js AnimationClip JSON (the default for OUT.json):
+                   an array for json.map((c) => THREE.AnimationClip.parse(c)), with the
+                   property tracks glTF cannot carry; --mode linear (its default) or step
+                   (docs/EXPORT-THREE-JSON.md)
 )";
+
+bool isJsonPath(const std::string& path)
+{
+    return path.size() > 5 && std::equal(path.end() - 5, path.end(), ".json", [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+}
 
 nlohmann::json reportJson(const GltfExportReport& report)
 {
@@ -57,6 +69,38 @@ void printReport(const GltfExportReport& report, const std::string& out)
         for (const auto& n : t.notes) std::cout << "    " << n << "\n";
     }
     for (const auto& w : report.warnings) std::cout << "warning: " << w << "\n";
+}
+
+// export --format three-json: the options that apply, then the shared report with each
+// track's three.js name added.
+int exportThreeJsonCommand(const Args& args)
+{
+    ThreeJsonExportOptions options;
+    if (auto mode = args.value("mode"))
+        options.mode = *mode == "cubic" ? gltf::ExportMode::Cubic : *mode == "step" ? gltf::ExportMode::Step : gltf::ExportMode::Linear;
+    if (args.has("tolerance")) throw UsageError("--tolerance is for --mode cubic glTF export; three-json has no cubic mode");
+    if (auto fps = args.value("fps")) options.fps = parseNumber(*fps, "fps");
+    if (auto clip = args.value("clip")) options.clip = *clip;
+    try {
+        checkOptions(options);
+    } catch (const ThreeJsonExportError& e) {
+        throw UsageError(e.what());
+    }
+    LoadOptions load;
+    load.allowOutsideUris = args.has("allow-outside-uris");
+    load.quiet = args.has("json");
+    const Document doc = loadAnyDocument(args.positional()[0], load);
+    const std::string out = *args.value("output");
+    const ThreeJsonExportReport report = exportThreeJson(doc, out, options);
+    if (args.has("json")) {
+        nlohmann::json j = reportJson(report);
+        j["format"] = "three-json";
+        for (std::size_t i = 0; i < report.trackNames.size(); ++i) j["tracks"][i]["trackName"] = report.trackNames[i];
+        std::cout << j.dump(2) << "\n";
+    } else {
+        printReport(report, out);
+    }
+    return 0;
 }
 }  // namespace
 
@@ -106,8 +150,11 @@ int runExport(const std::vector<std::string>& argv)
     if (auto fps = args.value("fps")) options.fps = parseNumber(*fps, "fps");
     if (auto tol = args.value("tolerance")) options.toleranceDegrees = parseNumber(*tol, "tolerance");
     if (auto clip = args.value("clip")) options.clip = *clip;
-    if (auto format = args.value("format"); format && *format != "gltf")
-        throw UsageError("--format: \"" + *format + "\" is not supported yet (gltf)");
+    // --format three-json, or an output ending in .json: three.js AnimationClip JSON.
+    if (auto format = args.value("format"); format && *format != "gltf" && *format != "three-json")
+        throw UsageError("--format: \"" + *format + "\" is not gltf or three-json");
+    if (const auto format = args.value("format"); format == "three-json" || (!format && isJsonPath(*args.value("output"))))
+        return exportThreeJsonCommand(args);
     LoadOptions load;
     load.allowOutsideUris = args.has("allow-outside-uris");
     load.quiet = args.has("json");

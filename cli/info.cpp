@@ -14,7 +14,9 @@ const char* kInfoHelp = R"(usage: kinema-cli info FILE [--json]
 
 Lists the document's scene nodes, its clips (name, duration, fps) and each clip's tracks:
 target node (scene index and name), property, key counts and interpolations.
-  --json   print it as JSON: {"file", "nodes": [...], "clips": [...], "graphs": [...]}
+  --json   print it as JSON: {"file", "nodes": [...], "clips": [...], "graphs": [...]}; each node
+           has its index, id, name, parent (an index or null) and rest translation,
+           rotation (x, y, z, w), scale and morph weights
 )";
 
 const char* interpolationName(Interpolation i)
@@ -68,7 +70,12 @@ int runInfo(const std::vector<std::string>& argv)
     for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
         const Node& n = scene.nodes[i];
         out["nodes"].push_back({{"index", i}, {"id", n.id}, {"name", n.name},
-                                {"parent", n.parent == kNoNode ? nlohmann::json(nullptr) : nlohmann::json(scene.indexOf(n.parent))}});
+                                {"parent", n.parent == kNoNode ? nlohmann::json(nullptr) : nlohmann::json(scene.indexOf(n.parent))},
+                                // The rest pose, so another program can build the scene the clips animate.
+                                {"translation", {n.translation.x, n.translation.y, n.translation.z}},
+                                {"rotation", {n.rotation.x, n.rotation.y, n.rotation.z, n.rotation.w}},
+                                {"scale", {n.scale.x, n.scale.y, n.scale.z}},
+                                {"weights", n.weights}});
     }
     out["clips"] = nlohmann::json::array();
     for (const auto& clip : doc.clips) {

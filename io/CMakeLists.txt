@@ -7,3 +7,5 @@ add_library(kinema_io STATIC
 target_include_directories(kinema_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinema_io PUBLIC kinema_graph kinema_model
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json kinema_warnings)
+# three.js AnimationClip JSON export (docs/EXPORT-THREE-JSON.md).
+target_sources(kinema_io PRIVATE three_json_export.cpp)

@@ -132,7 +132,9 @@ Timeline withRamps(const Track& track, const std::vector<double>& rest, std::vec
         }
         if (steps && i > 0) {
             const double previous = tl.times.back();
-            const double start = t - std::min(kRampSeconds, (t - previous) / 4);
+            // A float32 time, as the file stores it, so that the ramp's first key (the curve's
+            // value and slopes there) sits where the curve has them.
+            const double start = static_cast<double>(static_cast<float>(t - std::min(kRampSeconds, (t - previous) / 4)));
             if (start > previous && start < t) {
                 tl.times.push_back(start);
                 tl.rampEnd.push_back(0);
@@ -308,8 +310,11 @@ SamplerData writeRotation(const std::vector<RotKey>& keys, Interpolation interpo
 }
 
 // Slerp plays the short way: where samples are 90 degrees or more apart, add samples so
-// that the authored path is the one played.
-std::vector<RotKey> densify(std::vector<RotKey> keys, const std::function<Quat(double)>& exact, std::vector<std::string>& notes)
+// that the authored path is the one played. A segment that ends in a step (rampEnd[i]:
+// the rotation jumps at keys[i]) is left alone: the motion has no path there to follow,
+// and samples between would only crowd towards the step time.
+std::vector<RotKey> densify(std::vector<RotKey> keys, const std::function<Quat(double)>& exact, std::vector<std::string>& notes,
+                            const std::vector<char>& rampEnd)
 {
     std::vector<RotKey> out;
     int added = 0;
@@ -328,7 +333,7 @@ std::vector<RotKey> densify(std::vector<RotKey> keys, const std::function<Quat(d
         }
     };
     for (std::size_t i = 0; i < keys.size(); ++i) {
-        if (i > 0) split(out.back(), keys[i], 0);
+        if (i > 0 && !(i < rampEnd.size() && rampEnd[i])) split(out.back(), keys[i], 0);
         out.push_back(keys[i]);
     }
     if (added) notes.push_back(std::to_string(added) + " keys added where rotations were 90 degrees or more apart, so slerp follows the authored path");
@@ -364,7 +369,7 @@ SamplerData buildEuler(const Track& track, const Node& node, const SamplerOption
             keys.push_back({t, exact(t), {}, {}});
             if (keys.size() > 1 && dot(keys[keys.size() - 2].q, keys.back().q) < 0) keys.back().q = -keys.back().q;
         }
-        keys = densify(std::move(keys), exact, notes);
+        keys = densify(std::move(keys), exact, notes, tl.rampEnd);
         SamplerData out = writeRotation(keys, Interpolation::Linear, rampEnds(keys, tl));
         out.notes = std::move(notes);
         return out;
@@ -469,11 +474,16 @@ SamplerData buildQuat(const Track& track, const SamplerOptions& options)
             hemisphere(keys);
             notes.push_back("STEP keys written as LINEAR ramps over the millisecond before each key");
         }
-        keys = densify(std::move(keys), [&](double t) { return evaluate(curve, t); }, notes);
-        std::vector<char> down(keys.size(), 0);
-        if (curve.interpolation == Interpolation::Constant)
-            for (std::size_t i = 0; i < keys.size(); ++i)
-                down[i] = std::any_of(curve.keys.begin(), curve.keys.end(), [&](const QuatKey& k) { return k.time == keys[i].t; });
+        // STEP keys (after the first) are where the rotation jumps.
+        auto stepKeys = [&] {
+            std::vector<char> down(keys.size(), 0);
+            if (curve.interpolation == Interpolation::Constant)
+                for (std::size_t i = 1; i < keys.size(); ++i)
+                    down[i] = std::any_of(curve.keys.begin(), curve.keys.end(), [&](const QuatKey& k) { return k.time == keys[i].t; });
+            return down;
+        };
+        keys = densify(std::move(keys), [&](double t) { return evaluate(curve, t); }, notes, stepKeys());
+        const std::vector<char> down = stepKeys();
         SamplerData out = writeRotation(keys, Interpolation::Linear, down);
         out.notes = std::move(notes);
         return out;
@@ -579,6 +589,32 @@ double deviation(const Track& original, const Track& written, const Node& node, 
     rest.scale = node.scale;
     rest.weights = node.weights;
     double worst = 0;
+    if (original.kind == TrackKind::EulerRotation || original.kind == TrackKind::QuatRotation) {
+        // The angle between two rotations can peak sharply (it folds at 180 degrees) between
+        // samples: where either rotation turns more than half a degree from one sample to
+        // the next, sample in between as well.
+        constexpr double kStep = 0.5 * kPi / 180;
+        auto at = [&](const Track& track, double t) { return rotationAt(track, t, node.rotation); };
+        bool first = true;
+        double previous = t0;
+        Quat previousA, previousB;
+        for (double t : times) {
+            if (t < t0 || t > t1) continue;
+            const Quat a = at(original, t), b = at(written, t);
+            const double turn = first ? 0.0 : std::max(preciseAngle(previousA, a), preciseAngle(previousB, b));
+            const int pieces = static_cast<int>(std::min(1e4, std::ceil(turn / kStep)));
+            for (int p = 1; p < pieces; ++p) {
+                const double tp = previous + (t - previous) * p / pieces;
+                worst = std::max(worst, preciseAngle(at(original, tp), at(written, tp)) * 180 / kPi);
+            }
+            worst = std::max(worst, preciseAngle(a, b) * 180 / kPi);
+            first = false;
+            previous = t;
+            previousA = a;
+            previousB = b;
+        }
+        return worst;
+    }
     for (double t : times) {
         if (t < t0 || t > t1) continue;
         NodePose a = rest, b = rest;
@@ -591,11 +627,11 @@ double deviation(const Track& original, const Track& written, const Node& node, 
             worst = std::max({worst, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
             break;
         }
-        case TrackKind::EulerRotation:
-        case TrackKind::QuatRotation: worst = std::max(worst, preciseAngle(a.rotation, b.rotation) * 180 / kPi); break;
         case TrackKind::Weights:
             for (std::size_t i = 0; i < a.weights.size() && i < b.weights.size(); ++i) worst = std::max(worst, std::abs(a.weights[i] - b.weights[i]));
             break;
+        case TrackKind::EulerRotation:
+        case TrackKind::QuatRotation:
         case TrackKind::Property: break;
         }
     }
