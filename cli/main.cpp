@@ -18,7 +18,8 @@ commands:
   info FILE [--json]                                   clips, tracks and key counts
   sample FILE [--clip NAME] (--times T,... | --n N) --json   Kinema's evaluation of clips
   import IN.gltf|IN.glb -o DOC.kinema                  a glTF file into a document
-  export IN -o OUT.glb|OUT.gltf [--mode cubic|linear|step] [--fps N] [--tolerance DEG] [--json]
+  export IN -o OUT.glb|OUT.gltf|OUT.json [--mode cubic|linear|step] [--fps N] [--tolerance DEG]
+         [--clip NAME] [--format gltf|three-json] [--json]      glTF, or three.js AnimationClip JSON
 FILE and IN may be .kinema, .gltf or .glb.
 )";
 }
