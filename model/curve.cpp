@@ -36,11 +36,8 @@ double evaluate(const Curve& curve, double t, double fallback)
     return a.value;
 }
 
-double slopeAt(const Curve& curve, double t)
+double segmentSlope(const std::vector<Key>& keys, std::size_t k, double t)
 {
-    const auto& keys = curve.keys;
-    if (keys.size() < 2 || t < keys.front().time || t >= keys.back().time) return 0;
-    const std::size_t k = segmentAt(keys, t);
     const Key& a = keys[k];
     const Key& b = keys[k + 1];
     const double td = b.time - a.time;
@@ -54,6 +51,13 @@ double slopeAt(const Curve& curve, double t)
     }
     }
     return 0;
+}
+
+double slopeAt(const Curve& curve, double t)
+{
+    const auto& keys = curve.keys;
+    if (keys.size() < 2 || t < keys.front().time || t >= keys.back().time) return 0;
+    return segmentSlope(keys, segmentAt(keys, t), t);
 }
 
 }  // namespace kinema

@@ -46,6 +46,10 @@ double evaluate(const Curve& curve, double t, double fallback = 0.0);
 // the secant on a linear one, 0 on a constant segment and outside the keys.
 double slopeAt(const Curve& curve, double t);
 
+// d/dt of segment k (keys[k] to keys[k+1]) at t, also at its ends: at t = keys[k+1].time
+// a cubic segment gives keys[k+1].inSlope, its left-hand slope there.
+double segmentSlope(const std::vector<Key>& keys, std::size_t k, double t);
+
 // Cubic Hermite with glTF's parameterisation: s in [0, 1], td the segment duration and
 // the slopes per second. Same operation order as three.js GLTFCubicSplineInterpolant.
 inline double hermite(double v0, double outSlope0, double v1, double inSlope1, double td, double s)

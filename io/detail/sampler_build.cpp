@@ -38,23 +38,6 @@ struct Probe {
     double value = 0, leftValue = 0, left = 0, right = 0;
 };
 
-double segmentSlope(const std::vector<Key>& keys, std::size_t k, double t)
-{
-    const Key& a = keys[k];
-    const Key& b = keys[k + 1];
-    const double td = b.time - a.time;
-    switch (a.interpolation) {
-    case Interpolation::Constant: return 0;
-    case Interpolation::Linear: return (b.value - a.value) / td;
-    case Interpolation::Cubic: {
-        const double s = (t - a.time) / td;
-        const double d0 = 6 * s * s - 6 * s, d1 = 3 * s * s - 4 * s + 1, d3 = 3 * s * s - 2 * s;
-        return (d0 * a.value + d1 * td * a.outSlope - d0 * b.value + d3 * td * b.inSlope) / td;
-    }
-    }
-    return 0;
-}
-
 Probe probe(const Curve& curve, double t, double rest)
 {
     const auto& keys = curve.keys;
