@@ -232,7 +232,6 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
         if (!options.clip.empty() && clip.name != options.clip) continue;
         anyClip = true;
         json samplers = json::array(), channels = json::array();
-        std::vector<std::pair<gltf::SamplerData*, TrackExport*>> written;
         std::vector<gltf::SamplerData> datas;
         datas.reserve(clip.tracks.size());
         std::vector<std::size_t> reportIndex;
@@ -299,12 +298,10 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
             const Track* source = nullptr;
             for (const auto& t : clip.tracks)
                 if (scene.indexOf(t->node) == te.node && (te.property == (pathOf(t->kind) ? pathOf(t->kind) : ""))) source = &*t;
-            const std::size_t parts = d.interpolation == Interpolation::Cubic ? 3 : 1;
             const char* type = d.components == 4 ? "VEC4" : d.components == 3 && source->kind != TrackKind::Weights ? "VEC3" : "SCALAR";
             const std::size_t elements = d.values.size() / (type[0] == 'S' ? 1 : static_cast<std::size_t>(d.components));
             const int input = writer.addFloats(d.times, "SCALAR", d.times.size(), true);
             const int output = writer.addFloats(d.values, type, elements, false);
-            (void)parts;
             samplers.push_back({{"input", input}, {"output", output}, {"interpolation", samplerName(d.interpolation)}});
             channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", te.node}, {"path", te.property}}}});
             te.interpolation = samplerName(d.interpolation);
