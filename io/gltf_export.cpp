@@ -82,34 +82,6 @@ private:
     std::string& bin_;
 };
 
-std::vector<std::string> otherNames(const json& j)
-{
-    std::vector<std::string> names;
-    auto collect = [&](const char* list, const char* fallback) {
-        if (!j.contains(list) || !j[list].is_array()) return;
-        for (std::size_t i = 0; i < j[list].size(); ++i) {
-            const json& o = j[list][i];
-            const std::string name = o.is_object() && o.contains("name") && o["name"].is_string() ? o["name"].get<std::string>() : "";
-            if (!name.empty())
-                names.push_back(name);
-            else if (fallback)
-                names.push_back(std::string(fallback) + std::to_string(i));
-        }
-    };
-    collect("meshes", "mesh_");
-    collect("cameras", nullptr);
-    collect("scenes", nullptr);
-    if (j.contains("extensions") && j["extensions"].is_object() && j["extensions"].contains("KHR_lights_punctual")) {
-        const json& lights = j["extensions"]["KHR_lights_punctual"];
-        if (lights.contains("lights") && lights["lights"].is_array())
-            for (std::size_t i = 0; i < lights["lights"].size(); ++i) {
-                const json& l = lights["lights"][i];
-                names.push_back(l.is_object() && l.contains("name") && l["name"].is_string() ? l["name"].get<std::string>()
-                                                                                              : "light_" + std::to_string(i));
-            }
-    }
-    return names;
-}
 
 json vec(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
@@ -216,12 +188,15 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
         j = freshScene(scene);
     }
 
-    std::vector<std::string> names;
-    for (const Node& n : scene.nodes) names.push_back(n.name);
-    const gltf::UniqueNames unique = gltf::uniqueNodeNames(names, otherNames(j));
+    const gltf::UniqueNames unique = gltf::exportNodeNames(doc, j);
     for (const auto& change : unique.changes)
-        report.warnings.push_back(change + " so that three.js's GLTFLoader binds every track to its own node");
-    for (std::size_t i = 0; i < scene.nodes.size(); ++i) j["nodes"][i]["name"] = unique.names[i];
+        report.warnings.push_back(change);
+    for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+        if (unique.names[i].empty())
+            j["nodes"][i].erase("name");
+        else
+            j["nodes"][i]["name"] = unique.names[i];
+    }
 
     BufferWriter writer(j, bin);
     json animations = json::array();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -38,6 +39,10 @@ std::string folderOf(const std::string& path)
     return slash == 0 ? "/" : path.substr(0, slash);
 }
 
+// One spelling per file for the allowed set: "/a//b/./c.bin" and "/a/b/c.bin" are the same
+// file, and tinygltf joins folder and URI its own way.
+std::string samePath(const std::string& path) { return std::filesystem::path(path).lexically_normal().string(); }
+
 // tinygltf's file access: no shell expansion (its default ExpandFilePath uses wordexp),
 // and only the files our URI check allowed.
 struct FileAccess {
@@ -55,17 +60,18 @@ bool fileExists(const std::string& path, void*)
 std::string expandPath(const std::string& path, void* user)
 {
     const auto* access = static_cast<const FileAccess*>(user);
+    const std::string normal = samePath(path);
     for (const std::string& allowed : access->allowed)
-        if (!allowed.empty() && allowed[0] == '/' && path.size() > allowed.size() &&
-            path.compare(path.size() - allowed.size(), allowed.size(), allowed) == 0 && path[path.size() - allowed.size() - 1] == '/')
+        if (!allowed.empty() && allowed[0] == '/' && normal.size() > allowed.size() &&
+            normal.compare(normal.size() - allowed.size(), allowed.size(), allowed) == 0)
             return allowed;
-    return path;
+    return normal;
 }
 
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user)
 {
     const auto* access = static_cast<const FileAccess*>(user);
-    if (!access->allowed.count(path)) {
+    if (!access->allowed.count(samePath(path))) {
         if (err) *err += "not loaded: " + path + "\n";
         return false;
     }
@@ -173,7 +179,7 @@ private:
                     break;
                 case gltf::UriKind::Inside: break;
                 }
-                access_.allowed.insert(check.absolute ? check.path : base + "/" + check.path);
+                access_.allowed.insert(samePath(check.absolute ? check.path : base + "/" + check.path));
             }
         }
     }

@@ -41,40 +41,6 @@ std::string lowerExtension(const std::string& path)
     return ext;
 }
 
-// The names GLTFLoader gives the other objects of an imported file (meshes, cameras,
-// scenes, lights), collected as io/gltf_export.cpp does, so that node names come out as
-// the glTF export writes them.
-std::vector<std::string> otherNames(const SourceAsset& source, std::vector<std::string>& warnings)
-{
-    std::vector<std::string> names;
-    if (source.empty()) return names;
-    const nlohmann::json j = nlohmann::json::parse(source.gltfJson, nullptr, false);
-    if (!j.is_object()) {
-        warnings.push_back("the imported file's JSON could not be read again; node names may differ from the glTF export's");
-        return names;
-    }
-    auto nameOf = [](const nlohmann::json& o) {
-        return o.is_object() && o.contains("name") && o["name"].is_string() ? o["name"].get<std::string>() : std::string();
-    };
-    auto collect = [&](const nlohmann::json& list, const char* fallback) {
-        if (!list.is_array()) return;
-        for (std::size_t i = 0; i < list.size(); ++i) {
-            const std::string name = nameOf(list[i]);
-            if (!name.empty())
-                names.push_back(name);
-            else if (fallback)
-                names.push_back(fallback + std::to_string(i));
-        }
-    };
-    if (j.contains("meshes")) collect(j["meshes"], "mesh_");
-    if (j.contains("cameras")) collect(j["cameras"], nullptr);
-    if (j.contains("scenes")) collect(j["scenes"], nullptr);
-    if (j.contains("extensions") && j["extensions"].is_object() && j["extensions"].contains("KHR_lights_punctual")) {
-        const nlohmann::json& lights = j["extensions"]["KHR_lights_punctual"];
-        if (lights.is_object() && lights.contains("lights")) collect(lights["lights"], "light_");
-    }
-    return names;
-}
 
 // The shortest text that gives back f through JavaScript's double parse and the
 // Float32Array conversion of KeyframeTrack (a double rounding: checked, with the exact
@@ -376,11 +342,15 @@ ThreeJsonClips toThreeJson(const Document& doc, const ThreeJsonExportOptions& op
     ThreeJsonClips out;
     ThreeJsonExportReport& report = out.report;
 
-    std::vector<std::string> names;
-    for (const Node& n : scene.nodes) names.push_back(n.name);
-    const gltf::UniqueNames unique = gltf::uniqueNodeNames(names, otherNames(*doc.source, report.warnings));
+    nlohmann::json source = nlohmann::json::object();
+    if (!doc.source->empty()) {
+        source = nlohmann::json::parse(doc.source->gltfJson, nullptr, false);
+        if (source.is_discarded())
+            report.warnings.push_back("the imported file's JSON could not be read again; node names may differ from the glTF export's");
+    }
+    const gltf::UniqueNames unique = gltf::exportNodeNames(doc, source);
     for (const auto& change : unique.changes)
-        report.warnings.push_back(change + ", as the glTF export writes it, so that every track binds to its own node");
+        report.warnings.push_back(change);
 
     std::vector<std::string> clipTexts;
     bool anyClip = false;
@@ -424,7 +394,7 @@ ThreeJsonClips toThreeJson(const Document& doc, const ThreeJsonExportOptions& op
             dropTangents(d);
             if (d.interpolation == Interpolation::Linear) exactSteps(d, view, node, options.fps);
             const auto [suffix, type] = threeTarget(track);
-            const std::string name = unique.names[static_cast<std::size_t>(index)] + suffix;
+            const std::string name = unique.loaded[static_cast<std::size_t>(index)] + suffix;
             if (!finite(d.times) || !finite(d.values))
                 throw ThreeJsonExportError("clip \"" + clip.name + "\", track " + name + ": a value is too large for float32");
             te.notes.insert(te.notes.end(), d.notes.begin(), d.notes.end());

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "run_command.h"
 #include "sample_compare.h"
@@ -134,6 +135,57 @@ TEST_P(GltfPlayback, EveryExportPlaysAsTheSourceAndValidates)
             const SampleDiff r = compareSamples(source, again, exact);
             EXPECT_TRUE(r.failures.empty()) << "Kinema's evaluation of its own cubic export: " << report(r);
         }
+    }
+}
+
+// Node indices an export's report says it renamed ("node 3: ... written as ...").
+std::set<std::string> renamedNodes(const nlohmann::json& exportReport)
+{
+    std::set<std::string> out;
+    for (const auto& w : exportReport["warnings"]) {
+        const std::string text = w.get<std::string>();
+        if (text.rfind("node ", 0) == 0 && text.find(" written as ") != std::string::npos)
+            out.insert(text.substr(5, text.find(':') - 5));
+    }
+    return out;
+}
+
+// Everything but animation, as three.js loads it, with the names of renamed nodes left out.
+nlohmann::json contentOf(const std::string& file, const std::set<std::string>& renamed)
+{
+    nlohmann::json digest = runJson(nodeScript("content_digest.mjs", shellQuote(file)));
+    for (const auto& index : renamed) {
+        digest["nodes"][index].erase("name");
+        digest["nodes"][index]["userData"].erase("name");
+    }
+    return digest;
+}
+
+std::string firstDifferences(const nlohmann::json& a, const nlohmann::json& b)
+{
+    std::string out;
+    const auto patch = nlohmann::json::diff(a, b);
+    for (std::size_t i = 0; i < patch.size() && i < 8; ++i) out += "\n  " + patch[i].dump();
+    return out;
+}
+
+// Meshes, materials, textures, images, skins, cameras, lights, extras and the node tree
+// survive an export unchanged, whether exported from the file or from the .kinema
+// document it was imported into; only the animations are new (and names three.js would
+// mix up, which the report lists).
+TEST_P(GltfPlayback, EverythingButAnimationSurvivesExport)
+{
+    const std::string file = kAssets + GetParam();
+    const std::string base = ::testing::TempDir() + "/content-" + std::to_string(::getpid());
+    const std::string doc = base + ".kinema";
+    runJson(kinemaCli("import " + shellQuote(file) + " -o " + shellQuote(doc) + " --json"));
+    for (const auto& [from, out] : {std::pair{file, base + ".glb"}, std::pair{doc, base + ".gltf"}}) {
+        SCOPED_TRACE(from + " -> " + out);
+        const auto exportReport = runJson(kinemaCli("export " + shellQuote(from) + " -o " + shellQuote(out) + " --json"));
+        const auto renamed = renamedNodes(exportReport);
+        const nlohmann::json source = contentOf(file, renamed), exported = contentOf(out, renamed);
+        ASSERT_GT(source["nodes"].size(), 0u);
+        EXPECT_TRUE(source == exported) << "differences (JSON patch from the source to the export):" << firstDifferences(source, exported);
     }
 }
 

@@ -91,5 +91,22 @@ TEST(GltfUri, ImportRefusesABufferOutsideTheFolderUnlessAllowed)
     EXPECT_NO_THROW(importGltf((root / "model" / "in.gltf").string()));
 }
 
+// The same file however its path is spelled: "dir//a.gltf" and "dir/./a.gltf" once made
+// the allowed-file check miss tinygltf's own joining of folder and URI.
+TEST(GltfUri, ExternalBuffersLoadWhateverTheSpellingOfThePath)
+{
+    const fs::path root = fs::path(::testing::TempDir()) / "uri_spelling";
+    fs::remove_all(root);
+    fs::create_directories(root / "model");
+    writeBin(root / "model" / "inside.bin");
+    writeGltf(root / "model" / "in.gltf", "inside.bin");
+    for (const std::string& spelling : {root.string() + "/model//in.gltf", root.string() + "//model/./in.gltf"}) {
+        SCOPED_TRACE(spelling);
+        const GltfImport imported = importGltf(spelling);
+        ASSERT_EQ(imported.doc.clips.size(), 1u);
+        EXPECT_EQ(imported.doc.clips[0]->tracks[0]->curves[1]->keys[0].value, 2.0);
+    }
+}
+
 }  // namespace
 }  // namespace kinema
