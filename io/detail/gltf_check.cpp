@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -267,8 +268,52 @@ private:
                     required((*samplers)[s], "output", sw);
                     reference((*samplers)[s], "input", sw, "accessors");
                     reference((*samplers)[s], "output", sw, "accessors");
+                    for (const char* key : {"input", "output"}) stridedAnimationData((*samplers)[s], key, sw);
                 }
         }
+    }
+
+    // The spec allows byteStride only for vertex attributes; the validator reports
+    // ANIMATION_SAMPLER_ACCESSOR_WITH_BYTESTRIDE. Kinema, like three.js, still reads the
+    // data with the stride.
+    void stridedAnimationData(const json& sampler, const char* key, const std::string& where)
+    {
+        const json* accessors = indexed("accessors", sampler, key);
+        if (!accessors) return;
+        const json& accessor = *accessors;
+        const json* view = indexed("bufferViews", accessor, "bufferView");
+        if (!view || !view->contains("byteStride")) return;
+        std::string what = "accessor " + sampler[key].dump() + " is in bufferViews[" + accessor["bufferView"].dump() +
+                           "], which defines byteStride: glTF forbids byteStride for animation data";
+        if ((*view)["byteStride"] != json(elementBytes(accessor)))
+            what += "; Kinema reads it with the stride, but three.js r187 takes the whole interleaved array as the keys and "
+                    "plays this sampler wrongly, or hangs (Kinema's export writes it packed)";
+        problem(dot(where, key), what);
+    }
+
+    // Bytes per element of an accessor; 0 when its type or component type is unknown.
+    static long elementBytes(const json& accessor)
+    {
+        static const std::map<std::string, long> components = {{"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4},
+                                                               {"MAT2", 4},   {"MAT3", 9}, {"MAT4", 16}};
+        static const std::map<long, long> sizes = {{5120, 1}, {5121, 1}, {5122, 2}, {5123, 2}, {5125, 4}, {5126, 4}};
+        if (!accessor.contains("type") || !accessor["type"].is_string() || !accessor.contains("componentType") ||
+            !accessor["componentType"].is_number_integer())
+            return 0;
+        const auto c = components.find(accessor["type"].get<std::string>());
+        const auto z = sizes.find(accessor["componentType"].get<long>());
+        return c == components.end() || z == sizes.end() ? 0 : c->second * z->second;
+    }
+
+    // root_[list][obj[key]] when obj[key] is a valid index and that element is an object.
+    const json* indexed(const char* list, const json& obj, const char* key) const
+    {
+        if (!obj.is_object() || !obj.contains(key) || !obj[key].is_number_unsigned()) return nullptr;
+        const auto it = root_.find(list);
+        if (it == root_.end() || !it->is_array()) return nullptr;
+        const std::size_t i = obj[key].get<std::size_t>();
+        if (i >= it->size() || !(*it)[i].is_object()) return nullptr;
+        return &(*it)[i];
     }
 
     void buffers(bool glb, bool glbHasBin)

@@ -24,6 +24,8 @@ kinema_test(conformance_generated_export_test SOURCES generated_export_test.cpp 
 add_dependencies(conformance_generated_export_test kinema-cli)
 kinema_test(conformance_export_cases_test SOURCES export_cases_test.cpp LIBS kinema_sample_compare)
 add_dependencies(conformance_export_cases_test kinema-cli)
+kinema_test(conformance_accessor_layout_test SOURCES accessor_layout_test.cpp LIBS kinema_sample_compare)
+add_dependencies(conformance_accessor_layout_test kinema-cli)
 # three.js AnimationClip JSON export: AnimationClip.parse + AnimationMixer against Kinema.
 kinema_test(conformance_three_json_test SOURCES three_json_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
 add_dependencies(conformance_three_json_test kinema-cli)

@@ -49,7 +49,8 @@ inline CommandResult runCommand(const std::string& command)
 inline std::string kinemaCli(const std::string& args) { return shellQuote(KINEMA_CLI) + " " + args; }
 inline std::string nodeScript(const std::string& script, const std::string& args)
 {
-    return shellQuote(KINEMA_NODE) + " " + shellQuote(std::string(KINEMA_CONFORMANCE_DIR) + "/" + script) + " " + args;
+    // A script that three.js sends into an endless loop fails after 5 minutes, not at ctest's timeout.
+    return "timeout -k 10 300 " + shellQuote(KINEMA_NODE) + " " + shellQuote(std::string(KINEMA_CONFORMANCE_DIR) + "/" + script) + " " + args;
 }
 
 }  // namespace kinema::conformance
