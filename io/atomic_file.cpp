@@ -7,7 +7,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 namespace kinema {
 
@@ -67,12 +66,15 @@ void writeFileAtomically(const std::string& path, std::string_view data)
 
 std::string readFile(const std::string& path)
 {
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) throw IoError(path + ": cannot open: " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw IoError(path + ": cannot read");
-    return text.str();
+    // One read into the result (an ostringstream held a second copy of the whole file).
+    const std::streamoff size = in.tellg();
+    if (size < 0) throw IoError(path + ": cannot read");
+    in.seekg(0);
+    std::string text(static_cast<std::size_t>(size), '\0');
+    if (size > 0 && !in.read(text.data(), size)) throw IoError(path + ": cannot read");
+    return text;
 }
 
 }  // namespace kinema

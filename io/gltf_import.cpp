@@ -75,12 +75,19 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
         if (err) *err += "not loaded: " + path + "\n";
         return false;
     }
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) {
         if (err) *err += "cannot open " + path + "\n";
         return false;
     }
-    out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    // One read of the whole file (istreambuf_iterator went byte by byte).
+    const std::streamoff size = in.tellg();
+    in.seekg(0);
+    out->resize(size > 0 ? static_cast<std::size_t>(size) : 0);
+    if (size > 0 && !in.read(reinterpret_cast<char*>(out->data()), size)) {
+        if (err) *err += "cannot read " + path + "\n";
+        return false;
+    }
     return true;
 }
 
@@ -145,7 +152,11 @@ public:
         SourceAsset source;
         source.gltfJson = j.dump();  // canonical, so a .kinema round trip compares equal
         source.folder = folderOf(path_);
-        for (const auto& buffer : model_.buffers) source.buffers.emplace_back(buffer.data.begin(), buffer.data.end());
+        source.buffers.reserve(model_.buffers.size());
+        for (auto& buffer : model_.buffers) {
+            source.buffers.emplace_back(reinterpret_cast<const char*>(buffer.data.data()), buffer.data.size());
+            std::vector<unsigned char>().swap(buffer.data);  // the document has what it needs: free it now
+        }
         doc_.source = std::move(source);
         GltfImport result;
         result.doc = std::move(doc_);
@@ -440,6 +451,7 @@ private:
         if (kind == TrackKind::QuatRotation) {
             QuatCurve curve;
             curve.interpolation = interpolation;
+            curve.keys.reserve(times.size());
             for (std::size_t k = 0; k < times.size(); ++k) {
                 QuatKey key;
                 key.time = times[k];
@@ -465,6 +477,7 @@ private:
             const std::size_t target = kind == TrackKind::Weights ? ci : 0;
             const std::size_t comp = kind == TrackKind::Weights ? 0 : ci;
             Curve curve;
+            curve.keys.reserve(times.size());
             for (std::size_t k = 0; k < times.size(); ++k) {
                 Key key;
                 key.time = times[k];

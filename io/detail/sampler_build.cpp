@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <set>
 
 #include "model/evaluate.h"
@@ -61,13 +62,21 @@ Probe probe(const Curve& curve, double t, double rest)
     return p;
 }
 
+// Sorts and removes repeats; input made of sorted runs (one per curve) sorts fast.
+std::vector<double> sortedUnique(std::vector<double> times)
+{
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    return times;
+}
+
 std::vector<double> mergedKeyTimes(const Track& track)
 {
-    std::set<double> times;
+    std::vector<double> times;
     for (const auto& c : track.curves)
-        for (const Key& k : c->keys) times.insert(k.time);
-    for (const QuatKey& k : track.rotation->keys) times.insert(k.time);
-    return {times.begin(), times.end()};
+        for (const Key& k : c->keys) times.push_back(k.time);
+    for (const QuatKey& k : track.rotation->keys) times.push_back(k.time);
+    return sortedUnique(std::move(times));
 }
 
 bool allSegments(const Track& track, Interpolation interpolation)
@@ -149,10 +158,10 @@ std::vector<char> rampEnds(const std::vector<K>& keys, const Timeline& tl)
 
 std::vector<double> fpsGrid(double t0, double t1, double fps, const std::vector<double>& keep)
 {
-    std::set<double> times(keep.begin(), keep.end());
+    std::vector<double> times(keep.begin(), keep.end());
     const long first = static_cast<long>(std::ceil(t0 * fps)), last = static_cast<long>(std::floor(t1 * fps));
-    for (long i = first; i <= last; ++i) times.insert(static_cast<double>(i) / fps);
-    return {times.begin(), times.end()};
+    for (long i = first; i <= last; ++i) times.push_back(static_cast<double>(i) / fps);
+    return sortedUnique(std::move(times));
 }
 
 void push(std::vector<float>& out, const Quat& q)
@@ -550,22 +559,36 @@ Track trackFromSampler(const SamplerData& data, NodeId node, TrackKind kind)
 
 double deviation(const Track& original, const Track& written, const Node& node, double t0, double t1)
 {
-    std::set<double> times{t0, t1};
     const std::vector<double> originalTimes = mergedKeyTimes(original), writtenTimes = mergedKeyTimes(written);
     // Dense enough to find the peak of a cubic between keys, within a fixed budget.
     const std::size_t segments = originalTimes.size() + writtenTimes.size() + 1;
     const int perSegment = static_cast<int>(std::clamp<std::size_t>(200000 / segments, 4, 64));
-    auto addSegments = [&](const std::vector<double>& keyTimes) {
+    // Sample times in order, each once, within [t0, t1]: each track's times come out
+    // sorted (but for segments shorter than the step back from a key), so they are
+    // merged, not sorted. (Building a std::set of them took 40% of a whole export;
+    // sorting the vector, 35%.)
+    auto samplesOf = [&](const std::vector<double>& keyTimes) {
+        std::vector<double> out;
+        out.reserve(keyTimes.size() * static_cast<std::size_t>(perSegment + 1));
         for (std::size_t i = 0; i < keyTimes.size(); ++i) {
-            times.insert(keyTimes[i]);
             // Just before a key is where a step (or a STEP export of a slope) differs most.
-            times.insert(keyTimes[i] - std::max(1e-9, 1e-7 * std::abs(keyTimes[i])));
+            out.push_back(keyTimes[i] - std::max(1e-9, 1e-7 * std::abs(keyTimes[i])));
+            out.push_back(keyTimes[i]);
             if (i + 1 < keyTimes.size())
-                for (int s = 1; s < perSegment; ++s) times.insert(keyTimes[i] + (keyTimes[i + 1] - keyTimes[i]) * s / perSegment);
+                for (int s = 1; s < perSegment; ++s) out.push_back(keyTimes[i] + (keyTimes[i + 1] - keyTimes[i]) * s / perSegment);
         }
+        if (!std::is_sorted(out.begin(), out.end())) std::sort(out.begin(), out.end());
+        return out;
     };
-    addSegments(originalTimes);
-    addSegments(writtenTimes);
+    const std::vector<double> fromOriginal = samplesOf(originalTimes), fromWritten = samplesOf(writtenTimes);
+    std::vector<double> times;
+    times.reserve(fromOriginal.size() + fromWritten.size() + 2);
+    times.push_back(t0);
+    std::merge(fromOriginal.begin(), fromOriginal.end(), fromWritten.begin(), fromWritten.end(), std::back_inserter(times));
+    times.push_back(t1);
+    times.erase(std::remove_if(times.begin(), times.end(), [&](double t) { return t < t0 || t > t1; }), times.end());
+    if (!std::is_sorted(times.begin(), times.end())) std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
     NodePose rest;
     rest.translation = node.translation;
     rest.rotation = node.rotation;
@@ -582,7 +605,6 @@ double deviation(const Track& original, const Track& written, const Node& node, 
         double previous = t0;
         Quat previousA, previousB;
         for (double t : times) {
-            if (t < t0 || t > t1) continue;
             const Quat a = at(original, t), b = at(written, t);
             const double turn = first ? 0.0 : std::max(preciseAngle(previousA, a), preciseAngle(previousB, b));
             const int pieces = static_cast<int>(std::min(1e4, std::ceil(turn / kStep)));
@@ -599,7 +621,6 @@ double deviation(const Track& original, const Track& written, const Node& node, 
         return worst;
     }
     for (double t : times) {
-        if (t < t0 || t > t1) continue;
         NodePose a = rest, b = rest;
         applyTrack(original, t, a);
         applyTrack(written, t, b);
