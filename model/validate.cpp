@@ -117,26 +117,32 @@ std::vector<Problem> validate(const Scene& scene)
 {
     std::vector<Problem> out;
     std::set<NodeId> ids;
+    const NodeLookup lookup(scene);
     for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
         const Node& node = scene.nodes[i];
         const std::string where = "node " + std::to_string(i) + " (\"" + node.name + "\")";
         if (node.id == kNoNode) out.push_back({where, "has id 0"});
         if (!ids.insert(node.id).second) out.push_back({where, "id " + std::to_string(node.id) + " is used twice"});
-        if (node.parent != kNoNode && scene.indexOf(node.parent) < 0)
+        if (node.parent != kNoNode && lookup.indexOf(node.parent) < 0)
             out.push_back({where, "parent id " + std::to_string(node.parent) + " is not in the scene"});
     }
-    // A parent chain longer than the node count has a cycle.
+    // Walk each parent chain once: 0 unvisited, 1 on the current walk, 2 known to reach a
+    // root. Meeting a node of the current walk is a cycle. (Linear in the node count; the
+    // walk per node with linear look-ups took cubic time on deep hierarchies.)
+    std::vector<unsigned char> state(scene.nodes.size(), 0);
     for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
-        NodeId p = scene.nodes[i].parent;
-        std::size_t steps = 0;
-        while (p != kNoNode && steps <= scene.nodes.size()) {
-            const int index = scene.indexOf(p);
-            if (index < 0) break;
-            p = scene.nodes[static_cast<std::size_t>(index)].parent;
-            ++steps;
+        std::vector<std::size_t> walk;
+        int at = static_cast<int>(i);
+        while (at >= 0 && state[static_cast<std::size_t>(at)] == 0) {
+            state[static_cast<std::size_t>(at)] = 1;
+            walk.push_back(static_cast<std::size_t>(at));
+            const NodeId parent = scene.nodes[static_cast<std::size_t>(at)].parent;
+            at = parent == kNoNode ? -1 : lookup.indexOf(parent);
         }
-        if (steps > scene.nodes.size()) {
-            out.push_back({"node " + std::to_string(i) + " (\"" + scene.nodes[i].name + "\")", "is its own ancestor"});
+        const bool cycle = at >= 0 && state[static_cast<std::size_t>(at)] == 1;
+        for (std::size_t w : walk) state[w] = 2;
+        if (cycle) {
+            out.push_back({"node " + std::to_string(at) + " (\"" + scene.nodes[static_cast<std::size_t>(at)].name + "\")", "is its own ancestor"});
             break;
         }
     }

@@ -286,6 +286,25 @@ TEST(Validate, ParentCycles)
     EXPECT_EQ(self[0], (Problem{"node 1 (\"arm\")", "is its own ancestor"}));
 }
 
+// A 20,000-deep hierarchy (a long rope rig): no problems; closing it into a loop at the far
+// end is found and named. (The check once walked every chain with linear look-ups.)
+TEST(Validate, DeepHierarchiesAndALoopAtTheirEnd)
+{
+    Scene s;
+    for (NodeId id = 1; id <= 20000; ++id) {
+        Node n;
+        n.id = id;
+        n.name = "j" + std::to_string(id);
+        n.parent = id == 1 ? kNoNode : id - 1;
+        s.nodes.push_back(n);
+    }
+    EXPECT_TRUE(validate(s).empty());
+    s.nodes[0].parent = 20000;  // j1's parent is the last joint: every node is in the loop
+    const auto problems = validate(s);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0], (Problem{"node 0 (\"j1\")", "is its own ancestor"}));
+}
+
 TEST(Validate, DocumentCollectsSceneAndClipProblems)
 {
     Document doc = validDoc();
