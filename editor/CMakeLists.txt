@@ -1,6 +1,15 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets)
 set(CMAKE_AUTOMOC ON)
-add_library(kinema_editor STATIC main_window.cpp main_window.h)
+add_library(kinema_editor STATIC
+  main_window.cpp main_window.h
+  view_transform.cpp view_transform.h
+  channels.cpp channels.h
+  selection.cpp selection.h
+  curve_geometry.cpp curve_geometry.h
+  curve_edits.cpp curve_edits.h
+  curve_painter.cpp curve_painter.h
+  curve_view.cpp curve_view.h
+  curve_editor.cpp curve_editor.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)

@@ -1,6 +1,8 @@
 #include <QApplication>
 #include <QCommandLineParser>
 
+#include "editor/curve_editor.h"
+#include "editor/curve_view.h"
 #include "editor/main_window.h"
 
 int main(int argc, char** argv)
@@ -11,10 +13,19 @@ int main(int argc, char** argv)
     parser.setApplicationDescription(QStringLiteral("Kinema animation editor"));
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A .kinema document to open"));
+    const QCommandLineOption clipOption(QStringLiteral("clip"), QStringLiteral("Show clip NAME in the curve editor"),
+                                        QStringLiteral("NAME"));
+    const QCommandLineOption selectOption(QStringLiteral("select-all"),
+                                          QStringLiteral("Select every key of the clip shown (for screenshots)"));
+    parser.addOption(clipOption);
+    parser.addOption(selectOption);
     parser.process(app);
 
     kinema::editor::MainWindow window;
     if (!parser.positionalArguments().isEmpty()) window.openFile(parser.positionalArguments().first());
+    if (parser.isSet(clipOption) && !window.selectClip(parser.value(clipOption)))
+        qWarning("no clip named %s", qPrintable(parser.value(clipOption)));
     window.show();
+    if (parser.isSet(selectOption)) window.curveEditor()->view()->selectAll();
     return app.exec();
 }

@@ -6,9 +6,11 @@
 #include <QHeaderView>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTreeWidget>
 
+#include "editor/curve_editor.h"
 #include "io/atomic_file.h"
 #include "io/kinema_file.h"
 #include "model/evaluate.h"
@@ -37,7 +39,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     tree_->setColumnCount(3);
     tree_->setHeaderLabels({tr("Clip / track"), tr("Keys"), tr("Duration")});
     tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
-    setCentralWidget(tree_);
+    curves_ = new CurveEditor(history_, this);
+    auto* splitter = new QSplitter(this);
+    splitter->addWidget(tree_);
+    splitter->addWidget(curves_);
+    splitter->setStretchFactor(1, 1);
+    splitter->setSizes({300, 1200});
+    setCentralWidget(splitter);
+    connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+        if (!item) return;
+        while (item->parent()) item = item->parent();
+        showClip(tree_->indexOfTopLevelItem(item));
+    });
+    connect(curves_, &CurveEditor::edited, this, &MainWindow::updateState);
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* openAction = file->addAction(tr("&Open…"), this, &MainWindow::open);
@@ -47,7 +61,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
-    resize(720, 480);
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    undo_ = edit->addAction(tr("&Undo"), this, &MainWindow::undo);
+    undo_->setShortcut(QKeySequence::Undo);
+    redo_ = edit->addAction(tr("&Redo"), this, &MainWindow::redo);
+    redo_->setShortcut(QKeySequence::Redo);
+    resize(1400, 800);
     refresh();
 }
 
@@ -57,7 +76,9 @@ bool MainWindow::openFile(const QString& path)
         Document doc = loadKinema(path.toStdString());
         history_ = History(std::move(doc));
         path_ = path;
+        clip_ = -1;
         refresh();
+        if (tree_->topLevelItemCount() > 0) tree_->setCurrentItem(tree_->topLevelItem(0));
         statusBar()->showMessage(tr("Opened %1").arg(path));
         return true;
     } catch (const std::exception& e) {
@@ -88,8 +109,60 @@ void MainWindow::save()
     refresh();
 }
 
+bool MainWindow::selectClip(const QString& name)
+{
+    const int index = history_.current().clipIndex(name.toStdString());
+    if (index < 0 || index >= tree_->topLevelItemCount()) return false;
+    tree_->setCurrentItem(tree_->topLevelItem(index));
+    return true;
+}
+
+void MainWindow::showClip(int clip)
+{
+    if (clip == clip_) return;
+    clip_ = clip;
+    curves_->setClip(clip);
+}
+
+void MainWindow::undo()
+{
+    if (!history_.undo()) return;
+    curves_->documentChanged();
+    updateState();
+}
+
+void MainWindow::redo()
+{
+    if (!history_.redo()) return;
+    curves_->documentChanged();
+    updateState();
+}
+
+void MainWindow::updateState()
+{
+    const Document& doc = history_.current();
+    for (int c = 0; c < tree_->topLevelItemCount() && static_cast<std::size_t>(c) < doc.clips.size(); ++c) {
+        QTreeWidgetItem* clipItem = tree_->topLevelItem(c);
+        const Clip& clip = *doc.clips[static_cast<std::size_t>(c)];
+        std::size_t keys = 0;
+        for (int t = 0; t < clipItem->childCount() && static_cast<std::size_t>(t) < clip.tracks.size(); ++t) {
+            const std::size_t n = clip.tracks[static_cast<std::size_t>(t)]->keyCount();
+            clipItem->child(t)->setText(1, QString::number(n));
+            keys += n;
+        }
+        clipItem->setText(1, QString::number(keys));
+    }
+    undo_->setEnabled(history_.canUndo());
+    redo_->setEnabled(history_.canRedo());
+    undo_->setText(history_.canUndo() ? tr("&Undo %1").arg(QString::fromStdString(history_.undoLabel())) : tr("&Undo"));
+    redo_->setText(history_.canRedo() ? tr("&Redo %1").arg(QString::fromStdString(history_.redoLabel())) : tr("&Redo"));
+    const QString name = path_.isEmpty() ? tr("untitled") : QFileInfo(path_).fileName();
+    setWindowTitle(QStringLiteral("%1%2 — Kinema").arg(name, history_.isClean() ? QString() : QStringLiteral("*")));
+}
+
 void MainWindow::refresh()
 {
+    const int keep = clip_;
     tree_->clear();
     const Document& doc = history_.current();
     const Scene& scene = *doc.scene;
@@ -107,8 +180,9 @@ void MainWindow::refresh()
         clipItem->setText(2, tr("%1 s").arg(clip->duration));
         clipItem->setExpanded(true);
     }
-    const QString name = path_.isEmpty() ? tr("untitled") : QFileInfo(path_).fileName();
-    setWindowTitle(QStringLiteral("%1%2 — Kinema").arg(name, history_.isClean() ? QString() : QStringLiteral("*")));
+    if (keep >= 0 && keep < tree_->topLevelItemCount()) tree_->setCurrentItem(tree_->topLevelItem(keep));
+    curves_->documentChanged();
+    updateState();
 }
 
 }  // namespace kinema::editor

@@ -1,0 +1,76 @@
+#pragma once
+// The curve editor's channels: one per component curve of a clip's tracks (x, y, z of a
+// translation, scale or Euler rotation; x, y, z, w of a quaternion rotation; one per morph
+// weight; one for a property), with the display mapping and the list's toggles.
+//
+// Display units: Euler rotations show degrees (stored in radians, DESIGN.md), everything
+// else its stored unit. Normalised mode adds a gain and offset per channel so the curve's
+// key values span -1..1. display = stored * scale + offset, with scale = unit * gain.
+#include <QColor>
+#include <QString>
+
+#include <cstddef>
+#include <vector>
+
+#include "model/edits.h"
+
+namespace kinema::editor {
+
+struct Channel {
+    CurveRef ref;        // for a quaternion component, ref.curve is the component (x=0 .. w=3)
+    bool quat = false;   // a component of the track's quaternion curve (shown, not editable)
+    NodeId node = kNoNode;
+    QString nodeName, trackName, componentName;
+    QColor colour;
+    double unit = 1;     // display units per stored unit: 180/pi for Euler rotations
+    double gain = 1;     // normalised mode
+    double offset = 0;   // normalised mode, display units
+    double rest = 0;     // what a curve with no keys shows (stored units)
+    // The list's toggles; `filtered` is set by the name filter and "selected node only".
+    bool visible = true, locked = false, solo = false, filtered = false;
+
+    double scale() const { return unit * gain; }
+    double toDisplay(double stored) const { return stored * scale() + offset; }
+    double toStored(double display) const { return (display - offset) / scale(); }
+    bool editable() const { return !quat && !locked; }
+    QString label() const { return nodeName + QStringLiteral(" · ") + trackName + QStringLiteral(" ") + componentName; }
+};
+
+// The channels of clip `clip` in track order. Throws EditError for a bad clip index.
+std::vector<Channel> buildChannels(const Document& doc, std::size_t clip);
+
+// Copies visibility, lock and solo from `old` to the channels of `fresh` with the same
+// address (after an undo or a clip switch the list keeps what the user set).
+void keepToggles(std::vector<Channel>& fresh, const std::vector<Channel>& old);
+
+// Whether a channel is drawn: visible, not filtered out, and soloed when any channel is.
+std::vector<char> shownChannels(const std::vector<Channel>& channels);
+
+// Normalised mode: sets gain and offset so each channel's key values (display units)
+// span -1..1; `on == false` resets them.
+void normalise(std::vector<Channel>& channels, const Document& doc, bool on);
+
+// Read access to one channel's keys in a document, scalar or quaternion component alike.
+// Values are in stored units.
+class ChannelKeys {
+public:
+    ChannelKeys(const Document& doc, const Channel& channel);
+    std::size_t size() const { return scalar_ ? scalar_->size() : quat_->keys.size(); }
+    double time(std::size_t i) const { return scalar_ ? (*scalar_)[i].time : quat_->keys[i].time; }
+    double value(std::size_t i) const;
+    const Key* key(std::size_t i) const { return scalar_ ? &(*scalar_)[i] : nullptr; }
+    // The model's evaluation (Curve::evaluate, or the quaternion curve's component).
+    double evaluate(double t) const;
+    // First key at or after t (binary search).
+    std::size_t lowerBound(double t) const;
+
+private:
+    const std::vector<Key>* scalar_ = nullptr;
+    const Curve* curve_ = nullptr;
+    const QuatCurve* quat_ = nullptr;
+    int component_ = 0;
+    double rest_ = 0;
+    Quat restQuat_;
+};
+
+}  // namespace kinema::editor

@@ -1,0 +1,234 @@
+#include "editor/curve_editor.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSplitter>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include "editor/curve_view.h"
+
+namespace kinema::editor {
+
+namespace {
+enum Column { kName, kVisible, kLocked, kSolo };
+constexpr int kChannelRole = Qt::UserRole + 1;  // channel index on component rows
+}  // namespace
+
+CurveEditor::CurveEditor(History& history, QWidget* parent) : QWidget(parent), history_(history)
+{
+    view_ = new CurveView(history_, this);
+
+    auto* left = new QWidget(this);
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    filter_ = new QLineEdit(left);
+    filter_->setPlaceholderText(tr("Filter channels"));
+    filter_->setClearButtonEnabled(true);
+    selectedNodeOnly_ = new QCheckBox(tr("Selected node only"), left);
+    list_ = new QTreeWidget(left);
+    list_->setColumnCount(4);
+    list_->setHeaderLabels({tr("Channel"), tr("V"), tr("L"), tr("S")});
+    list_->header()->setSectionResizeMode(kName, QHeaderView::Stretch);
+    for (int c : {kVisible, kLocked, kSolo}) {
+        list_->header()->setSectionResizeMode(c, QHeaderView::Fixed);
+        list_->header()->resizeSection(c, 26);
+    }
+    list_->header()->setStretchLastSection(false);
+    leftLayout->addWidget(filter_);
+    leftLayout->addWidget(selectedNodeOnly_);
+    leftLayout->addWidget(list_);
+
+    auto* right = new QWidget(this);
+    auto* rightLayout = new QVBoxLayout(right);
+    rightLayout->setContentsMargins(0, 0, 0, 0);
+    auto* options = new QHBoxLayout;
+    auto* snapTime = new QCheckBox(tr("Snap to frames"), right);
+    auto* snapValue = new QCheckBox(tr("Snap values"), right);
+    auto* step = new QDoubleSpinBox(right);
+    step->setDecimals(4);
+    step->setRange(0.0001, 1e6);
+    step->setValue(view_->snap().valueStep);
+    auto* normalised = new QCheckBox(tr("Normalised"), right);
+    options->addWidget(snapTime);
+    options->addWidget(snapValue);
+    options->addWidget(step);
+    options->addWidget(normalised);
+    options->addStretch();
+    rightLayout->addLayout(options);
+    rightLayout->addWidget(view_, 1);
+    auto* numeric = new QHBoxLayout;
+    const QString names[4] = {tr("Time (s)"), tr("Value"), tr("In slope"), tr("Out slope")};
+    for (int i = 0; i < 4; ++i) {
+        numeric->addWidget(new QLabel(names[i], right));
+        fields_[i] = new QLineEdit(right);
+        fields_[i]->setObjectName(QStringLiteral("field%1").arg(i));
+        fields_[i]->setEnabled(false);
+        numeric->addWidget(fields_[i]);
+        connect(fields_[i], &QLineEdit::editingFinished, this, [this, i] { fieldEdited(i); });
+    }
+    rightLayout->addLayout(numeric);
+
+    auto* splitter = new QSplitter(this);
+    splitter->addWidget(left);
+    splitter->addWidget(right);
+    splitter->setStretchFactor(1, 1);
+    splitter->setSizes({260, 900});
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(splitter);
+
+    connect(snapTime, &QCheckBox::toggled, this, [this](bool on) { view_->snap().time = on; });
+    connect(snapValue, &QCheckBox::toggled, this, [this](bool on) { view_->snap().value = on; });
+    connect(step, &QDoubleSpinBox::valueChanged, this, [this](double v) { view_->snap().valueStep = v; });
+    connect(normalised, &QCheckBox::toggled, view_, &CurveView::setNormalised);
+    connect(filter_, &QLineEdit::textChanged, this, &CurveEditor::applyFilter);
+    connect(selectedNodeOnly_, &QCheckBox::toggled, this, &CurveEditor::applyFilter);
+    connect(list_, &QTreeWidget::currentItemChanged, this, [this] {
+        if (selectedNodeOnly_->isChecked()) applyFilter();
+    });
+    connect(list_, &QTreeWidget::itemChanged, this, &CurveEditor::listItemChanged);
+    connect(view_, &CurveView::selectionChanged, this, &CurveEditor::showSelectedKey);
+    connect(view_, &CurveView::edited, this, &CurveEditor::edited);
+}
+
+void CurveEditor::setClip(int clip)
+{
+    view_->setClip(clip);
+    rebuildList();
+}
+
+void CurveEditor::documentChanged()
+{
+    view_->documentChanged();
+    rebuildList();
+}
+
+void CurveEditor::rebuildList()
+{
+    filling_ = true;
+    list_->clear();
+    const auto& channels = view_->channels();
+    QTreeWidgetItem* node = nullptr;
+    QTreeWidgetItem* track = nullptr;
+    auto toggles = [](QTreeWidgetItem* item, bool v, bool l, bool s) {
+        item->setCheckState(kVisible, v ? Qt::Checked : Qt::Unchecked);
+        item->setCheckState(kLocked, l ? Qt::Checked : Qt::Unchecked);
+        item->setCheckState(kSolo, s ? Qt::Checked : Qt::Unchecked);
+    };
+    for (std::size_t i = 0; i < channels.size(); ++i) {
+        const Channel& ch = channels[i];
+        if (!node || node->text(kName) != ch.nodeName) {
+            node = new QTreeWidgetItem(list_, {ch.nodeName});
+            node->setExpanded(true);
+            track = nullptr;
+        }
+        if (!track || i == 0 || channels[i - 1].ref.track != ch.ref.track) {
+            track = new QTreeWidgetItem(node, {ch.trackName});
+            track->setExpanded(true);
+            toggles(track, true, false, false);
+        }
+        auto* item = new QTreeWidgetItem(track, {ch.componentName.isEmpty() ? ch.trackName : ch.componentName});
+        item->setData(kName, kChannelRole, static_cast<qulonglong>(i));
+        item->setForeground(kName, ch.colour);
+        item->setToolTip(kName, ch.label());
+        toggles(item, ch.visible, ch.locked, ch.solo);
+    }
+    filling_ = false;
+    applyFilter();
+}
+
+void CurveEditor::listItemChanged(QTreeWidgetItem* item, int column)
+{
+    if (filling_ || column == kName) return;
+    const bool on = item->checkState(column) == Qt::Checked;
+    filling_ = true;
+    // A track row sets its components.
+    std::vector<QTreeWidgetItem*> rows;
+    if (item->childCount() == 0)
+        rows.push_back(item);
+    else
+        for (int i = 0; i < item->childCount(); ++i) {
+            item->child(i)->setCheckState(column, on ? Qt::Checked : Qt::Unchecked);
+            rows.push_back(item->child(i));
+        }
+    filling_ = false;
+    auto& channels = view_->channels();
+    for (QTreeWidgetItem* row : rows) {
+        const QVariant index = row->data(kName, kChannelRole);
+        if (!index.isValid()) continue;
+        Channel& ch = channels[index.toULongLong()];
+        (column == kVisible ? ch.visible : column == kLocked ? ch.locked : ch.solo) = on;
+    }
+    view_->channelsChanged();
+}
+
+void CurveEditor::applyFilter()
+{
+    auto& channels = view_->channels();
+    const QString text = filter_->text().trimmed();
+    // "Selected node only": the node of the current row of the list.
+    QString node;
+    if (selectedNodeOnly_->isChecked() && list_->currentItem()) {
+        QTreeWidgetItem* top = list_->currentItem();
+        while (top->parent()) top = top->parent();
+        node = top->text(kName);
+    }
+    for (int n = 0; n < list_->topLevelItemCount(); ++n) {
+        QTreeWidgetItem* nodeItem = list_->topLevelItem(n);
+        for (int t = 0; t < nodeItem->childCount(); ++t) {
+            QTreeWidgetItem* trackItem = nodeItem->child(t);
+            for (int c = 0; c < trackItem->childCount(); ++c) {
+                QTreeWidgetItem* row = trackItem->child(c);
+                Channel& ch = channels[row->data(kName, kChannelRole).toULongLong()];
+                const bool nameOk = text.isEmpty() || ch.label().contains(text, Qt::CaseInsensitive);
+                const bool nodeOk = node.isEmpty() || ch.nodeName == node;
+                ch.filtered = !(nameOk && nodeOk);
+            }
+        }
+    }
+    view_->channelsChanged();
+}
+
+void CurveEditor::showSelectedKey()
+{
+    filling_ = true;
+    const auto& sel = view_->selection();
+    const auto& channels = view_->channels();
+    const Key* key = nullptr;
+    const Channel* ch = nullptr;
+    for (const KeyId& id : sel.items()) {
+        if (id.channel >= channels.size() || channels[id.channel].quat) continue;
+        ch = &channels[id.channel];
+        const Curve& curve = curveAt(history_.current(), ch->ref);
+        if (id.key < curve.keys.size()) key = &curve.keys[id.key];
+        break;
+    }
+    const double values[4] = {key ? key->time : 0, key ? ch->toDisplay(key->value) : 0,
+                              key ? key->inSlope * ch->scale() : 0, key ? key->outSlope * ch->scale() : 0};
+    for (int i = 0; i < 4; ++i) {
+        fields_[i]->setEnabled(key != nullptr);
+        fields_[i]->setText(key ? QString::number(values[i], 'g', 10) : QString());
+    }
+    filling_ = false;
+}
+
+void CurveEditor::fieldEdited(int field)
+{
+    if (filling_ || view_->selection().empty()) return;
+    bool ok = false;
+    const double v = fields_[field]->text().toDouble(&ok);
+    if (!ok) return showSelectedKey();
+    KeyFields f;
+    static const char* const labels[] = {"Set key time", "Set key value", "Set in slope", "Set out slope"};
+    (field == 0 ? f.time : field == 1 ? f.value : field == 2 ? f.inSlope : f.outSlope) = v;
+    view_->setFields(f, tr(labels[field]));
+    showSelectedKey();
+}
+
+}  // namespace kinema::editor

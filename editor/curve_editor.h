@@ -1,0 +1,49 @@
+#pragma once
+// The curve editor panel: the channel list (node > track > component, with visibility,
+// lock and solo toggles, a name filter and "selected node only"), the snapping and
+// normalise options, the curve view, and numeric entry for the selected keys.
+#include <QWidget>
+
+#include "model/history.h"
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QLineEdit;
+class QTreeWidget;
+class QTreeWidgetItem;
+
+namespace kinema::editor {
+
+class CurveView;
+
+class CurveEditor : public QWidget {
+    Q_OBJECT
+public:
+    explicit CurveEditor(History& history, QWidget* parent = nullptr);
+
+    void setClip(int clip);
+    // After undo, redo or opening a document.
+    void documentChanged();
+    CurveView* view() const { return view_; }
+    QTreeWidget* channelList() const { return list_; }
+
+signals:
+    void edited();
+
+private:
+    void rebuildList();
+    void applyFilter();
+    void listItemChanged(QTreeWidgetItem* item, int column);
+    void showSelectedKey();
+    void fieldEdited(int field);
+
+    History& history_;
+    CurveView* view_ = nullptr;
+    QTreeWidget* list_ = nullptr;
+    QLineEdit* filter_ = nullptr;
+    QCheckBox* selectedNodeOnly_ = nullptr;
+    QLineEdit* fields_[4] = {};
+    bool filling_ = false;  // the list or fields are being filled from the model, not edited
+};
+
+}  // namespace kinema::editor

@@ -1,0 +1,41 @@
+#pragma once
+// Paints the curve view: clip range, grid, curves (from the model's evaluation), keys,
+// the handles of selected keys, the box being dragged, rulers and the playhead. The widget
+// and kinema-editor-bench both call paintCurves, so the benchmark measures the widget's
+// own drawing.
+#include <QRect>
+#include <QRectF>
+
+#include <optional>
+#include <vector>
+
+#include "editor/channels.h"
+#include "editor/selection.h"
+#include "editor/view_transform.h"
+
+class QPainter;
+
+namespace kinema::editor {
+
+// The rulers' sizes in pixels: time along the top, values along the left.
+inline constexpr int kTimeRulerHeight = 30;
+inline constexpr int kValueRulerWidth = 56;
+
+struct CurveScene {
+    const Document* doc = nullptr;
+    const std::vector<Channel>* channels = nullptr;
+    const std::vector<char>* shown = nullptr;
+    const Selection* selection = nullptr;
+    ViewTransform view;
+    double playhead = 0;
+    double duration = 0;  // the clip's range [0, duration] is shaded
+    double fps = 30;
+    std::optional<QRectF> box;  // rubber band, pixels
+};
+
+void paintCurves(QPainter& painter, QRect area, const CurveScene& scene);
+
+// A "nice" step (1, 2 or 5 times a power of ten) of at least `minimum`.
+double niceStep(double minimum);
+
+}  // namespace kinema::editor

@@ -1,0 +1,460 @@
+#include "editor/curve_view.h"
+
+#include <QContextMenuEvent>
+#include <QKeyEvent>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <cmath>
+
+#include "editor/curve_geometry.h"
+#include "editor/curve_painter.h"
+
+namespace kinema::editor {
+
+namespace {
+constexpr double kHitRadius = 6;
+constexpr double kDragThreshold = 3;  // pixels before a press becomes a drag
+constexpr double kWheelStep = 1.0015;  // zoom per wheel unit (120 units per notch: x1.2)
+const char* const kKeyDragMerge = "curve-view.drag-keys";
+const char* const kHandleDragMerge = "curve-view.drag-handle";
+}  // namespace
+
+CurveView::CurveView(History& history, QWidget* parent) : QWidget(parent), history_(history)
+{
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(false);
+    setMinimumSize(320, 200);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+}
+
+const Clip* CurveView::currentClip() const
+{
+    if (clip_ < 0 || static_cast<std::size_t>(clip_) >= doc().clips.size()) return nullptr;
+    return &*doc().clips[static_cast<std::size_t>(clip_)];
+}
+
+void CurveView::setClip(int clip)
+{
+    clip_ = clip;
+    selection_.clear();
+    channels_.clear();
+    rebuildChannels();
+    if (const Clip* c = currentClip()) snap_.fps = c->fps;
+    frameAll();
+    autoFrame_ = true;
+    emit selectionChanged();
+}
+
+void CurveView::rebuildChannels()
+{
+    std::vector<Channel> fresh;
+    if (currentClip()) fresh = buildChannels(doc(), static_cast<std::size_t>(clip_));
+    keepToggles(fresh, channels_);
+    channels_ = std::move(fresh);
+    normalise(channels_, doc(), normalised_);
+    shown_ = shownChannels(channels_);
+}
+
+void CurveView::documentChanged()
+{
+    if (clip_ >= 0 && !currentClip()) clip_ = -1;
+    rebuildChannels();
+    dropStaleSelection();
+    update();
+    emit selectionChanged();
+}
+
+void CurveView::channelsChanged()
+{
+    shown_ = shownChannels(channels_);
+    update();
+}
+
+void CurveView::dropStaleSelection()
+{
+    std::vector<KeyId> kept;
+    for (const KeyId& id : selection_.items())
+        if (id.channel < channels_.size() && id.key < ChannelKeys(doc(), channels_[id.channel]).size()) kept.push_back(id);
+    selection_.set(std::move(kept));
+}
+
+void CurveView::setSelection(Selection selection)
+{
+    selection_ = std::move(selection);
+    update();
+    emit selectionChanged();
+}
+
+void CurveView::setPlayhead(double t)
+{
+    if (t == playhead_) return;
+    playhead_ = t;
+    update();
+    emit playheadChanged(t);
+}
+
+void CurveView::setNormalised(bool on)
+{
+    normalised_ = on;
+    normalise(channels_, doc(), on);
+    frameAll();
+}
+
+QRectF CurveView::plotArea() const
+{
+    return QRectF(kValueRulerWidth, kTimeRulerHeight, width() - kValueRulerWidth, height() - kTimeRulerHeight)
+        .adjusted(24, 24, -24, -24);
+}
+
+void CurveView::frameAll()
+{
+    QRectF b;
+    if (keyBounds(doc(), channels_, shown_, nullptr, b)) {
+        view_.frame(b.left(), b.right(), b.top(), b.bottom(), plotArea());
+    } else if (const Clip* c = currentClip()) {
+        view_.frame(0, c->duration, -1, 1, plotArea());
+    }
+    update();
+}
+
+void CurveView::frameSelection()
+{
+    const std::vector<KeyId> keys = selectedKeys(selection_);
+    QRectF b;
+    if (keys.empty() || !keyBounds(doc(), channels_, shown_, &keys, b)) return frameAll();
+    view_.frame(b.left(), b.right(), b.top(), b.bottom(), plotArea());
+    update();
+}
+
+void CurveView::selectAll()
+{
+    std::vector<KeyId> all;
+    for (std::size_t c = 0; c < channels_.size(); ++c) {
+        if (!shown_[c]) continue;
+        const std::size_t n = ChannelKeys(doc(), channels_[c]).size();
+        for (std::size_t k = 0; k < n; ++k) all.push_back({c, k, KeyPart::Key});
+    }
+    Selection s;
+    s.set(std::move(all));
+    setSelection(std::move(s));
+}
+
+void CurveView::selectNone() { setSelection({}); }
+
+void CurveView::push(Document next, const QString& label, const char* mergeKey)
+{
+    if (next == doc() && !mergeKey) return;  // nothing changed: no undo entry
+    history_.push(std::move(next), label.toStdString(),
+                  HistoryPush{mergeKey ? std::string(mergeKey) : std::string(), mergeKey == nullptr});
+    update();
+    emit edited();
+}
+
+void CurveView::deleteSelection()
+{
+    if (selection_.empty()) return;
+    push(deleteSelected(doc(), channels_, selection_), tr("Delete keys"));
+    rebuildChannels();
+    selection_.clear();
+    emit selectionChanged();
+}
+
+void CurveView::copySelection() { clipboard_ = copySelected(doc(), channels_, selection_); }
+
+void CurveView::paste()
+{
+    if (clipboard_.keys.empty()) return;
+    push(pasteKeys(doc(), channels_, clipboard_, playhead_), tr("Paste keys"));
+    rebuildChannels();
+    selection_.clear();
+    emit selectionChanged();
+}
+
+void CurveView::setInterpolation(Interpolation interpolation)
+{
+    push(setSelectedInterpolation(doc(), channels_, selection_, interpolation), tr("Set interpolation"));
+}
+
+void CurveView::setTangentMode(TangentMode mode)
+{
+    push(setSelectedTangentMode(doc(), channels_, selection_, mode), tr("Set tangent mode"));
+}
+
+void CurveView::setFields(const KeyFields& fields, const QString& label)
+{
+    try {
+        push(setSelectedFields(doc(), channels_, selection_, fields), label);
+    } catch (const EditError&) {
+        return;  // a bad number: the document is unchanged
+    }
+    dropStaleSelection();
+    emit selectionChanged();
+}
+
+void CurveView::paintEvent(QPaintEvent*)
+{
+    QPainter p(this);
+    CurveScene scene;
+    scene.doc = &doc();
+    scene.channels = &channels_;
+    scene.shown = &shown_;
+    scene.selection = &selection_;
+    scene.view = view_;
+    scene.playhead = playhead_;
+    if (const Clip* c = currentClip()) {
+        scene.duration = c->duration;
+        scene.fps = c->fps;
+    }
+    scene.box = box_;
+    paintCurves(p, rect(), scene);
+}
+
+void CurveView::scrubTo(double x)
+{
+    double t = view_.timeAt(x);
+    if (snap_.fps > 0) t = std::round(t * snap_.fps) / snap_.fps;  // the playhead sits on frames
+    setPlayhead(t);
+}
+
+void CurveView::mousePressEvent(QMouseEvent* event)
+{
+    const QPointF pos = event->position();
+    pressPos_ = lastPos_ = pos;
+    pressModifiers_ = event->modifiers();
+    dragStarted_ = false;
+    gesture_ = Gesture::None;
+    if (event->button() == Qt::MiddleButton ||
+        (event->button() == Qt::LeftButton && (event->modifiers() & Qt::AltModifier))) {
+        gesture_ = Gesture::Pan;
+        return;
+    }
+    if (event->button() != Qt::LeftButton) return;
+    if (pos.y() < kTimeRulerHeight) {
+        gesture_ = Gesture::Scrub;
+        scrubTo(pos.x());
+        return;
+    }
+    const bool shift = event->modifiers() & Qt::ShiftModifier;
+    const bool ctrl = event->modifiers() & Qt::ControlModifier;
+    const Hit hit = hitTest(doc(), channels_, shown_, selection_, view_, pos, kHitRadius);
+    switch (hit.kind) {
+    case Hit::Kind::Handle:
+    case Hit::Kind::Key: {
+        if (ctrl)
+            selection_.toggle(hit.id);
+        else if (shift)
+            selection_.add(hit.id);
+        else if (!selection_.contains(hit.id)) {
+            // A handle keeps its key's handles shown; a key replaces the selection.
+            selection_.clear();
+            selection_.add(hit.id);
+        }
+        emit selectionChanged();
+        update();
+        if (!selection_.contains(hit.id)) return;
+        grabbed_ = hit.id;
+        const Channel& ch = channels_[hit.id.channel];
+        const ChannelKeys keys(doc(), ch);
+        grabTime_ = keys.time(hit.id.key);
+        grabValue_ = ch.toDisplay(keys.value(hit.id.key));
+        if (hit.kind == Hit::Kind::Handle) {
+            gesture_ = Gesture::Handle;
+            handleStart_ = doc();
+        } else {
+            gesture_ = Gesture::Keys;
+            keyDrag_.emplace(doc(), channels_, selection_);
+        }
+        return;
+    }
+    case Hit::Kind::Curve:
+        if (ctrl) {
+            try {
+                push(insertKeyAt(doc(), channels_[hit.id.channel], hit.time), tr("Insert key"));
+            } catch (const EditError&) {
+                return;
+            }
+            const ChannelKeys keys(doc(), channels_[hit.id.channel]);
+            const std::size_t k = keys.lowerBound(hit.time);
+            selection_.clear();
+            if (k < keys.size()) selection_.add({hit.id.channel, k, KeyPart::Key});
+            emit selectionChanged();
+            return;
+        }
+        [[fallthrough]];
+    case Hit::Kind::None:
+        gesture_ = Gesture::Box;
+        box_ = QRectF(pos, pos);
+        return;
+    }
+}
+
+void CurveView::mouseMoveEvent(QMouseEvent* event)
+{
+    const QPointF pos = event->position();
+    const QPointF total = pos - pressPos_;
+    if (!dragStarted_ && std::abs(total.x()) + std::abs(total.y()) >= kDragThreshold) dragStarted_ = true;
+    switch (gesture_) {
+    case Gesture::None: return;
+    case Gesture::Pan:
+        autoFrame_ = false;
+        view_.panBy(pos - lastPos_);
+        update();
+        break;
+    case Gesture::Scrub: scrubTo(pos.x()); break;
+    case Gesture::Box:
+        box_ = QRectF(pressPos_, pos).normalized();
+        update();
+        break;
+    case Gesture::Keys: {
+        if (!dragStarted_ || !keyDrag_ || keyDrag_->empty()) break;
+        const bool constrain = event->modifiers() & Qt::ShiftModifier;
+        const DragOffset offset = dragOffset(total, view_, constrain, snap_, grabTime_, grabValue_);
+        Selection moved;
+        try {
+            Document next = keyDrag_->apply(offset, &moved);
+            push(std::move(next), tr("Move keys"), kKeyDragMerge);
+        } catch (const EditError&) {
+            break;
+        }
+        selection_ = std::move(moved);
+        emit selectionChanged();
+        break;
+    }
+    case Gesture::Handle: {
+        if (!dragStarted_) break;
+        const Channel& ch = channels_[grabbed_.channel];
+        const bool broken = event->modifiers() & Qt::ControlModifier;
+        const QPointF to(view_.timeAt(pos.x()), view_.valueAt(pos.y()));
+        try {
+            push(dragHandle(handleStart_, ch, grabbed_.key, grabbed_.part, to, broken, 1 / view_.sx), tr("Drag tangent"),
+                 kHandleDragMerge);
+        } catch (const EditError&) {
+            break;
+        }
+        emit selectionChanged();
+        break;
+    }
+    }
+    lastPos_ = pos;
+}
+
+void CurveView::mouseReleaseEvent(QMouseEvent* event)
+{
+    const Gesture g = gesture_;
+    gesture_ = Gesture::None;
+    if (g == Gesture::Keys || g == Gesture::Handle) {
+        keyDrag_.reset();
+        if (dragStarted_) {
+            history_.commit();
+            normalise(channels_, doc(), normalised_);  // frozen during the drag
+            emit edited();
+        }
+        update();
+        return;
+    }
+    if (g == Gesture::Box) {
+        const std::vector<KeyId> inside =
+            dragStarted_ ? keysInRect(doc(), channels_, shown_, view_, QRectF(pressPos_, event->position()))
+                         : std::vector<KeyId>{};
+        if (pressModifiers_ & Qt::ControlModifier)
+            selection_.toggleAll(inside);
+        else if (pressModifiers_ & Qt::ShiftModifier)
+            selection_.addAll(inside);
+        else
+            selection_.set(inside);
+        box_.reset();
+        update();
+        emit selectionChanged();
+    }
+}
+
+void CurveView::wheelEvent(QWheelEvent* event)
+{
+    const double f = std::pow(kWheelStep, event->angleDelta().y());
+    const bool timeOnly = event->modifiers() & Qt::ControlModifier;
+    const bool valueOnly = event->modifiers() & Qt::ShiftModifier;
+    autoFrame_ = false;
+    view_.zoomAt(event->position(), valueOnly ? 1 : f, timeOnly ? 1 : f);
+    update();
+    event->accept();
+}
+
+void CurveView::keyPressEvent(QKeyEvent* event)
+{
+    const auto mods = event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier | Qt::AltModifier);
+    const int key = event->key();
+    if (mods == Qt::NoModifier) {
+        switch (key) {
+        case Qt::Key_Home: return frameAll();
+        case Qt::Key_F: return frameSelection();
+        case Qt::Key_Delete:
+        case Qt::Key_Backspace: return deleteSelection();
+        case Qt::Key_A: return selectAll();
+        case Qt::Key_1: return setTangentMode(TangentMode::Auto);
+        case Qt::Key_2: return setTangentMode(TangentMode::AutoClamped);
+        case Qt::Key_3: return setTangentMode(TangentMode::Flat);
+        case Qt::Key_4: return setTangentMode(TangentMode::Linear);
+        case Qt::Key_5: return setTangentMode(TangentMode::Free);
+        case Qt::Key_6: return setTangentMode(TangentMode::Broken);
+        default: break;
+        }
+    } else if (mods == Qt::AltModifier) {
+        switch (key) {
+        case Qt::Key_A: return selectNone();
+        case Qt::Key_1: return setInterpolation(Interpolation::Constant);
+        case Qt::Key_2: return setInterpolation(Interpolation::Linear);
+        case Qt::Key_3: return setInterpolation(Interpolation::Cubic);
+        default: break;
+        }
+    } else if (mods == Qt::ControlModifier) {
+        switch (key) {
+        case Qt::Key_A: return selectAll();
+        case Qt::Key_C: return copySelection();
+        case Qt::Key_V: return paste();
+        default: break;
+        }
+    } else if (mods == (Qt::ControlModifier | Qt::ShiftModifier) && key == Qt::Key_A) {
+        return selectNone();
+    }
+    QWidget::keyPressEvent(event);
+}
+
+void CurveView::resizeEvent(QResizeEvent*)
+{
+    if (autoFrame_) frameAll();
+}
+
+void CurveView::contextMenuEvent(QContextMenuEvent* event)
+{
+    QMenu menu(this);
+    QMenu* interp = menu.addMenu(tr("Interpolation"));
+    interp->addAction(tr("Constant"), QKeySequence(Qt::ALT | Qt::Key_1), this, [this] { setInterpolation(Interpolation::Constant); });
+    interp->addAction(tr("Linear"), QKeySequence(Qt::ALT | Qt::Key_2), this, [this] { setInterpolation(Interpolation::Linear); });
+    interp->addAction(tr("Cubic"), QKeySequence(Qt::ALT | Qt::Key_3), this, [this] { setInterpolation(Interpolation::Cubic); });
+    QMenu* tangents = menu.addMenu(tr("Tangent mode"));
+    tangents->addAction(tr("Auto"), QKeySequence(Qt::Key_1), this, [this] { setTangentMode(TangentMode::Auto); });
+    tangents->addAction(tr("Auto clamped"), QKeySequence(Qt::Key_2), this, [this] { setTangentMode(TangentMode::AutoClamped); });
+    tangents->addAction(tr("Flat"), QKeySequence(Qt::Key_3), this, [this] { setTangentMode(TangentMode::Flat); });
+    tangents->addAction(tr("Linear"), QKeySequence(Qt::Key_4), this, [this] { setTangentMode(TangentMode::Linear); });
+    tangents->addAction(tr("Free"), QKeySequence(Qt::Key_5), this, [this] { setTangentMode(TangentMode::Free); });
+    tangents->addAction(tr("Broken"), QKeySequence(Qt::Key_6), this, [this] { setTangentMode(TangentMode::Broken); });
+    const bool any = !selection_.empty();
+    interp->setEnabled(any);
+    tangents->setEnabled(any);
+    menu.addSeparator();
+    menu.addAction(tr("Copy keys"), QKeySequence(Qt::CTRL | Qt::Key_C), this, &CurveView::copySelection)->setEnabled(any);
+    menu.addAction(tr("Paste keys at playhead"), QKeySequence(Qt::CTRL | Qt::Key_V), this, &CurveView::paste)
+        ->setEnabled(!clipboard_.keys.empty());
+    menu.addAction(tr("Delete keys"), QKeySequence(Qt::Key_Delete), this, &CurveView::deleteSelection)->setEnabled(any);
+    menu.addSeparator();
+    menu.addAction(tr("Select all"), QKeySequence(Qt::Key_A), this, &CurveView::selectAll);
+    menu.addAction(tr("Select none"), QKeySequence(Qt::ALT | Qt::Key_A), this, &CurveView::selectNone);
+    menu.addAction(tr("Frame all"), QKeySequence(Qt::Key_Home), this, &CurveView::frameAll);
+    menu.addAction(tr("Frame selection"), QKeySequence(Qt::Key_F), this, &CurveView::frameSelection);
+    menu.exec(event->globalPos());
+}
+
+}  // namespace kinema::editor
