@@ -88,6 +88,13 @@ void CurveView::setSelection(Selection selection)
     emit selectionChanged();
 }
 
+void CurveView::setViewTransform(const ViewTransform& view)
+{
+    view_ = view;
+    autoFrame_ = false;
+    update();
+}
+
 void CurveView::setPlayhead(double t)
 {
     if (t == playhead_) return;
@@ -243,13 +250,14 @@ void CurveView::mousePressEvent(QMouseEvent* event)
     switch (hit.kind) {
     case Hit::Kind::Handle:
     case Hit::Kind::Key: {
-        if (ctrl)
+        // Ctrl on a handle means "break the tangent" (see the move), not "toggle".
+        if (ctrl && hit.kind == Hit::Kind::Key)
             selection_.toggle(hit.id);
         else if (shift)
             selection_.add(hit.id);
         else if (!selection_.contains(hit.id)) {
             // A handle keeps its key's handles shown; a key replaces the selection.
-            selection_.clear();
+            if (hit.kind == Hit::Kind::Key) selection_.clear();
             selection_.add(hit.id);
         }
         emit selectionChanged();
@@ -310,7 +318,8 @@ void CurveView::mouseMoveEvent(QMouseEvent* event)
         break;
     case Gesture::Keys: {
         if (!dragStarted_ || !keyDrag_ || keyDrag_->empty()) break;
-        const bool constrain = event->modifiers() & Qt::ShiftModifier;
+        // Shift held at the press (Maya) or during the move (Blender) constrains.
+        const bool constrain = (event->modifiers() | pressModifiers_) & Qt::ShiftModifier;
         const DragOffset offset = dragOffset(total, view_, constrain, snap_, grabTime_, grabValue_);
         Selection moved;
         try {
@@ -326,7 +335,7 @@ void CurveView::mouseMoveEvent(QMouseEvent* event)
     case Gesture::Handle: {
         if (!dragStarted_) break;
         const Channel& ch = channels_[grabbed_.channel];
-        const bool broken = event->modifiers() & Qt::ControlModifier;
+        const bool broken = (event->modifiers() | pressModifiers_) & Qt::ControlModifier;
         const QPointF to(view_.timeAt(pos.x()), view_.valueAt(pos.y()));
         try {
             push(dragHandle(handleStart_, ch, grabbed_.key, grabbed_.part, to, broken, 1 / view_.sx), tr("Drag tangent"),

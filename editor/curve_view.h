@@ -37,8 +37,9 @@ public:
     const std::vector<Channel>& channels() const { return channels_; }
     const Selection& selection() const { return selection_; }
     void setSelection(Selection selection);
-    ViewTransform& viewTransform() { return view_; }
     const ViewTransform& viewTransform() const { return view_; }
+    // Sets the view; a later resize no longer re-frames.
+    void setViewTransform(const ViewTransform& view);
 
     double playhead() const { return playhead_; }
     void setPlayhead(double t);

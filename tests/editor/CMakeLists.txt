@@ -9,3 +9,13 @@ target_link_libraries(main_window_test PRIVATE kinema_editor Qt6::Test kinema_wa
 target_compile_definitions(main_window_test PRIVATE KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME main_window_test COMMAND main_window_test)
 set_tests_properties(main_window_test PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+add_executable(curve_view_test curve_view_test.cpp)
+target_link_libraries(curve_view_test PRIVATE kinema_editor Qt6::Test kinema_warnings)
+add_test(NAME curve_view_test COMMAND curve_view_test)
+set_tests_properties(curve_view_test PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+add_executable(curve_math_test curve_math_test.cpp)
+target_link_libraries(curve_math_test PRIVATE kinema_editor Qt6::Test kinema_warnings)
+add_test(NAME curve_math_test COMMAND curve_math_test)
+set_tests_properties(curve_math_test PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
