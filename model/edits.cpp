@@ -102,13 +102,21 @@ std::vector<std::size_t> placeKeys(std::vector<K>& keys, const std::vector<std::
     constexpr std::size_t kStays = static_cast<std::size_t>(-1);
     std::vector<double> placedTimes;
     for (const K& k : placed) placedTimes.push_back(k.time);
-    std::vector<Tagged> all;
-    all.reserve(keys.size());
+    const auto earlier = [](const Tagged& a, const Tagged& b) { return a.key.time < b.key.time; };
+    // The keys that stay are already in time order: sort only the placed ones and merge,
+    // O(n) in the curve instead of sorting it all (a drag of 10,000 keys calls this on
+    // every mouse move). Both steps are stable, so among equal times the keys that stay
+    // come first and the placed keys after, in the order given.
+    std::vector<Tagged> stays, moved;
+    stays.reserve(keys.size() - indices.size());
+    moved.reserve(placed.size());
     for (std::size_t i = 0; i < keys.size(); ++i)
-        if (!moving[i]) all.push_back({keys[i], kStays});
-    for (std::size_t i = 0; i < placed.size(); ++i) all.push_back({std::move(placed[i]), i});
-    // Stable: among equal times the keys that stay come first and the placed keys after.
-    std::stable_sort(all.begin(), all.end(), [](const Tagged& a, const Tagged& b) { return a.key.time < b.key.time; });
+        if (!moving[i]) stays.push_back({keys[i], kStays});
+    for (std::size_t i = 0; i < placed.size(); ++i) moved.push_back({std::move(placed[i]), i});
+    if (!std::is_sorted(moved.begin(), moved.end(), earlier)) std::stable_sort(moved.begin(), moved.end(), earlier);
+    std::vector<Tagged> all(stays.size() + moved.size());
+    std::merge(std::make_move_iterator(stays.begin()), std::make_move_iterator(stays.end()),
+               std::make_move_iterator(moved.begin()), std::make_move_iterator(moved.end()), all.begin(), earlier);
     std::vector<Tagged> merged;
     merged.reserve(all.size());
     for (Tagged& t : all) {

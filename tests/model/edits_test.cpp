@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <random>
 
 #include "model/tangents.h"
 #include "model/validate.h"
@@ -393,6 +395,47 @@ TEST(Edits, MovingKeysOnlyReplaceKeysThatStay)
     EXPECT_EQ(times(curveAt(r.doc, kMain)), (std::vector<double>{0, 2, 3, 4}));
     EXPECT_EQ(values(curveAt(r.doc, kMain)), (std::vector<double>{10, 11, 12, 14}));
     EXPECT_EQ(r.indices, (std::vector<std::size_t>{1, 2}));
+}
+
+// moveKeys sorts only the moved keys and merges them with the keys that stay; this
+// checks it against the rule stated in edits.h, applied the slow way: all keys, moved ones
+// last in the order given, stably sorted by time, and at an equal time the later key wins.
+TEST(Edits, MoveKeysMatchesTheStableSortRule)
+{
+    std::mt19937 rng(5);
+    for (int round = 0; round < 300; ++round) {
+        Document doc = makeDoc();
+        Curve c;
+        const int n = 2 + static_cast<int>(rng() % 12);
+        for (int i = 0; i < n; ++i) c.keys.push_back(key(i, 100 + i, Interpolation::Cubic, TangentMode::Free));
+        doc.clips[0].edit().tracks[0].edit().curves[0] = c;
+        std::vector<std::size_t> indices;
+        for (int i = 0; i < n; ++i)
+            if (rng() % 3 == 0) indices.push_back(static_cast<std::size_t>(i));
+        std::shuffle(indices.begin(), indices.end(), rng);
+        const double dt = static_cast<double>(static_cast<int>(rng() % 9) - 4) * 0.5;  // often lands on a key
+        struct Ref {
+            double time, value;
+        };
+        std::vector<Ref> all;
+        for (int i = 0; i < n; ++i)
+            if (std::find(indices.begin(), indices.end(), static_cast<std::size_t>(i)) == indices.end())
+                all.push_back({static_cast<double>(i), 100.0 + i});
+        for (std::size_t i : indices) all.push_back({static_cast<double>(i) + dt, 100.0 + static_cast<double>(i)});
+        std::stable_sort(all.begin(), all.end(), [](const Ref& a, const Ref& b) { return a.time < b.time; });
+        std::vector<double> expectTimes, expectValues;
+        for (const Ref& r : all) {
+            if (!expectTimes.empty() && expectTimes.back() == r.time) {
+                expectValues.back() = r.value;
+                continue;
+            }
+            expectTimes.push_back(r.time);
+            expectValues.push_back(r.value);
+        }
+        const MoveResult r = moveKeys(doc, kMain, indices, dt, 0);
+        ASSERT_EQ(times(curveAt(r.doc, kMain)), expectTimes) << "round " << round;
+        ASSERT_EQ(values(curveAt(r.doc, kMain)), expectValues) << "round " << round;
+    }
 }
 
 TEST(Edits, MoveNothingOrByZero)
