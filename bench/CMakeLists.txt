@@ -20,3 +20,12 @@ target_link_libraries(kinema-bench PRIVATE kinema_bench_fixtures kinema_model ki
 # Writes the glTF throughput fixture for bench/gltf_side_by_side.sh (three.js parses it).
 add_executable(kinema-gltf-fixture make_gltf_fixture.cpp)
 target_link_libraries(kinema-gltf-fixture PRIVATE kinema_bench_fixtures kinema_warnings)
+
+# The curve editor's paint and drag paths on a QImage offscreen (docs/PERFORMANCE.md).
+# Its own executable: it needs Qt and a QGuiApplication before the benchmarks run, which
+# kinema-bench's benchmark_main cannot give.
+if(TARGET kinema_editor)
+  add_executable(kinema-editor-bench curve_editor_bench.cpp)
+  target_link_libraries(kinema-editor-bench PRIVATE kinema_bench_fixtures kinema_editor
+    benchmark::benchmark kinema_warnings)
+endif()

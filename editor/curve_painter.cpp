@@ -41,46 +41,99 @@ void paintCurve(QPainter& p, const CurveScene& s, const Channel& ch, int width, 
             points.emplace_back(kx, v.y(ch.toDisplay(keys.evaluate(std::nextafter(keys.time(first), -1e300)))));
             points.emplace_back(kx, v.y(ch.toDisplay(keys.value(first))));
         } else {
-            points.emplace_back(x + 0.5, v.y(ch.toDisplay(lo)));
-            points.emplace_back(x + 0.5, v.y(ch.toDisplay(hi)));
-            points.emplace_back(x + 0.5, v.y(ch.toDisplay(keys.evaluate(v.timeAt(x + 0.5)))));
+            // Several keys in one column: its vertical extent, from the end nearer the
+            // column's first value, so the line does not double back.
+            const double firstValue = keys.value(first);
+            const bool down = std::abs(firstValue - lo) < std::abs(firstValue - hi);
+            points.emplace_back(x + 0.5, v.y(ch.toDisplay(down ? lo : hi)));
+            points.emplace_back(x + 0.5, v.y(ch.toDisplay(down ? hi : lo)));
         }
     }
-    QPen pen(ch.locked ? ch.colour.darker(160) : ch.colour, 1.5);
+    // Width 1: the raster engine's fast cosmetic stroker; a wider pen goes through the
+    // general stroker and costs about 30x more on a curve with many keys per pixel.
+    QPen pen(ch.locked ? ch.colour.darker(160) : ch.colour, 1);
+    pen.setCosmetic(true);
     p.setPen(pen);
+    // Antialiasing where it shows: a curve with several keys per pixel column is a band of
+    // vertical extents, where smoothing costs 3x the time and is not seen.
+    p.setRenderHint(QPainter::Antialiasing, points.size() < 2 * static_cast<std::size_t>(width));
     p.drawPolyline(points.data(), static_cast<int>(points.size()));
 }
 
-// Keys as small squares, drawn in one call. Keys that land on a pixel already drawn are
-// skipped (an occupancy bitmap), so 100,000 keys cost at most one square per pixel.
-void paintKeys(QPainter& p, const CurveScene& s, QRect area)
+// Squares with a dark outline, as two fill-only batches (no pen: the raster engine fills
+// spans directly, which is far cheaper than stroking 100,000 outlines).
+// Integer rectangles: the raster engine fills them without the transform and
+// normalisation QRectF takes per rectangle (half the cost of painting 100,000 keys).
+void fillSquares(QPainter& p, std::vector<QRect>& rects, const QColor& colour)
 {
-    const int w = area.width(), h = area.height();
-    std::vector<unsigned char> used(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
-    std::vector<QRectF> rects;
-    const double tLo = s.view.timeAt(-4), tHi = s.view.timeAt(w + 4);
-    for (std::size_t c = 0; c < s.channels->size(); ++c) {
-        if (!(*s.shown)[c]) continue;
-        const Channel& ch = (*s.channels)[c];
-        const ChannelKeys keys(*s.doc, ch);
-        for (std::size_t k = keys.lowerBound(tLo); k < keys.size() && keys.time(k) <= tHi; ++k) {
-            const double x = s.view.x(keys.time(k)), y = s.view.y(ch.toDisplay(keys.value(k)));
-            if (y < -4 || y > h + 4) continue;
-            const int ix = std::clamp(static_cast<int>(x), 0, w - 1), iy = std::clamp(static_cast<int>(y), 0, h - 1);
-            unsigned char& cell = used[static_cast<std::size_t>(iy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(ix)];
-            if (cell) continue;
-            cell = 1;
-            rects.emplace_back(x - 2.5, y - 2.5, 5, 5);
-        }
-    }
-    p.setPen(QPen(Qt::black, 1));
-    p.setBrush(kKey);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(10, 10, 10));
+    p.drawRects(rects.data(), static_cast<int>(rects.size()));
+    for (QRect& r : rects) r.adjust(1, 1, -1, -1);
+    p.setBrush(colour);
     p.drawRects(rects.data(), static_cast<int>(rects.size()));
 }
 
-void paintSelection(QPainter& p, const CurveScene& s)
+// A square of side `size` centred on pixel (x, y), on whole pixels.
+QRect square(double x, double y, int size)
 {
-    std::vector<QRectF> keysSel, handles, handlesSel;
+    return QRect(static_cast<int>(std::lround(x)) - size / 2, static_cast<int>(std::lround(y)) - size / 2, size, size);
+}
+
+// Keys as small squares, drawn in one batch. A key whose 3x3-pixel cell already holds a
+// drawn key is skipped (an occupancy bitmap): its 5-pixel square would sit mostly under
+// that one. So 100,000 keys cost at most one square per cell, and sparse keys are still
+// drawn at their exact positions.
+constexpr int kKeyCell = 4;
+
+class CellGrid {
+public:
+    explicit CellGrid(QRect area)
+        : w_(area.width() / kKeyCell + 1), h_(area.height() / kKeyCell + 1),
+          used_(static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_), 0)
+    {
+    }
+    // True the first time a point of this cell is offered.
+    bool take(double x, double y)
+    {
+        const int ix = std::clamp(static_cast<int>(x) / kKeyCell, 0, w_ - 1);
+        const int iy = std::clamp(static_cast<int>(y) / kKeyCell, 0, h_ - 1);
+        unsigned char& cell = used_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(ix)];
+        if (cell) return false;
+        cell = 1;
+        return true;
+    }
+
+private:
+    int w_, h_;
+    std::vector<unsigned char> used_;
+};
+
+void paintKeys(QPainter& p, const CurveScene& s, QRect area)
+{
+    CellGrid grid(area);
+    std::vector<QRect> rects;
+    const double tLo = s.view.timeAt(-4), tHi = s.view.timeAt(area.width() + 4);
+    for (std::size_t c = 0; c < s.channels->size(); ++c) {
+        if (!(*s.shown)[c]) continue;
+        const Channel& channel = (*s.channels)[c];
+        const ChannelKeys keys(*s.doc, channel);
+        for (std::size_t k = keys.lowerBound(tLo); k < keys.size() && keys.time(k) <= tHi; ++k) {
+            const double x = s.view.x(keys.time(k)), y = s.view.y(channel.toDisplay(keys.value(k)));
+            if (y < -4 || y > area.height() + 4) continue;
+            if (grid.take(x, y)) rects.push_back(square(x, y, 5));
+        }
+    }
+    fillSquares(p, rects, kKey);
+}
+
+// Selected keys, and the handles of keys that show them, with the same per-cell culling
+// as the keys: 10,000 selected keys have 20,000 handles.
+void paintSelection(QPainter& p, const CurveScene& s, QRect area)
+{
+    CellGrid keyCells(area), handleCells(area);
+    const QRectF visible = QRectF(area).adjusted(-8, -8, 8, 8);
+    std::vector<QRect> keysSel, handles, handlesSel;
     std::vector<QLineF> lines;
     const std::vector<KeyId> keys = s.selection->items();
     std::size_t lastChannel = static_cast<std::size_t>(-1);
@@ -95,28 +148,30 @@ void paintSelection(QPainter& p, const CurveScene& s)
         }
         if (id.key >= data->size()) continue;
         const QPointF kp = s.view.toPixel(data->time(id.key), ch.toDisplay(data->value(id.key)));
-        if (id.part == KeyPart::Key) keysSel.emplace_back(kp.x() - 3, kp.y() - 3, 6, 6);
+        if (id.part == KeyPart::Key && visible.contains(kp) && keyCells.take(kp.x(), kp.y()))
+            keysSel.push_back(square(kp.x(), kp.y(), 7));
         // Handles once per key: at its first item.
         if (i > 0 && keys[i - 1].channel == id.channel && keys[i - 1].key == id.key) continue;
         for (KeyPart side : {KeyPart::InHandle, KeyPart::OutHandle}) {
             const auto h = handlePosition(*data, ch, id.key, side);
             if (!h) continue;
             const QPointF hp = s.view.toPixel(h->x(), h->y());
+            if (!visible.contains(hp) && !visible.contains(kp)) continue;
+            // A handle within 2 pixels of its key is hidden under it and cannot be grabbed
+            // apart from it (zoomed out over thousands of keys): skip it.
+            if ((hp - kp).manhattanLength() < 2) continue;
+            if (!handleCells.take(hp.x(), hp.y())) continue;
             lines.emplace_back(kp, hp);
             (s.selection->contains({id.channel, id.key, side}) ? handlesSel : handles)
-                .emplace_back(hp.x() - 2.5, hp.y() - 2.5, 5, 5);
+                .push_back(square(hp.x(), hp.y(), 5));
         }
     }
-    p.setRenderHint(QPainter::Antialiasing, true);
-    p.setPen(QPen(kHandleLine, 1));
+    // Batches without antialiasing: with 10,000 selected keys there are 20,000 handles.
+    p.setPen(QPen(kHandleLine, 0));
     p.drawLines(lines.data(), static_cast<int>(lines.size()));
-    p.setPen(QPen(Qt::black, 1));
-    p.setBrush(kHandleLine);
-    for (const QRectF& r : handles) p.drawEllipse(r);
-    p.setBrush(kSelected);
-    for (const QRectF& r : handlesSel) p.drawEllipse(r);
-    p.setRenderHint(QPainter::Antialiasing, false);
-    p.drawRects(keysSel.data(), static_cast<int>(keysSel.size()));
+    fillSquares(p, handles, kHandleLine);
+    fillSquares(p, handlesSel, kSelected);
+    fillSquares(p, keysSel, kSelected);
 }
 
 QString timeLabel(double t, double fps)
@@ -198,14 +253,13 @@ void paintCurves(QPainter& p, QRect area, const CurveScene& s)
     p.drawLine(QPointF(0, v.y(0)), QPointF(area.width(), v.y(0)));
 
     if (s.doc && s.channels && s.shown && s.selection) {
-        p.setRenderHint(QPainter::Antialiasing, true);
         std::vector<QPointF> points;
         points.reserve(static_cast<std::size_t>(area.width()) * 3 + 8);
         for (std::size_t c = 0; c < s.channels->size(); ++c)
             if ((*s.shown)[c]) paintCurve(p, s, (*s.channels)[c], area.width(), points);
         p.setRenderHint(QPainter::Antialiasing, false);
         paintKeys(p, s, area);
-        paintSelection(p, s);
+        paintSelection(p, s, area);
     }
     if (s.box) {
         p.setPen(QPen(QColor(255, 255, 255, 180), 1, Qt::DashLine));
