@@ -30,7 +30,9 @@ CurveEditor::CurveEditor(History& history, QWidget* parent) : QWidget(parent), h
     filter_ = new QLineEdit(left);
     filter_->setPlaceholderText(tr("Filter channels"));
     filter_->setClearButtonEnabled(true);
+    filter_->setObjectName(QStringLiteral("channelFilter"));
     selectedNodeOnly_ = new QCheckBox(tr("Selected node only"), left);
+    selectedNodeOnly_->setObjectName(QStringLiteral("selectedNodeOnly"));
     list_ = new QTreeWidget(left);
     list_->setColumnCount(4);
     list_->setHeaderLabels({tr("Channel"), tr("V"), tr("L"), tr("S")});
@@ -55,6 +57,7 @@ CurveEditor::CurveEditor(History& history, QWidget* parent) : QWidget(parent), h
     step->setRange(0.0001, 1e6);
     step->setValue(view_->snap().valueStep);
     auto* normalised = new QCheckBox(tr("Normalised"), right);
+    normalised_ = normalised;
     options->addWidget(snapTime);
     options->addWidget(snapValue);
     options->addWidget(step);
@@ -102,6 +105,8 @@ void CurveEditor::setClip(int clip)
     view_->setClip(clip);
     rebuildList();
 }
+
+void CurveEditor::setNormalised(bool on) { normalised_->setChecked(on); }
 
 void CurveEditor::documentChanged()
 {

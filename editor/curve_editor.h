@@ -25,6 +25,7 @@ public:
     // After undo, redo or opening a document.
     void documentChanged();
     CurveView* view() const { return view_; }
+    void setNormalised(bool on);
     QTreeWidget* channelList() const { return list_; }
 
 signals:
@@ -42,6 +43,7 @@ private:
     QTreeWidget* list_ = nullptr;
     QLineEdit* filter_ = nullptr;
     QCheckBox* selectedNodeOnly_ = nullptr;
+    QCheckBox* normalised_ = nullptr;
     QLineEdit* fields_[4] = {};
     bool filling_ = false;  // the list or fields are being filled from the model, not edited
 };

@@ -174,9 +174,15 @@ void paintSelection(QPainter& p, const CurveScene& s, QRect area)
     fillSquares(p, keysSel, kSelected);
 }
 
+// Frames, with the seconds at whole seconds: "12f", "1s 24f". Without a frame rate, seconds.
 QString timeLabel(double t, double fps)
 {
-    return QStringLiteral("%1s %2f").arg(QString::number(t, 'g', 4)).arg(std::llround(t * fps));
+    if (!(fps > 0)) return QStringLiteral("%1s").arg(QString::number(t, 'g', 4));
+    const long long frame = std::llround(t * fps);
+    const double seconds = static_cast<double>(frame) / fps;
+    if (std::abs(seconds - std::round(seconds)) < 1e-9)
+        return QStringLiteral("%1s %2f").arg(std::llround(seconds)).arg(frame);
+    return QStringLiteral("%1f").arg(frame);
 }
 
 void paintRulers(QPainter& p, const CurveScene& s, QRect area, double tStep, double vStep)
@@ -220,6 +226,17 @@ void paintRulers(QPainter& p, const CurveScene& s, QRect area, double tStep, dou
     }
 }
 
+// Below a second the grid steps in whole frames that divide the second when the frame
+// rate is whole (24 fps: 1, 2, 3, 4, 6, 8, 12), so every second gets its label.
+double frameStep(double minimumFrames, double fps)
+{
+    const double whole = std::round(fps);
+    if (std::abs(fps - whole) < 1e-9)
+        for (double d = 1; d < whole; ++d)
+            if (d >= minimumFrames && std::fmod(whole, d) == 0) return d;
+    return std::max(1.0, std::ceil(minimumFrames));
+}
+
 }  // namespace
 
 double niceStep(double minimum)
@@ -241,8 +258,7 @@ void paintCurves(QPainter& p, QRect area, const CurveScene& s)
 
     // Grid: time steps of whole frames at least, values at "nice" steps.
     double tStep = niceStep(90 / v.sx);
-    if (s.fps > 0 && tStep < 1 / s.fps) tStep = 1 / s.fps;
-    if (s.fps > 0 && tStep < 1) tStep = std::max(1.0, std::round(tStep * s.fps)) / s.fps;
+    if (s.fps > 0 && tStep < 1) tStep = frameStep(90 / v.sx * s.fps, s.fps) / s.fps;
     const double vStep = niceStep(40 / v.sy);
     p.setPen(QPen(kGrid, 1));
     for (double t = std::floor(v.timeAt(0) / tStep) * tStep; v.x(t) < area.width(); t += tStep)

@@ -16,6 +16,7 @@ namespace kinema::editor {
 
 namespace {
 constexpr double kHitRadius = 6;
+constexpr double kFrameMargin = 40;  // pixels around framed keys, room for their handles
 constexpr double kDragThreshold = 3;  // pixels before a press becomes a drag
 constexpr double kWheelStep = 1.0015;  // zoom per wheel unit (120 units per notch: x1.2)
 const char* const kKeyDragMerge = "curve-view.drag-keys";
@@ -113,7 +114,7 @@ void CurveView::setNormalised(bool on)
 QRectF CurveView::plotArea() const
 {
     return QRectF(kValueRulerWidth, kTimeRulerHeight, width() - kValueRulerWidth, height() - kTimeRulerHeight)
-        .adjusted(24, 24, -24, -24);
+        .adjusted(kFrameMargin, kFrameMargin, -kFrameMargin, -kFrameMargin);
 }
 
 void CurveView::frameAll()

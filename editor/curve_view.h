@@ -47,6 +47,8 @@ public:
     bool normalised() const { return normalised_; }
     void setNormalised(bool on);
 
+    // Where Home and F put the framed keys: the view inside the rulers, less a margin.
+    QRectF plotArea() const;
     void frameAll();
     void frameSelection();
     void selectAll();
@@ -83,7 +85,6 @@ private:
     void dropStaleSelection();
     void push(Document doc, const QString& label, const char* mergeKey = nullptr);
     void scrubTo(double x);
-    QRectF plotArea() const;
 
     History& history_;
     int clip_ = -1;

@@ -19,6 +19,9 @@ int main(int argc, char** argv)
                                           QStringLiteral("Select every key of the clip shown (for screenshots)"));
     parser.addOption(clipOption);
     parser.addOption(selectOption);
+    const QCommandLineOption normalisedOption(QStringLiteral("normalised"),
+                                              QStringLiteral("Start the curve editor in normalised mode"));
+    parser.addOption(normalisedOption);
     parser.process(app);
 
     kinema::editor::MainWindow window;
@@ -26,6 +29,7 @@ int main(int argc, char** argv)
     if (parser.isSet(clipOption) && !window.selectClip(parser.value(clipOption)))
         qWarning("no clip named %s", qPrintable(parser.value(clipOption)));
     window.show();
+    if (parser.isSet(normalisedOption)) window.curveEditor()->setNormalised(true);
     if (parser.isSet(selectOption)) window.curveEditor()->view()->selectAll();
     return app.exec();
 }

@@ -39,12 +39,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     tree_->setColumnCount(3);
     tree_->setHeaderLabels({tr("Clip / track"), tr("Keys"), tr("Duration")});
     tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    tree_->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     curves_ = new CurveEditor(history_, this);
     auto* splitter = new QSplitter(this);
     splitter->addWidget(tree_);
     splitter->addWidget(curves_);
     splitter->setStretchFactor(1, 1);
-    splitter->setSizes({300, 1200});
+    splitter->setSizes({340, 1260});
     setCentralWidget(splitter);
     connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
         if (!item) return;

@@ -398,9 +398,10 @@ private slots:
         view->channelsChanged();
         QTest::keyClick(view, Qt::Key_Home);
         const ViewTransform v = view->viewTransform();
-        const QRectF area = QRectF(kValueRulerWidth, kTimeRulerHeight, view->width() - kValueRulerWidth,
-                                   view->height() - kTimeRulerHeight)
-                                .adjusted(24, 24, -24, -24);
+        const QRectF area = view->plotArea();
+        // Inside the rulers, with a margin.
+        QVERIFY(area.left() > kValueRulerWidth && area.top() > kTimeRulerHeight);
+        QVERIFY(area.right() < view->width() && area.bottom() < view->height());
         QVERIFY(std::abs(v.x(0) - area.left()) < 1e-9);
         QVERIFY(std::abs(v.x(3) - area.right()) < 1e-9);
         QVERIFY(std::abs(v.y(0.5) - area.top()) < 1e-9);

@@ -5,7 +5,10 @@
 #include <QTreeWidget>
 #include <QtTest>
 
+#include "editor/curve_editor.h"
+#include "editor/curve_view.h"
 #include "editor/main_window.h"
+#include "model/edits.h"
 
 using kinema::editor::MainWindow;
 
@@ -40,6 +43,45 @@ private slots:
         QVERIFY(!window.openFile(QStringLiteral("/nonexistent/lamp.kinema")));
         QVERIFY(window.history().current() == before);
         QCOMPARE(window.findChild<QTreeWidget*>()->topLevelItemCount(), 3);
+    }
+
+    void selectingAClipShowsItsCurves()
+    {
+        MainWindow window;
+        QVERIFY(window.openFile(QStringLiteral(KINEMA_SOURCE_DIR "/resources/demo.kinema")));
+        kinema::editor::CurveView* view = window.curveEditor()->view();
+        QCOMPARE(view->clip(), 0);
+        auto* tree = window.findChild<QTreeWidget*>();
+        tree->setCurrentItem(tree->topLevelItem(2)->child(1));  // a track row of switch_on
+        QCOMPARE(view->clip(), 2);
+        QCOMPARE(view->channels().size(), std::size_t(10));  // translation 3, scale 3, property 1, translation 3
+    }
+
+    void editMenuUndoesAndTheTitleFollowsTheCleanMarker()
+    {
+        MainWindow window;
+        QVERIFY(window.openFile(QStringLiteral(KINEMA_SOURCE_DIR "/resources/demo.kinema")));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const kinema::Document before = window.history().current();
+        kinema::editor::CurveView* view = window.curveEditor()->view();
+        kinema::editor::Selection s;
+        s.add({0, 1, kinema::editor::KeyPart::Key});
+        view->setSelection(s);
+        QTest::keyClick(view, Qt::Key_3);  // flat tangents
+        QVERIFY(!(window.history().current() == before));
+        QVERIFY(window.windowTitle().startsWith(QStringLiteral("demo.kinema*")));
+        QAction* undo = nullptr;
+        for (QAction* a : window.findChildren<QAction*>())
+            if (a->shortcut() == QKeySequence(QKeySequence::Undo)) undo = a;
+        QVERIFY(undo && undo->isEnabled());
+        QCOMPARE(undo->text(), QStringLiteral("&Undo Set tangent mode"));
+        undo->trigger();
+        QVERIFY(window.history().current() == before);
+        QVERIFY(window.windowTitle().startsWith(QStringLiteral("demo.kinema —")));
+        QVERIFY(!undo->isEnabled());
+        window.redo();
+        QCOMPARE(kinema::curveAt(window.history().current(), {0, 0, 0}).keys[1].tangentMode, kinema::TangentMode::Flat);
     }
 };
 

@@ -1,0 +1,138 @@
+// The curve editor panel on the demo document: the channel list's filter, "selected node
+// only" and toggles decide what the view shows, and numeric entry edits the selected key.
+#include <QCheckBox>
+#include <QLineEdit>
+#include <QTreeWidget>
+#include <QtTest>
+
+#include <cmath>
+#include <numbers>
+
+#include "editor/curve_editor.h"
+#include "editor/curve_view.h"
+#include "io/kinema_file.h"
+#include "model/edits.h"
+
+using namespace kinema;
+using namespace kinema::editor;
+
+namespace {
+std::vector<QString> shownLabels(const CurveView& view)
+{
+    std::vector<QString> labels;
+    const auto shown = shownChannels(view.channels());
+    for (std::size_t i = 0; i < shown.size(); ++i)
+        if (shown[i]) labels.push_back(view.channels()[i].label());
+    return labels;
+}
+
+QTreeWidgetItem* findRow(QTreeWidget* list, const QString& text)
+{
+    const auto items = list->findItems(text, Qt::MatchExactly | Qt::MatchRecursive);
+    return items.isEmpty() ? nullptr : items.first();
+}
+}  // namespace
+
+class CurveEditorTest : public QObject {
+    Q_OBJECT
+
+    History* history = nullptr;
+    CurveEditor* editor = nullptr;
+
+private slots:
+    void init()
+    {
+        history = new History(loadKinema(KINEMA_SOURCE_DIR "/resources/demo.kinema"));
+        editor = new CurveEditor(*history);
+        editor->resize(1200, 700);
+        editor->show();
+        QVERIFY(QTest::qWaitForWindowExposed(editor));
+        editor->setClip(0);  // "nod": lower_arm and upper_arm Euler, head quaternion
+    }
+
+    void cleanup()
+    {
+        delete editor;
+        delete history;
+    }
+
+    void listsNodesTracksAndComponents()
+    {
+        QTreeWidget* list = editor->channelList();
+        QCOMPARE(list->topLevelItemCount(), 3);
+        QCOMPARE(list->topLevelItem(0)->text(0), QStringLiteral("lower_arm"));
+        QCOMPARE(list->topLevelItem(2)->child(0)->childCount(), 4);  // quaternion x, y, z, w
+        QCOMPARE(shownLabels(*editor->view()).size(), std::size_t(10));
+    }
+
+    void nameFilterHidesOtherChannels()
+    {
+        auto* filter = editor->findChild<QLineEdit*>(QStringLiteral("channelFilter"));
+        QVERIFY(filter);
+        QTest::keyClicks(filter, QStringLiteral("upper"));
+        const auto labels = shownLabels(*editor->view());
+        QCOMPARE(labels.size(), std::size_t(3));
+        for (const QString& l : labels) QVERIFY(l.startsWith(QStringLiteral("upper_arm")));
+    }
+
+    void selectedNodeOnlyFollowsTheCurrentRow()
+    {
+        QTreeWidget* list = editor->channelList();
+        auto* only = editor->findChild<QCheckBox*>(QStringLiteral("selectedNodeOnly"));
+        QCOMPARE(only->text(), QStringLiteral("Selected node only"));
+        list->setCurrentItem(list->topLevelItem(2)->child(0)->child(1));  // head rotation Y
+        only->setChecked(true);
+        auto labels = shownLabels(*editor->view());
+        QCOMPARE(labels.size(), std::size_t(4));
+        for (const QString& l : labels) QVERIFY(l.startsWith(QStringLiteral("head")));
+        list->setCurrentItem(list->topLevelItem(0));
+        labels = shownLabels(*editor->view());
+        QCOMPARE(labels.size(), std::size_t(3));
+        QVERIFY(labels[0].startsWith(QStringLiteral("lower_arm")));
+    }
+
+    void visibilityAndSoloToggles()
+    {
+        QTreeWidget* list = editor->channelList();
+        // Unchecking V on a track row hides its three curves.
+        list->topLevelItem(0)->child(0)->setCheckState(1, Qt::Unchecked);
+        QCOMPARE(shownLabels(*editor->view()).size(), std::size_t(7));
+        // Solo on one component shows only it.
+        list->topLevelItem(1)->child(0)->child(2)->setCheckState(3, Qt::Checked);
+        const auto labels = shownLabels(*editor->view());
+        QCOMPARE(labels.size(), std::size_t(1));
+        QCOMPARE(labels[0], QStringLiteral("upper_arm · euler (XYZ) Z"));
+        // Lock makes a channel read-only for the view's edits.
+        list->topLevelItem(1)->child(0)->child(2)->setCheckState(2, Qt::Checked);
+        QVERIFY(editor->view()->channels()[5].locked);
+        QVERIFY(findRow(list, QStringLiteral("W")));
+    }
+
+    void numericEntryEditsTheSelectedKeyInDegrees()
+    {
+        Selection s;
+        s.add({0, 1, KeyPart::Key});  // lower_arm X, key 1
+        editor->view()->setSelection(s);
+        auto* value = editor->findChild<QLineEdit*>(QStringLiteral("field1"));
+        auto* time = editor->findChild<QLineEdit*>(QStringLiteral("field0"));
+        QVERIFY(value && value->isEnabled());
+        const Key before = curveAt(history->current(), {0, 0, 0}).keys[1];
+        // Shown in degrees, to 10 significant digits.
+        QVERIFY(std::abs(value->text().toDouble() - before.value * 180 / std::numbers::pi) < 1e-8);
+        value->selectAll();
+        QTest::keyClicks(value, QStringLiteral("45"));
+        QTest::keyClick(value, Qt::Key_Return);
+        Key k = curveAt(history->current(), {0, 0, 0}).keys[1];
+        QVERIFY(std::abs(k.value - std::numbers::pi / 4) < 1e-12);
+        QCOMPARE(k.time, before.time);
+        time->selectAll();
+        QTest::keyClicks(time, QStringLiteral("0.625"));
+        QTest::keyClick(time, Qt::Key_Return);
+        k = curveAt(history->current(), {0, 0, 0}).keys[1];
+        QCOMPARE(k.time, 0.625);
+        QCOMPARE(history->size(), std::size_t(3));  // one entry per field
+    }
+};
+
+QTEST_MAIN(CurveEditorTest)
+#include "curve_editor_test.moc"
