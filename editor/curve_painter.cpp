@@ -64,12 +64,17 @@ void paintCurve(QPainter& p, const CurveScene& s, const Channel& ch, int width, 
 // spans directly, which is far cheaper than stroking 100,000 outlines).
 // Integer rectangles: the raster engine fills them without the transform and
 // normalisation QRectF takes per rectangle (half the cost of painting 100,000 keys).
+// Beyond this many squares the keys form a band where outlines are noise: one pass only.
+constexpr std::size_t kOutlinedSquares = 4000;
+
 void fillSquares(QPainter& p, std::vector<QRect>& rects, const QColor& colour)
 {
     p.setPen(Qt::NoPen);
-    p.setBrush(QColor(10, 10, 10));
-    p.drawRects(rects.data(), static_cast<int>(rects.size()));
-    for (QRect& r : rects) r.adjust(1, 1, -1, -1);
+    if (rects.size() <= kOutlinedSquares) {
+        p.setBrush(QColor(10, 10, 10));
+        p.drawRects(rects.data(), static_cast<int>(rects.size()));
+        for (QRect& r : rects) r.adjust(1, 1, -1, -1);
+    }
     p.setBrush(colour);
     p.drawRects(rects.data(), static_cast<int>(rects.size()));
 }
@@ -112,19 +117,30 @@ private:
 void paintKeys(QPainter& p, const CurveScene& s, QRect area)
 {
     CellGrid grid(area);
-    std::vector<QRect> rects;
+    std::vector<QRect> sparse, dense;
     const double tLo = s.view.timeAt(-4), tHi = s.view.timeAt(area.width() + 4);
     for (std::size_t c = 0; c < s.channels->size(); ++c) {
         if (!(*s.shown)[c]) continue;
         const Channel& channel = (*s.channels)[c];
         const ChannelKeys keys(*s.doc, channel);
-        for (std::size_t k = keys.lowerBound(tLo); k < keys.size() && keys.time(k) <= tHi; ++k) {
+        const std::size_t first = keys.lowerBound(tLo), last = keys.lowerBound(tHi);
+        // More than one key per 4 pixels of width: the keys would hide their curve, so
+        // they become small dots in the curve's colour (zoom in to see them as keys).
+        const bool crowded = (last - first) * 4 > static_cast<std::size_t>(area.width());
+        std::vector<QRect>& out = crowded ? dense : sparse;
+        for (std::size_t k = first; k < keys.size() && keys.time(k) <= tHi; ++k) {
             const double x = s.view.x(keys.time(k)), y = s.view.y(channel.toDisplay(keys.value(k)));
             if (y < -4 || y > area.height() + 4) continue;
-            if (grid.take(x, y)) rects.push_back(square(x, y, 5));
+            if (grid.take(x, y)) out.push_back(square(x, y, crowded ? 3 : 5));
+        }
+        if (crowded) {
+            p.setPen(Qt::NoPen);
+            p.setBrush(channel.colour.lighter(140));
+            p.drawRects(dense.data(), static_cast<int>(dense.size()));
+            dense.clear();
         }
     }
-    fillSquares(p, rects, kKey);
+    fillSquares(p, sparse, kKey);
 }
 
 // Selected keys, and the handles of keys that show them, with the same per-cell culling

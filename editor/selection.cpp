@@ -28,7 +28,8 @@ void Selection::toggle(const KeyId& id)
 
 void Selection::set(std::vector<KeyId> ids)
 {
-    std::sort(ids.begin(), ids.end());
+    // A drag hands back its keys in order on every mouse move: skip the sort then.
+    if (!std::is_sorted(ids.begin(), ids.end())) std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     items_ = std::move(ids);
 }

@@ -103,35 +103,41 @@ std::vector<std::size_t> placeKeys(std::vector<K>& keys, const std::vector<std::
     std::vector<double> placedTimes;
     for (const K& k : placed) placedTimes.push_back(k.time);
     const auto earlier = [](const Tagged& a, const Tagged& b) { return a.key.time < b.key.time; };
-    // The keys that stay are already in time order: sort only the placed ones and merge,
-    // O(n) in the curve instead of sorting it all (a drag of 10,000 keys calls this on
-    // every mouse move). Both steps are stable, so among equal times the keys that stay
-    // come first and the placed keys after, in the order given.
-    std::vector<Tagged> stays, moved;
-    stays.reserve(keys.size() - indices.size());
+    // The keys that stay are already in time order: sort only the placed ones and merge
+    // them in, O(n) in the curve instead of sorting it all (a drag of 10,000 keys calls
+    // this on every mouse move). The sort is stable and the merge takes a key that stays
+    // first at an equal time, so among equal times the keys that stay come first and the
+    // placed keys after, in the order given; then the later key at a time wins.
+    std::vector<Tagged> moved;
     moved.reserve(placed.size());
-    for (std::size_t i = 0; i < keys.size(); ++i)
-        if (!moving[i]) stays.push_back({keys[i], kStays});
     for (std::size_t i = 0; i < placed.size(); ++i) moved.push_back({std::move(placed[i]), i});
     if (!std::is_sorted(moved.begin(), moved.end(), earlier)) std::stable_sort(moved.begin(), moved.end(), earlier);
-    std::vector<Tagged> all(stays.size() + moved.size());
-    std::merge(std::make_move_iterator(stays.begin()), std::make_move_iterator(stays.end()),
-               std::make_move_iterator(moved.begin()), std::make_move_iterator(moved.end()), all.begin(), earlier);
-    std::vector<Tagged> merged;
-    merged.reserve(all.size());
-    for (Tagged& t : all) {
-        if (!merged.empty() && merged.back().key.time == t.key.time) {
-            merged.back() = std::move(t);  // the later one, a placed key where there is one, wins
-            continue;
-        }
-        merged.push_back(std::move(t));
-    }
     std::vector<std::size_t> result(placed.size(), kStays);
-    keys.clear();
-    for (std::size_t i = 0; i < merged.size(); ++i) {
-        if (merged[i].tag != kStays) result[merged[i].tag] = i;
-        keys.push_back(std::move(merged[i].key));
+    std::vector<K> out;
+    out.reserve(keys.size());
+    std::size_t lastTag = kStays;
+    auto emit = [&](K&& key, std::size_t tag) {
+        if (!out.empty() && out.back().time == key.time) {
+            if (lastTag != kStays) result[lastTag] = kStays;  // a placed key lost its place
+            out.back() = std::move(key);
+        } else {
+            out.push_back(std::move(key));
+        }
+        lastTag = tag;
+        if (tag != kStays) result[tag] = out.size() - 1;
+    };
+    std::size_t s = 0, j = 0;  // next key that stays, next placed key
+    for (;;) {
+        while (s < keys.size() && moving[s]) ++s;
+        if (s < keys.size() && (j == moved.size() || !(moved[j].key.time < keys[s].time)))
+            emit(std::move(keys[s++]), kStays);
+        else if (j < moved.size()) {
+            emit(std::move(moved[j].key), moved[j].tag);
+            ++j;
+        } else
+            break;
     }
+    keys = std::move(out);
     // Two placed keys on one time: the one given first lost its place to the other.
     for (std::size_t i = 0; i < result.size(); ++i)
         if (result[i] == kStays) {
@@ -285,10 +291,11 @@ MoveResult moveKeys(Document doc, CurveRef ref, const std::vector<std::size_t>& 
     requireFinite(dt, "time offset");
     requireFinite(dv, "value offset");
     const Curve& original = curveAt(doc, ref);
+    const std::string at = where(ref);  // once, not a string per key moved
     std::vector<Key> placed;
     placed.reserve(indices.size());
     for (std::size_t index : indices) {
-        checkIndex(original.keys, index, where(ref));
+        checkIndex(original.keys, index, at);
         Key k = original.keys[index];
         k.time += dt;
         k.value += dv;
@@ -296,7 +303,7 @@ MoveResult moveKeys(Document doc, CurveRef ref, const std::vector<std::size_t>& 
         placed.push_back(k);
     }
     Curve& curve = editCurve(doc, ref);
-    std::vector<std::size_t> newIndices = placeKeys(curve.keys, indices, std::move(placed), where(ref));
+    std::vector<std::size_t> newIndices = placeKeys(curve.keys, indices, std::move(placed), at);
     updateTangents(curve);
     return {std::move(doc), std::move(newIndices)};
 }
