@@ -116,7 +116,6 @@ void CurveEditor::documentChanged()
 
 void CurveEditor::rebuildList()
 {
-    filling_ = true;
     list_->clear();
     const auto& channels = view_->channels();
     QTreeWidgetItem* node = nullptr;
@@ -144,32 +143,26 @@ void CurveEditor::rebuildList()
         item->setToolTip(kName, ch.label());
         toggles(item, ch.visible, ch.locked, ch.solo);
     }
-    filling_ = false;
     applyFilter();
 }
 
+// Also called for every check state the list sets itself while it is filled: a row whose
+// state already matches its channel changes nothing, so no guard flag is needed.
 void CurveEditor::listItemChanged(QTreeWidgetItem* item, int column)
 {
-    if (filling_ || column == kName) return;
-    const bool on = item->checkState(column) == Qt::Checked;
-    filling_ = true;
-    // A track row sets its components.
-    std::vector<QTreeWidgetItem*> rows;
-    if (item->childCount() == 0)
-        rows.push_back(item);
-    else
-        for (int i = 0; i < item->childCount(); ++i) {
-            item->child(i)->setCheckState(column, on ? Qt::Checked : Qt::Unchecked);
-            rows.push_back(item->child(i));
-        }
-    filling_ = false;
-    auto& channels = view_->channels();
-    for (QTreeWidgetItem* row : rows) {
-        const QVariant index = row->data(kName, kChannelRole);
-        if (!index.isValid()) continue;
-        Channel& ch = channels[index.toULongLong()];
-        (column == kVisible ? ch.visible : column == kLocked ? ch.locked : ch.solo) = on;
+    if (column == kName) return;
+    const Qt::CheckState state = item->checkState(column);
+    if (item->childCount() > 0) {
+        // A track row sets its components (each comes back here).
+        for (int i = 0; i < item->childCount(); ++i) item->child(i)->setCheckState(column, state);
+        return;
     }
+    const QVariant index = item->data(kName, kChannelRole);
+    if (!index.isValid()) return;
+    Channel& ch = view_->channels()[index.toULongLong()];
+    bool& toggle = column == kVisible ? ch.visible : column == kLocked ? ch.locked : ch.solo;
+    if (toggle == (state == Qt::Checked)) return;
+    toggle = state == Qt::Checked;
     view_->channelsChanged();
 }
 
@@ -202,7 +195,6 @@ void CurveEditor::applyFilter()
 
 void CurveEditor::showSelectedKey()
 {
-    filling_ = true;
     const auto& sel = view_->selection();
     const auto& channels = view_->channels();
     const Key* key = nullptr;
@@ -220,12 +212,14 @@ void CurveEditor::showSelectedKey()
         fields_[i]->setEnabled(key != nullptr);
         fields_[i]->setText(key ? QString::number(values[i], 'g', 10) : QString());
     }
-    filling_ = false;
 }
 
 void CurveEditor::fieldEdited(int field)
 {
-    if (filling_ || view_->selection().empty()) return;
+    // editingFinished also comes on focus loss: only text the user typed is applied (setText
+    // clears isModified), so the 10 digits shown never round a key that was not edited.
+    if (view_->selection().empty() || !fields_[field]->isModified()) return;
+    fields_[field]->setModified(false);
     bool ok = false;
     const double v = fields_[field]->text().toDouble(&ok);
     if (!ok) return showSelectedKey();

@@ -45,7 +45,6 @@ private:
     QCheckBox* selectedNodeOnly_ = nullptr;
     QCheckBox* normalised_ = nullptr;
     QLineEdit* fields_[4] = {};
-    bool filling_ = false;  // the list or fields are being filled from the model, not edited
 };
 
 }  // namespace kinema::editor

@@ -117,6 +117,9 @@ private slots:
         auto* time = editor->findChild<QLineEdit*>(QStringLiteral("field0"));
         QVERIFY(value && value->isEnabled());
         const Key before = curveAt(history->current(), {0, 0, 0}).keys[1];
+        // Enter on a field the user did not change pushes nothing, though it shows 10 digits.
+        QTest::keyClick(value, Qt::Key_Return);
+        QCOMPARE(history->size(), std::size_t(1));
         // Shown in degrees, to 10 significant digits.
         QVERIFY(std::abs(value->text().toDouble() - before.value * 180 / std::numbers::pi) < 1e-8);
         value->selectAll();

@@ -241,6 +241,7 @@ private slots:
         const QPoint hp = px(v, ht, hv);
         // Drag straight up by 30 px: the handle's value rises by 0.3 at the same time.
         drag(view, hp, hp + QPoint(0, -30));
+        QVERIFY(view->selection().contains({0, 1, KeyPart::OutHandle}));  // handles are selectable
         const Key& k = curveAt(history->current(), kX).keys[1];
         const double pressT = v.timeAt(hp.x()), pressV = v.valueAt(hp.y()) + 0.3;
         const double expected = (pressV - 0.5) / (pressT - 1);
