@@ -334,8 +334,8 @@ void CurveView::mouseMoveEvent(QMouseEvent* event)
         break;
     }
     case Gesture::Handle: {
-        if (!dragStarted_) break;
         const Channel& ch = channels_[grabbed_.channel];
+        if (!dragStarted_ || !ch.editable()) break;  // a locked channel's handle: no undo entry
         const bool broken = (event->modifiers() | pressModifiers_) & Qt::ControlModifier;
         const QPointF to(view_.timeAt(pos.x()), view_.valueAt(pos.y()));
         try {

@@ -3,6 +3,8 @@
 // scale (pixel delta / pixels per unit) or the model's own evaluation of an unchanged
 // copy of the curve.
 #include <QApplication>
+#include <QMenu>
+#include <QTimer>
 #include <QWheelEvent>
 #include <QtTest>
 
@@ -451,6 +453,49 @@ private slots:
         drag(view, px(v, 1, 0.5), px(v, 1, 0.5) + QPoint(40, -30));
         QVERIFY(history->current() == original);
         QCOMPARE(history->size(), std::size_t(1));
+    }
+
+    void lockedHandlesDoNotMove()
+    {
+        const ViewTransform v = testTransform();
+        QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, px(v, 1, 0.5));
+        view->channels()[0].locked = true;
+        view->channelsChanged();
+        const Key before = curveAt(history->current(), kX).keys[1];
+        const QPoint hp = px(v, 1 + 1.0 / 3, 0.5 + before.outSlope / 3);
+        drag(view, hp, hp + QPoint(0, -30));
+        QVERIFY(history->current() == original);
+        QCOMPARE(history->size(), std::size_t(1));
+    }
+
+    void contextMenuSetsTheTangentMode()
+    {
+        const ViewTransform v = testTransform();
+        QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, px(v, 2, -0.5));
+        // The menu is modal: pick "Tangent mode > Linear" as soon as it shows.
+        bool picked = false;
+        QTimer::singleShot(0, [&picked] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu) return;
+            for (QAction* a : menu->actions())
+                if (a->menu() && a->text() == QStringLiteral("Tangent mode"))
+                    for (QAction* m : a->menu()->actions())
+                        if (m->text() == QStringLiteral("Linear")) {
+                            m->trigger();
+                            picked = true;
+                        }
+            menu->close();
+        });
+        const QPoint at = px(v, 2, -0.5);
+        QContextMenuEvent event(QContextMenuEvent::Mouse, at, view->mapToGlobal(at));
+        QApplication::sendEvent(view, &event);
+        QVERIFY(picked);
+        const Key& k = curveAt(history->current(), kX).keys[2];
+        QCOMPARE(k.tangentMode, TangentMode::Linear);
+        // Linear tangents: the secants of the two segments, (-0.5 - 0.5) / 1 and (0.25 + 0.5) / 1.
+        QCOMPARE(k.inSlope, -1.0);
+        QCOMPARE(k.outSlope, 0.75);
+        QCOMPARE(history->size(), std::size_t(2));
     }
 
     void soloShowsOnlySoloedChannels()
