@@ -357,6 +357,13 @@ void CurveView::mouseReleaseEvent(QMouseEvent* event)
     gesture_ = Gesture::None;
     if (g == Gesture::Keys || g == Gesture::Handle) {
         keyDrag_.reset();
+        // A plain click on a key that was already selected (kept for a possible drag of
+        // the whole selection) selects only it, as in Blender and Maya.
+        if (!dragStarted_ && g == Gesture::Keys && !(pressModifiers_ & (Qt::ShiftModifier | Qt::ControlModifier))) {
+            selection_.clear();
+            selection_.add(grabbed_);
+            emit selectionChanged();
+        }
         if (dragStarted_) {
             history_.commit();
             normalise(channels_, doc(), normalised_);  // frozen during the drag

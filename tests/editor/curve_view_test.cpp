@@ -208,6 +208,12 @@ private slots:
         QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, px(v, 1, 0.5));
         QCOMPARE(view->selection().size(), std::size_t(1));
         QVERIFY(view->selection().contains({0, 1, KeyPart::Key}));
+        // A plain click on one of several selected keys selects only it.
+        QTest::mouseClick(view, Qt::LeftButton, Qt::ShiftModifier, px(v, 2, -0.5));
+        QCOMPARE(view->selection().size(), std::size_t(2));
+        QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, px(v, 2, -0.5));
+        QCOMPARE(view->selection().size(), std::size_t(1));
+        QVERIFY(view->selection().contains({0, 2, KeyPart::Key}));
         QTest::keyClick(view, Qt::Key_A);
         // 4 translation keys and 2 rotation keys (the rotation curve is off screen but shown).
         QCOMPARE(view->selection().size(), std::size_t(6));
