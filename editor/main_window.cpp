@@ -79,6 +79,7 @@ bool MainWindow::openFile(const QString& path)
         history_ = History(std::move(doc));
         path_ = path;
         clip_ = -1;
+        curves_->setClip(-1);  // nothing of the previous document's view carries over
         refresh();
         if (tree_->topLevelItemCount() > 0) tree_->setCurrentItem(tree_->topLevelItem(0));
         statusBar()->showMessage(tr("Opened %1").arg(path));
