@@ -11,6 +11,8 @@ int runInfo(const std::vector<std::string>& args);
 int runSample(const std::vector<std::string>& args);
 int runImport(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
+int runDiagnose(const std::vector<std::string>& args);
+int runFix(const std::vector<std::string>& args);
 
 struct LoadOptions {
     bool allowOutsideUris = false;  // --allow-outside-uris

@@ -20,6 +20,8 @@ commands:
   import IN.gltf|IN.glb -o DOC.kinema                  a glTF file into a document
   export IN -o OUT.glb|OUT.gltf|OUT.json [--mode cubic|linear|step] [--fps N] [--tolerance DEG]
          [--clip NAME] [--format gltf|three-json] [--json]      glTF, or three.js AnimationClip JSON
+  diagnose FILE [--json]                               rotation problems other tools exported
+  fix IN -o OUT(.kinema|.glb|.gltf) [--only KIND,...] [--json]   repair them (docs/ROTATION-REPAIR.md)
 FILE and IN may be .kinema, .gltf or .glb.
 )";
 }
@@ -38,6 +40,8 @@ int main(int argc, char** argv)
         if (command == "sample") return kinema::cli::runSample(args);
         if (command == "import") return kinema::cli::runImport(args);
         if (command == "export") return kinema::cli::runExport(args);
+        if (command == "diagnose") return kinema::cli::runDiagnose(args);
+        if (command == "fix") return kinema::cli::runFix(args);
         std::cerr << "kinema-cli: unknown command \"" << command << "\"\n" << kHelp;
         return 2;
     } catch (const kinema::cli::UsageError& e) {

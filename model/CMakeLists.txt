@@ -2,6 +2,7 @@
 # GLM only: no Qt, so every model test runs without a display.
 add_library(kinema_model STATIC
   clip.cpp curve.cpp document.cpp edits.cpp evaluate.cpp history.cpp quat_curve.cpp
-  rotation.cpp scene.cpp tangents.cpp track.cpp validate.cpp)
+  rotation.cpp rotation_fit.cpp scene.cpp
+  diagnose.cpp repair.cpp repair_convert.cpp repair_plan.cpp repair_util.cpp tangents.cpp track.cpp validate.cpp)
 target_include_directories(kinema_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinema_model PUBLIC glm::glm PRIVATE kinema_warnings)

@@ -7,6 +7,7 @@
 
 #include "model/evaluate.h"
 #include "model/rotation.h"
+#include "model/rotation_fit.h"
 
 namespace kinema::gltf {
 
@@ -14,7 +15,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRampSeconds = 1e-3;  // how long a step among cubic segments ramps
-constexpr double kMaxQuatStep = kPi / 2;  // keys further apart than this get a key between
+// Keys 90 degrees or more apart get a key between: the shared code splits above its
+// bound, and the largest double below pi/2 makes that ">= pi/2".
+const double kMaxQuatStep = std::nextafter(kPi / 2, 0.0);
 
 // Key times are doubles in the document and float32 in the file. A key where the value
 // steps (STEP keys, the end of a ramp) is rounded down, so that at the document's key time
@@ -30,52 +33,6 @@ std::vector<float> fileTimes(const std::vector<double>& times, const std::vector
         out.push_back(f);
     }
     return out;
-}
-
-// One curve around time t: the value (right-continuous), the left limit, and the one-sided
-// slopes d/dt. Only a constant segment can make value != leftValue (a step at its end key).
-struct Probe {
-    double value = 0, leftValue = 0, left = 0, right = 0;
-};
-
-Probe probe(const Curve& curve, double t, double rest)
-{
-    const auto& keys = curve.keys;
-    Probe p;
-    if (keys.empty()) {
-        p.value = p.leftValue = rest;
-        return p;
-    }
-    p.value = evaluate(curve, t);
-    p.leftValue = p.value;
-    const std::size_t n = keys.size();
-    if (n < 2) return p;
-    if (t >= keys.front().time && t < keys.back().time) p.right = segmentSlope(keys, segmentAt(keys, t), t);
-    if (t > keys.front().time && t <= keys.back().time) {
-        // The segment that ends at or contains t from the left.
-        auto it = std::lower_bound(keys.begin(), keys.end(), t, [](const Key& k, double time) { return k.time < time; });
-        const std::size_t k = static_cast<std::size_t>(it - keys.begin()) - 1;
-        p.left = segmentSlope(keys, k, t);
-        if (keys[k].interpolation == Interpolation::Constant) p.leftValue = keys[k].value;
-    }
-    return p;
-}
-
-std::vector<double> mergedKeyTimes(const Track& track)
-{
-    std::set<double> times;
-    for (const auto& c : track.curves)
-        for (const Key& k : c->keys) times.insert(k.time);
-    for (const QuatKey& k : track.rotation->keys) times.insert(k.time);
-    return {times.begin(), times.end()};
-}
-
-bool allSegments(const Track& track, Interpolation interpolation)
-{
-    for (const auto& c : track.curves)
-        for (std::size_t k = 0; k + 1 < c->keys.size(); ++k)
-            if (c->keys[k].interpolation != interpolation) return false;
-    return true;
 }
 
 std::vector<double> restComponents(const Track& track, const Node& node)
@@ -94,44 +51,6 @@ std::vector<double> restComponents(const Track& track, const Node& node)
     }
     default: return std::vector<double>(track.curves.size(), 0.0);
     }
-}
-
-// Where a curve steps (its left limit differs from its value), a key just before the step
-// lets CUBICSPLINE/LINEAR ramp over a millisecond instead of the whole segment.
-struct Timeline {
-    std::vector<double> times;
-    std::vector<char> rampEnd;  // times[i] ends a ramp that starts at times[i - 1]
-};
-
-Timeline withRamps(const Track& track, const std::vector<double>& rest, std::vector<double> times, std::vector<std::string>& notes)
-{
-    Timeline tl;
-    for (std::size_t i = 0; i < times.size(); ++i) {
-        const double t = times[i];
-        bool steps = false;
-        for (std::size_t c = 0; c < track.curves.size(); ++c) {
-            const Probe p = probe(*track.curves[c], t, rest[c]);
-            if (p.leftValue != p.value) steps = true;
-        }
-        if (steps && i > 0) {
-            const double previous = tl.times.back();
-            // A float32 time, as the file stores it, so that the ramp's first key (the curve's
-            // value and slopes there) sits where the curve has them.
-            const double start = static_cast<double>(static_cast<float>(t - std::min(kRampSeconds, (t - previous) / 4)));
-            if (start > previous && start < t) {
-                tl.times.push_back(start);
-                tl.rampEnd.push_back(0);
-                notes.push_back("a step at " + std::to_string(t) + " s cannot be written exactly; it ramps over the " +
-                                std::to_string(t - start) + " s before it");
-            }
-            tl.times.push_back(t);
-            tl.rampEnd.push_back(1);
-            continue;
-        }
-        tl.times.push_back(t);
-        tl.rampEnd.push_back(0);
-    }
-    return tl;
 }
 
 // Which of `keys` (a superset of the timeline's times) end a ramp.
@@ -218,64 +137,6 @@ SamplerData buildVector(const Track& track, const Node& node, const SamplerOptio
 }
 
 // --- rotations ---
-Quat axisQuat(int axis, double angle)
-{
-    Quat q{0, 0, 0, std::cos(angle / 2)};
-    (axis == 0 ? q.x : axis == 1 ? q.y : q.z) = std::sin(angle / 2);
-    return q;
-}
-
-Quat axisQuatDerivative(int axis, double angle)
-{
-    Quat q{0, 0, 0, -std::sin(angle / 2) / 2};
-    (axis == 0 ? q.x : axis == 1 ? q.y : q.z) = std::cos(angle / 2) / 2;
-    return q;
-}
-
-std::array<int, 3> axesOf(EulerOrder order)
-{
-    const std::string_view s = toString(order);
-    return {s[0] - 'X', s[1] - 'X', s[2] - 'X'};
-}
-
-// d/dt of quatFromEuler(e(t)): q = qA * qB * qC for order "ABC" (intrinsic, as three.js).
-Quat eulerQuatDerivative(const glm::dvec3& e, const glm::dvec3& de, EulerOrder order)
-{
-    const auto ax = axesOf(order);
-    Quat q[3], d[3];
-    for (int i = 0; i < 3; ++i) {
-        q[i] = axisQuat(ax[static_cast<std::size_t>(i)], e[ax[static_cast<std::size_t>(i)]]);
-        d[i] = axisQuatDerivative(ax[static_cast<std::size_t>(i)], e[ax[static_cast<std::size_t>(i)]]) * de[ax[static_cast<std::size_t>(i)]];
-    }
-    return multiply(multiply(d[0], q[1]), q[2]) + multiply(multiply(q[0], d[1]), q[2]) + multiply(multiply(q[0], q[1]), d[2]);
-}
-
-Quat hermiteQuat(const Quat& a, const Quat& outA, const Quat& b, const Quat& inB, double td, double s)
-{
-    return normalize(Quat{hermite(a.x, outA.x, b.x, inB.x, td, s), hermite(a.y, outA.y, b.y, inB.y, td, s),
-                          hermite(a.z, outA.z, b.z, inB.z, td, s), hermite(a.w, outA.w, b.w, inB.w, td, s)});
-}
-
-struct RotKey {
-    double t;
-    Quat q, in, out;
-};
-
-// Keys on one hemisphere: each key's dot with the previous one is >= 0; a negated key
-// has its tangents negated with it, which is the same rotation curve.
-int hemisphere(std::vector<RotKey>& keys)
-{
-    int flips = 0;
-    for (std::size_t i = 1; i < keys.size(); ++i)
-        if (dot(keys[i - 1].q, keys[i].q) < 0) {
-            keys[i].q = -keys[i].q;
-            keys[i].in = -keys[i].in;
-            keys[i].out = -keys[i].out;
-            ++flips;
-        }
-    return flips;
-}
-
 SamplerData writeRotation(const std::vector<RotKey>& keys, Interpolation interpolation, const std::vector<char>& roundDown = {})
 {
     SamplerData out;
@@ -299,28 +160,10 @@ SamplerData writeRotation(const std::vector<RotKey>& keys, Interpolation interpo
 std::vector<RotKey> densify(std::vector<RotKey> keys, const std::function<Quat(double)>& exact, std::vector<std::string>& notes,
                             const std::vector<char>& rampEnd)
 {
-    std::vector<RotKey> out;
     int added = 0;
-    std::function<void(const RotKey&, const RotKey&, int)> split = [&](const RotKey& a, const RotKey& b, int depth) {
-        if (depth < 24 && angleBetween(a.q, b.q) >= kMaxQuatStep) {
-            const double m = (a.t + b.t) / 2;
-            if (m > a.t && m < b.t) {
-                RotKey mid{m, exact(m), {}, {}};
-                if (dot(mid.q, a.q) < 0) mid.q = -mid.q;
-                ++added;
-                split(a, mid, depth + 1);
-                out.push_back(mid);
-                split(mid, b, depth + 1);
-                return;
-            }
-        }
-    };
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-        if (i > 0 && !(i < rampEnd.size() && rampEnd[i])) split(out.back(), keys[i], 0);
-        out.push_back(keys[i]);
-    }
+    keys = kinema::densify(std::move(keys), exact, kMaxQuatStep, rampEnd, added);
     if (added) notes.push_back(std::to_string(added) + " keys added where rotations were 90 degrees or more apart, so slerp follows the authored path");
-    return out;
+    return keys;
 }
 
 SamplerData buildEuler(const Track& track, const Node& node, const SamplerOptions& options)
@@ -360,69 +203,9 @@ SamplerData buildEuler(const Track& track, const Node& node, const SamplerOption
 
     // CUBICSPLINE from the Euler motion: exact values and derivatives at every key, and
     // keys added until Hermite-then-normalise follows the Euler motion within tolerance.
-    const Timeline tl = withRamps(track, rest, times, notes);
-    auto key = [&](double t) {
-        glm::dvec3 e, left, right;
-        for (int c = 0; c < 3; ++c) {
-            const Probe p = probe(*track.curves[static_cast<std::size_t>(c)], t, rest[static_cast<std::size_t>(c)]);
-            e[c] = p.value;
-            left[c] = p.left;
-            right[c] = p.right;
-        }
-        return RotKey{t, quatFromEuler(e, track.order), eulerQuatDerivative(e, left, track.order),
-                      eulerQuatDerivative(e, right, track.order)};
-    };
-    std::vector<RotKey> keys;
-    for (double t : tl.times) keys.push_back(key(t));
-    // A ramp is a straight chord between its two keys (same hemisphere first).
-    for (std::size_t i = 1; i < keys.size(); ++i) {
-        if (!tl.rampEnd[i]) continue;
-        if (dot(keys[i - 1].q, keys[i].q) < 0) {
-            keys[i].q = -keys[i].q;
-            keys[i].in = -keys[i].in;
-            keys[i].out = -keys[i].out;
-        }
-        const double td = keys[i].t - keys[i - 1].t;
-        const Quat chord = (keys[i].q + -keys[i - 1].q) * (1 / td);
-        keys[i - 1].out = chord;
-        keys[i].in = chord;
-    }
-    const double tolerance = options.toleranceDegrees * kPi / 180;
-    std::vector<RotKey> refined;
-    int added = 0;
-    std::function<void(const RotKey&, const RotKey&, int)> refine = [&](const RotKey& a, const RotKey& b, int depth) {
-        const double td = b.t - a.t;
-        double worst = 0;
-        Quat bq = b.q, bin = b.in;
-        if (dot(a.q, bq) < 0) {
-            bq = -bq;
-            bin = -bin;
-        }
-        for (int s = 1; s < 32; ++s) {
-            const double t = a.t + td * s / 32;
-            worst = std::max(worst, angleBetween(exact(t), hermiteQuat(a.q, a.out, bq, bin, td, s / 32.0)));
-        }
-        // Half the tolerance here leaves room for float32 rounding and for samples between these.
-        if (depth < 24 && (worst > tolerance / 2 || angleBetween(a.q, b.q) >= kMaxQuatStep)) {
-            const double m = (a.t + b.t) / 2;
-            if (m > a.t && m < b.t) {
-                RotKey mid = key(m);
-                ++added;
-                refine(a, mid, depth + 1);
-                refined.push_back(mid);
-                refine(mid, b, depth + 1);
-            }
-        }
-    };
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-        if (i > 0 && !tl.rampEnd[i]) refine(refined.back(), keys[i], 0);
-        refined.push_back(keys[i]);
-    }
-    if (added) notes.push_back(std::to_string(added) + " keys added so the quaternion curve follows the Euler motion within " +
-                               std::to_string(options.toleranceDegrees) + " degrees");
-    hemisphere(refined);
-    SamplerData out = writeRotation(refined, Interpolation::Cubic, rampEnds(refined, tl));
-    out.notes = std::move(notes);
+    EulerFit fit = fitEulerCubic(track, rest, options.toleranceDegrees, kMaxQuatStep);
+    SamplerData out = writeRotation(fit.keys, Interpolation::Cubic, fit.rampEnd);
+    out.notes = std::move(fit.notes);
     return out;
 }
 
@@ -481,15 +264,6 @@ SamplerData buildQuat(const Track& track, const SamplerOptions& options)
     SamplerData out = writeRotation(keys, interpolation);
     out.notes = std::move(notes);
     return out;
-}
-
-// The angle between two rotations from the chord |a - b| (q and -q agree): acos near 1
-// cannot resolve angles below ~1e-7 rad, the chord can.
-double preciseAngle(const Quat& a, const Quat& b)
-{
-    const Quat na = normalize(a), nb = normalize(b);
-    const Quat d = dot(na, nb) < 0 ? na + nb : na + -nb;
-    return 4 * std::asin(std::min(1.0, norm(d) / 2));
 }
 
 }  // namespace

@@ -1,0 +1,332 @@
+#include "model/repair.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "model/evaluate.h"
+#include "model/repair_util.h"
+#include "model/rotation_fit.h"
+#include "model/tangents.h"
+
+namespace kinema {
+
+using namespace repair_detail;
+
+namespace {
+
+constexpr double kDegree = kPi / 180;
+
+// The tracks an operation works on: the named ones (each must be one it applies to), or
+// every track it applies to.
+std::vector<TrackRef> chosen(const Document& doc, const RepairOptions& options, const std::function<bool(const Track&)>& applies,
+                             const char* operation)
+{
+    std::vector<TrackRef> out;
+    if (!options.tracks.empty()) {
+        for (const TrackRef& ref : options.tracks) {
+            if (!applies(trackAt(doc, ref)))
+                throw EditError(std::string(operation) + ": clip " + std::to_string(ref.clip) + " track " + std::to_string(ref.track) +
+                                " is not a track this repair works on");
+            out.push_back(ref);
+        }
+        return out;
+    }
+    for (std::size_t c = 0; c < doc.clips.size(); ++c)
+        for (std::size_t t = 0; t < doc.clips[c]->tracks.size(); ++t)
+            if (applies(*doc.clips[c]->tracks[t])) out.push_back({c, t});
+    return out;
+}
+
+void replaceTrack(Document& doc, TrackRef ref, Track track)
+{
+    Clip& clip = doc.clips[ref.clip].edit();
+    clip.tracks[ref.track] = std::move(track);
+}
+
+bool isQuat(const Track& t) { return t.kind == TrackKind::QuatRotation; }
+bool isEuler(const Track& t) { return t.kind == TrackKind::EulerRotation; }
+bool hasCurves(const Track& t) { return !t.curves.empty(); }
+
+double deviationOf(const Document& doc, const Track& before, const Track& after)
+{
+    if (isQuat(before) || isEuler(before)) return rotationDeviationDegrees(before, after, restRotation(doc, before));
+    return curveDeviation(before, after);
+}
+
+}  // namespace
+
+RepairResult hemisphereContinuity(Document doc, const RepairOptions& options)
+{
+    RepairResult result;
+    for (const TrackRef& ref : chosen(doc, options, isQuat, "hemisphere")) {
+        const Track& before = trackAt(doc, ref);
+        Track track = before;
+        QuatCurve curve = *track.rotation;
+        auto& keys = curve.keys;
+        RepairChange change{ref, "hemisphere", {}, 0, 0, ""};
+        std::size_t kept = 0;
+        for (std::size_t i = 1; i < keys.size(); ++i) {
+            if (dot(keys[i - 1].value, keys[i].value) >= 0) continue;
+            keys[i].value = -keys[i].value;
+            change.keys.push_back(i);
+            if (curve.interpolation != Interpolation::Cubic) {
+                keys[i].inTangent = -keys[i].inTangent;
+                keys[i].outTangent = -keys[i].outTangent;
+                continue;
+            }
+            // Negated with its key, a tangent must still point along the curve: towards the
+            // next key and away from the previous one. A file whose keys were negated
+            // without their tangents (sign-canonicalised) has them right un-negated.
+            const Quat& q = keys[i].value;
+            double along = dot(keys[i].inTangent, q + -keys[i - 1].value) / (keys[i].time - keys[i - 1].time);
+            if (i + 1 < keys.size()) {
+                const Quat next = dot(q, keys[i + 1].value) < 0 ? -keys[i + 1].value : keys[i + 1].value;
+                along += dot(keys[i].outTangent, next + -q) / (keys[i + 1].time - keys[i].time);
+            }
+            // `along` is for the tangents as stored; negated they would score -along.
+            if (along > 0) {
+                ++kept;
+            } else {
+                keys[i].inTangent = -keys[i].inTangent;
+                keys[i].outTangent = -keys[i].outTangent;
+            }
+        }
+        if (change.keys.empty()) continue;
+        track.rotation = std::move(curve);
+        change.maxDeviation = deviationOf(doc, before, track);
+        change.message = std::to_string(change.keys.size()) + " keys negated onto the previous key's hemisphere";
+        if (kept) change.message += "; " + std::to_string(kept) + " kept their tangents, which already pointed along the curve (keys sign-canonicalised without their tangents)";
+        replaceTrack(doc, ref, std::move(track));
+        result.changes.push_back(std::move(change));
+    }
+    result.doc = std::move(doc);
+    return result;
+}
+
+RepairResult normalizeQuaternions(Document doc, const RepairOptions& options)
+{
+    RepairResult result;
+    for (const TrackRef& ref : chosen(doc, options, isQuat, "normalize")) {
+        const Track& before = trackAt(doc, ref);
+        Track track = before;
+        QuatCurve curve = *track.rotation;
+        RepairChange change{ref, "normalize", {}, 0, 0, ""};
+        for (std::size_t k = 0; k < curve.keys.size(); ++k) {
+            QuatKey& key = curve.keys[k];
+            const double n = norm(key.value);
+            if (std::abs(n - 1) <= 1e-3) continue;
+            change.keys.push_back(k);
+            if (n == 0) {
+                key.value = Quat{};
+                continue;
+            }
+            key.value = key.value * (1 / n);
+            key.inTangent = key.inTangent * (1 / n);
+            key.outTangent = key.outTangent * (1 / n);
+        }
+        if (change.keys.empty()) continue;
+        track.rotation = std::move(curve);
+        change.maxDeviation = deviationOf(doc, before, track);
+        change.message = std::to_string(change.keys.size()) + " keys normalised (tangents scaled with them)";
+        replaceTrack(doc, ref, std::move(track));
+        result.changes.push_back(std::move(change));
+    }
+    result.doc = std::move(doc);
+    return result;
+}
+
+RepairResult eulerFilter(Document doc, const RepairOptions& options)
+{
+    RepairResult result;
+    for (const TrackRef& ref : chosen(doc, options, isEuler, "euler-filter")) {
+        const Track& before = trackAt(doc, ref);
+        Track track = before;
+        std::vector<Curve> curves;
+        for (const auto& c : track.curves) curves.push_back(*c);
+        RepairChange change{ref, "euler-filter", {}, 0, 0, ""};
+        const bool shared = curves.size() == 3 && !curves[0].keys.empty() &&
+                            std::all_of(curves.begin(), curves.end(), [&](const Curve& c) {
+                                if (c.keys.size() != curves[0].keys.size()) return false;
+                                for (std::size_t k = 0; k < c.keys.size(); ++k)
+                                    if (c.keys[k].time != curves[0].keys[k].time) return false;
+                                return true;
+                            });
+        auto shift = [&](Key& key, double value, std::size_t k) {
+            if (value == key.value) return;
+            key.value = value;
+            if (std::find(change.keys.begin(), change.keys.end(), k) == change.keys.end()) change.keys.push_back(k);
+        };
+        if (shared) {
+            glm::dvec3 previous(curves[0].keys[0].value, curves[1].keys[0].value, curves[2].keys[0].value);
+            for (std::size_t k = 1; k < curves[0].keys.size(); ++k) {
+                const glm::dvec3 e(curves[0].keys[k].value, curves[1].keys[k].value, curves[2].keys[k].value);
+                const glm::dvec3 best = closestEuler(e, previous, track.order);
+                for (int c = 0; c < 3; ++c) shift(curves[static_cast<std::size_t>(c)].keys[k], best[c], k);
+                previous = best;
+            }
+        } else {
+            // Blender's one-curve pass: each key within pi of the previous one, by whole turns.
+            for (Curve& c : curves)
+                for (std::size_t k = 1; k < c.keys.size(); ++k) {
+                    const double previous = c.keys[k - 1].value;
+                    shift(c.keys[k], c.keys[k].value + 2 * kPi * std::round((previous - c.keys[k].value) / (2 * kPi)), k);
+                }
+        }
+        if (change.keys.empty()) continue;
+        std::sort(change.keys.begin(), change.keys.end());
+        for (std::size_t c = 0; c < curves.size(); ++c) {
+            updateTangents(curves[c]);
+            track.curves[c] = std::move(curves[c]);
+        }
+        change.maxDeviation = deviationOf(doc, before, track);
+        change.message = std::to_string(change.keys.size()) + " keys moved to the equivalent angles closest to the previous key (order " +
+                         std::string(toString(track.order)) + ")";
+        replaceTrack(doc, ref, std::move(track));
+        result.changes.push_back(std::move(change));
+    }
+    result.doc = std::move(doc);
+    return result;
+}
+
+RepairResult degreesToRadians(Document doc, const RepairOptions& options)
+{
+    RepairResult result;
+    // By default only the tracks the heuristic flags: elsewhere this would break good data.
+    const auto applies = [&](const Track& t) { return isEuler(t) && (!options.tracks.empty() || looksLikeDegrees(t)); };
+    for (const TrackRef& ref : chosen(doc, options, applies, "degrees-to-radians")) {
+        const Track& before = trackAt(doc, ref);
+        Track track = before;
+        RepairChange change{ref, "degrees-to-radians", {}, 0, 0, ""};
+        std::size_t n = 0;
+        for (auto& c : track.curves) {
+            Curve curve = *c;
+            for (Key& k : curve.keys) {
+                k.value *= kDegree;
+                k.inSlope *= kDegree;
+                k.outSlope *= kDegree;
+            }
+            n = std::max(n, curve.keys.size());
+            c = std::move(curve);
+        }
+        for (std::size_t k = 0; k < n; ++k) change.keys.push_back(k);
+        change.maxDeviation = deviationOf(doc, before, track);
+        change.message = "angles and slopes multiplied by pi/180";
+        replaceTrack(doc, ref, std::move(track));
+        result.changes.push_back(std::move(change));
+    }
+    result.doc = std::move(doc);
+    return result;
+}
+
+RepairResult zeroEndTangents(Document doc, const RepairOptions& options)
+{
+    RepairResult result;
+    const auto applies = [](const Track& t) { return isQuat(t) || hasCurves(t); };
+    for (const TrackRef& ref : chosen(doc, options, applies, "zero-end-tangents")) {
+        const Track& before = trackAt(doc, ref);
+        Track track = before;
+        RepairChange change{ref, "zero-end-tangents", {}, 0, 0, ""};
+        auto mark = [&](std::size_t k) {
+            if (std::find(change.keys.begin(), change.keys.end(), k) == change.keys.end()) change.keys.push_back(k);
+        };
+        if (isQuat(track) && track.rotation->interpolation == Interpolation::Cubic && !track.rotation->keys.empty()) {
+            QuatCurve curve = *track.rotation;
+            if (!isZero(curve.keys.front().inTangent)) {
+                curve.keys.front().inTangent = {0, 0, 0, 0};
+                mark(0);
+            }
+            if (!isZero(curve.keys.back().outTangent)) {
+                curve.keys.back().outTangent = {0, 0, 0, 0};
+                mark(curve.keys.size() - 1);
+            }
+            track.rotation = std::move(curve);
+        }
+        for (auto& c : track.curves) {
+            if (c->keys.size() < 2) continue;
+            const Key& first = c->keys.front();
+            const Key& last = c->keys.back();
+            // Only Broken keys: derived and Free modes give end slopes on purpose (diagnose).
+            const bool in = first.tangentMode == TangentMode::Broken && first.inSlope != 0;
+            const bool out = last.tangentMode == TangentMode::Broken && last.outSlope != 0;
+            if (!in && !out) continue;
+            Curve curve = *c;
+            if (in) {
+                curve.keys.front().inSlope = 0;
+                mark(0);
+            }
+            if (out) {
+                curve.keys.back().outSlope = 0;
+                mark(curve.keys.size() - 1);
+            }
+            c = std::move(curve);
+        }
+        if (change.keys.empty()) continue;
+        change.maxDeviation = deviationOf(doc, before, track);
+        change.message = "first in-tangent / last out-tangent set to zero (they are never played)";
+        replaceTrack(doc, ref, std::move(track));
+        result.changes.push_back(std::move(change));
+    }
+    result.doc = std::move(doc);
+    return result;
+}
+
+RepairResult flattenConstantChannels(Document doc, const RepairOptions& options)
+{
+    RepairResult result;
+    const auto applies = [](const Track& t) { return isQuat(t) || hasCurves(t); };
+    for (const TrackRef& ref : chosen(doc, options, applies, "flatten-constant")) {
+        const Track& before = trackAt(doc, ref);
+        Track track = before;
+        RepairChange change{ref, "flatten-constant", {}, 0, 0, ""};
+        std::size_t channels = 0;
+        if (isQuat(track) && constantValues(*track.rotation) && hasPlayedTangents(*track.rotation)) {
+            QuatCurve curve = *track.rotation;
+            for (QuatKey& k : curve.keys) k.inTangent = k.outTangent = {0, 0, 0, 0};
+            for (std::size_t k = 0; k < curve.keys.size(); ++k) change.keys.push_back(k);
+            track.rotation = std::move(curve);
+            ++channels;
+        }
+        for (auto& c : track.curves) {
+            if (!constantValues(*c) || !hasPlayedSlopes(*c)) continue;
+            Curve curve = *c;
+            for (Key& k : curve.keys) {
+                k.inSlope = k.outSlope = 0;
+                k.tangentMode = TangentMode::Flat;
+            }
+            for (std::size_t k = 0; k < curve.keys.size(); ++k)
+                if (std::find(change.keys.begin(), change.keys.end(), k) == change.keys.end()) change.keys.push_back(k);
+            c = std::move(curve);
+            ++channels;
+        }
+        if (!channels) continue;
+        std::sort(change.keys.begin(), change.keys.end());
+        change.maxDeviation = deviationOf(doc, before, track);
+        change.message = std::to_string(channels) + " constant channels flattened (tangents zero: no more rocking)";
+        replaceTrack(doc, ref, std::move(track));
+        result.changes.push_back(std::move(change));
+    }
+    result.doc = std::move(doc);
+    return result;
+}
+
+RepairResult reinterpretEulerOrder(Document doc, EulerOrder order, const RepairOptions& options)
+{
+    RepairResult result;
+    for (const TrackRef& ref : chosen(doc, options, isEuler, "reinterpret-order")) {
+        const Track& before = trackAt(doc, ref);
+        if (before.order == order) continue;
+        Track track = before;
+        track.order = order;
+        RepairChange change{ref, "reinterpret-order", {}, 0, 0, ""};
+        change.maxDeviation = deviationOf(doc, before, track);
+        change.message = "order " + std::string(toString(before.order)) + " reinterpreted as " + std::string(toString(order)) +
+                         " (the angles are kept)";
+        replaceTrack(doc, ref, std::move(track));
+        result.changes.push_back(std::move(change));
+    }
+    result.doc = std::move(doc);
+    return result;
+}
+
+}  // namespace kinema
