@@ -224,7 +224,8 @@ struct EulerKey {
 
 Track fitEuler(const Track& source, const Quat& rest, EulerOrder order, double tolerance, std::size_t& added)
 {
-    const auto exact = [&](double t) { return rotationAt(source, t, rest); };
+    // Normalised: a file's keys may be a little off unit length, and slerpFlat keeps that.
+    const auto exact = [&](double t) { return normalize(rotationAt(source, t, rest)); };
     const auto near = [&](double t, const glm::dvec3& previous) { return closestEuler(eulerFromQuat(exact(t), order), previous, order); };
     // Following the rotation in small steps keeps whole turns between keys.
     const auto march = [&](double from, const glm::dvec3& e0, double to) {
@@ -259,14 +260,14 @@ Track fitEuler(const Track& source, const Quat& rest, EulerOrder order, double t
     }
     std::vector<EulerKey> refined;
     std::function<void(const EulerKey&, const EulerKey&, int)> refine = [&](const EulerKey& a, const EulerKey& b, int depth) {
-        if (a.step || depth >= 16) return;
+        if (a.step || depth >= 12 || added >= 100000) return;
         const double td = b.t - a.t;
         double worst = 0;
         for (int s = 1; s < 32; ++s) {
             const double u = s / 32.0;
             glm::dvec3 e;
             for (int c = 0; c < 3; ++c) e[c] = hermite(a.e[c], a.out[c], b.e[c], b.in[c], td, u);
-            worst = std::max(worst, angleBetween(exact(a.t + td * u), quatFromEuler(e, order)));
+            worst = std::max(worst, preciseAngle(exact(a.t + td * u), quatFromEuler(e, order)));
         }
         if (worst <= tolerance / 2) return;
         const double m = (a.t + b.t) / 2;
