@@ -27,3 +27,6 @@ add_dependencies(conformance_export_cases_test kinema-cli)
 # three.js AnimationClip JSON export: AnimationClip.parse + AnimationMixer against Kinema.
 kinema_test(conformance_three_json_test SOURCES three_json_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
 add_dependencies(conformance_three_json_test kinema-cli)
+# Rotation repair: three.js plays what kinema-cli fix wrote as intended (docs/ROTATION-REPAIR.md).
+kinema_test(conformance_repair_test SOURCES repair_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
+add_dependencies(conformance_repair_test kinema-cli)

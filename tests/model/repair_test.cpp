@@ -111,6 +111,15 @@ TEST(Normalize, ScalesKeysAndTheirTangentsToUnitLength)
     EXPECT_EQ(keys[2].value, (Quat{0, 0, 0, 1}));               // zero: the identity
 }
 
+TEST(Normalize, KeepsTheRotationsALinearTrackPlays)
+{
+    const Document doc = docWith({quatTrack(Interpolation::Linear, {qkey(0, aboutZ(0.2) * 1.3), qkey(1, aboutZ(1.1) * 0.8), qkey(2, aboutZ(1.5))})});
+    const RepairResult r = normalizeQuaternions(doc);
+    ASSERT_EQ(r.changes.size(), 1u);
+    EXPECT_LT(playedDifference(only(doc), only(r.doc), -0.5, 2.5), 1e-6);
+    for (const QuatKey& k : only(r.doc).rotation->keys) EXPECT_NEAR(norm(k.value), 1, 1e-15);
+}
+
 // --- Euler filter ---
 
 TEST(EulerFilter, PicksTheFlippedTripleInTheTracksOwnOrder)
