@@ -17,32 +17,6 @@ namespace {
 
 constexpr double kDegree = kPi / 180;
 
-// The tracks an operation works on: the named ones (each must be one it applies to), or
-// every track it applies to.
-std::vector<TrackRef> chosen(const Document& doc, const RepairOptions& options, const std::function<bool(const Track&)>& applies,
-                             const char* operation)
-{
-    std::vector<TrackRef> out;
-    if (!options.tracks.empty()) {
-        for (const TrackRef& ref : options.tracks) {
-            if (!applies(trackAt(doc, ref)))
-                throw EditError(std::string(operation) + ": clip " + std::to_string(ref.clip) + " track " + std::to_string(ref.track) +
-                                " is not a track this repair works on");
-            out.push_back(ref);
-        }
-        return out;
-    }
-    for (std::size_t c = 0; c < doc.clips.size(); ++c)
-        for (std::size_t t = 0; t < doc.clips[c]->tracks.size(); ++t)
-            if (applies(*doc.clips[c]->tracks[t])) out.push_back({c, t});
-    return out;
-}
-
-void replaceTrack(Document& doc, TrackRef ref, Track track)
-{
-    Clip& clip = doc.clips[ref.clip].edit();
-    clip.tracks[ref.track] = std::move(track);
-}
 
 bool isQuat(const Track& t) { return t.kind == TrackKind::QuatRotation; }
 bool isEuler(const Track& t) { return t.kind == TrackKind::EulerRotation; }
@@ -59,7 +33,7 @@ double deviationOf(const Document& doc, const Track& before, const Track& after)
 RepairResult hemisphereContinuity(Document doc, const RepairOptions& options)
 {
     RepairResult result;
-    for (const TrackRef& ref : chosen(doc, options, isQuat, "hemisphere")) {
+    for (const TrackRef& ref : chosenTracks(doc, options.tracks, isQuat, "hemisphere")) {
         const Track& before = trackAt(doc, ref);
         Track track = before;
         QuatCurve curve = *track.rotation;
@@ -107,7 +81,7 @@ RepairResult hemisphereContinuity(Document doc, const RepairOptions& options)
 RepairResult normalizeQuaternions(Document doc, const RepairOptions& options)
 {
     RepairResult result;
-    for (const TrackRef& ref : chosen(doc, options, isQuat, "normalize")) {
+    for (const TrackRef& ref : chosenTracks(doc, options.tracks, isQuat, "normalize")) {
         const Track& before = trackAt(doc, ref);
         Track track = before;
         QuatCurve curve = *track.rotation;
@@ -139,7 +113,7 @@ RepairResult normalizeQuaternions(Document doc, const RepairOptions& options)
 RepairResult eulerFilter(Document doc, const RepairOptions& options)
 {
     RepairResult result;
-    for (const TrackRef& ref : chosen(doc, options, isEuler, "euler-filter")) {
+    for (const TrackRef& ref : chosenTracks(doc, options.tracks, isEuler, "euler-filter")) {
         const Track& before = trackAt(doc, ref);
         Track track = before;
         std::vector<Curve> curves;
@@ -194,7 +168,7 @@ RepairResult degreesToRadians(Document doc, const RepairOptions& options)
     RepairResult result;
     // By default only the tracks the heuristic flags: elsewhere this would break good data.
     const auto applies = [&](const Track& t) { return isEuler(t) && (!options.tracks.empty() || looksLikeDegrees(t)); };
-    for (const TrackRef& ref : chosen(doc, options, applies, "degrees-to-radians")) {
+    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, "degrees-to-radians")) {
         const Track& before = trackAt(doc, ref);
         Track track = before;
         RepairChange change{ref, "degrees-to-radians", {}, 0, 0, ""};
@@ -223,7 +197,7 @@ RepairResult zeroEndTangents(Document doc, const RepairOptions& options)
 {
     RepairResult result;
     const auto applies = [](const Track& t) { return isQuat(t) || hasCurves(t); };
-    for (const TrackRef& ref : chosen(doc, options, applies, "zero-end-tangents")) {
+    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, "zero-end-tangents")) {
         const Track& before = trackAt(doc, ref);
         Track track = before;
         RepairChange change{ref, "zero-end-tangents", {}, 0, 0, ""};
@@ -275,7 +249,7 @@ RepairResult flattenConstantChannels(Document doc, const RepairOptions& options)
 {
     RepairResult result;
     const auto applies = [](const Track& t) { return isQuat(t) || hasCurves(t); };
-    for (const TrackRef& ref : chosen(doc, options, applies, "flatten-constant")) {
+    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, "flatten-constant")) {
         const Track& before = trackAt(doc, ref);
         Track track = before;
         RepairChange change{ref, "flatten-constant", {}, 0, 0, ""};
@@ -313,7 +287,7 @@ RepairResult flattenConstantChannels(Document doc, const RepairOptions& options)
 RepairResult reinterpretEulerOrder(Document doc, EulerOrder order, const RepairOptions& options)
 {
     RepairResult result;
-    for (const TrackRef& ref : chosen(doc, options, isEuler, "reinterpret-order")) {
+    for (const TrackRef& ref : chosenTracks(doc, options.tracks, isEuler, "reinterpret-order")) {
         const Track& before = trackAt(doc, ref);
         if (before.order == order) continue;
         Track track = before;

@@ -5,7 +5,8 @@
 // operation does not apply to (a quaternion repair on an Euler track) is left alone when
 // chosen by "every track" and refused with EditError when named.
 //
-// Which repairs keep the motion: normalize (the rotation, up to the norm), hemisphere on
+// Which repairs keep the motion: normalize (at the keys; between LINEAR keys the path
+// non-unit keys bent becomes true slerp), hemisphere on
 // LINEAR/STEP curves, densify, zero-end-tangents (those tangents are never played),
 // to-quaternion / to-euler / change-order (within the reported bound). Which change it on
 // purpose: hemisphere on CUBICSPLINE curves that swung through the other hemisphere,

@@ -18,30 +18,6 @@ namespace {
 
 constexpr double kDegree = kPi / 180;
 
-std::vector<TrackRef> tracksOf(const Document& doc, const RepairOptions& options, const std::function<bool(const Track&)>& applies,
-                               const char* operation)
-{
-    std::vector<TrackRef> out;
-    if (!options.tracks.empty()) {
-        for (const TrackRef& ref : options.tracks) {
-            if (!applies(trackAt(doc, ref)))
-                throw EditError(std::string(operation) + ": clip " + std::to_string(ref.clip) + " track " + std::to_string(ref.track) +
-                                " is not a track this repair works on");
-            out.push_back(ref);
-        }
-        return out;
-    }
-    for (std::size_t c = 0; c < doc.clips.size(); ++c)
-        for (std::size_t t = 0; t < doc.clips[c]->tracks.size(); ++t)
-            if (applies(*doc.clips[c]->tracks[t])) out.push_back({c, t});
-    return out;
-}
-
-void replaceTrack(Document& doc, TrackRef ref, Track track)
-{
-    Clip& clip = doc.clips[ref.clip].edit();
-    clip.tracks[ref.track] = std::move(track);
-}
 
 // Indices in `times` of the values in `added`.
 std::vector<std::size_t> indicesOf(const std::vector<double>& times, const std::set<double>& added)
@@ -309,7 +285,7 @@ RepairResult toEuler(Document doc, EulerOrder order, const RepairOptions& option
                      const char* operation)
 {
     RepairResult result;
-    for (const TrackRef& ref : tracksOf(doc, options, applies, operation)) {
+    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, operation)) {
         const Track before = trackAt(doc, ref);
         if (mergedKeyTimes(before).empty()) continue;
         const Quat rest = restRotation(doc, before);
@@ -335,7 +311,7 @@ RepairResult densifyRotations(Document doc, const RepairOptions& options)
     RepairResult result;
     const auto applies = [](const Track& t) { return t.kind == TrackKind::EulerRotation || t.kind == TrackKind::QuatRotation; };
     const double maxStep = options.maxStepDegrees * kDegree;
-    for (const TrackRef& ref : tracksOf(doc, options, applies, "densify")) {
+    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, "densify")) {
         RepairChange change = trackAt(doc, ref).kind == TrackKind::EulerRotation ? densifyEuler(doc, ref, maxStep)
                                                                                   : densifyQuat(doc, ref, maxStep, options.toleranceDegrees * kDegree);
         if (change.keysAdded) result.changes.push_back(std::move(change));
@@ -348,7 +324,7 @@ RepairResult eulerToQuaternion(Document doc, const RepairOptions& options)
 {
     RepairResult result;
     const auto applies = [](const Track& t) { return t.kind == TrackKind::EulerRotation; };
-    for (const TrackRef& ref : tracksOf(doc, options, applies, "to-quaternion")) {
+    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, "to-quaternion")) {
         const Track before = trackAt(doc, ref);
         const std::vector<double> times = mergedKeyTimes(before);
         if (times.empty()) continue;
@@ -394,7 +370,7 @@ RepairResult changeEulerOrder(Document doc, EulerOrder order, const RepairOption
 {
     RepairOptions chosen = options;
     if (chosen.tracks.empty())
-        for (const TrackRef& ref : tracksOf(doc, options, [](const Track& t) { return t.kind == TrackKind::EulerRotation; }, "change-order"))
+        for (const TrackRef& ref : chosenTracks(doc, options.tracks, [](const Track& t) { return t.kind == TrackKind::EulerRotation; }, "change-order"))
             if (trackAt(doc, ref).order != order) chosen.tracks.push_back(ref);
     if (chosen.tracks.empty()) return {std::move(doc), {}};
     return toEuler(std::move(doc), order, chosen, [](const Track& t) { return t.kind == TrackKind::EulerRotation; }, "change-order");

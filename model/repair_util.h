@@ -3,9 +3,11 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "model/document.h"
+#include "model/edits.h"
 #include "model/quat.h"
 #include "model/rotation.h"
 #include "model/track.h"
@@ -13,6 +15,12 @@
 namespace kinema::repair_detail {
 
 inline constexpr double kPi = 3.14159265358979323846;
+
+// The tracks a repair works on: the named ones (each must be one it applies to, or
+// EditError naming `operation`), or, when none are named, every track it applies to.
+std::vector<TrackRef> chosenTracks(const Document& doc, const std::vector<TrackRef>& named,
+                                   const std::function<bool(const Track&)>& applies, const char* operation);
+void replaceTrack(Document& doc, TrackRef ref, Track track);
 
 // The axes (0 = X, 1 = Y, 2 = Z) of an order, first to last: "ZXY" gives {2, 0, 1}.
 std::array<int, 3> axesOf(EulerOrder order);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -175,6 +176,42 @@ TEST(RepairCli, FixConvertsToEulerInAnOrderWithinTheBound)
     EXPECT_LE(j["changes"][0]["maxDeviation"].get<double>(), 0.011);
     const json info = cliJson("info " + out + " --json");
     EXPECT_NE(info.dump().find("ZXY"), std::string::npos);
+}
+
+// A .kinema file made to hold degrees stored as radians (node 1's XYZ track rocks 0, 30,
+// -30, 0 "radians") and a constant translation channel with slopes (node 2 rocks).
+const char* kDegreesAndRocking = R"({"format": "kinema", "version": 2,
+  "scene": {"nodes": [{"id": 1, "name": "door"}, {"id": 2, "name": "lamp"}]},
+  "clips": [{"name": "swing", "duration": 3, "tracks": [
+    {"node": 1, "kind": "euler", "order": "XYZ", "curves": [{"keys": []}, {"keys": [
+      {"time": 0, "value": 0, "interpolation": "linear"}, {"time": 1, "value": 30, "interpolation": "linear"},
+      {"time": 2, "value": -30, "interpolation": "linear"}, {"time": 3, "value": 0}]}, {"keys": []}]},
+    {"node": 2, "kind": "translation", "curves": [{"keys": [
+      {"time": 0, "value": 1, "in": 0, "out": 0.5, "tangent": "broken"}, {"time": 3, "value": 1, "in": -0.5, "out": 0, "tangent": "broken"}]},
+      {"keys": []}, {"keys": []}]}]}]})";
+
+TEST(RepairCli, FixConvertsDegreesAndFlattensARockingChannelInAKinemaFile)
+{
+    const std::string in = temp("degrees.kinema"), out = temp("degrees-fixed.kinema");
+    std::ofstream(in) << kDegreesAndRocking;
+    const json d = cliJson("diagnose " + in + " --json");
+    std::set<std::string> kinds;
+    for (const auto& f : d["findings"]) kinds.insert(f["kind"]);
+    // 30 "radians" between keys is also a gap, which converting to radians removes first.
+    EXPECT_EQ(kinds, (std::set<std::string>{"degrees-as-radians", "constant-with-tangents", "rotation-gap"})) << d.dump(1);
+    const json j = cliJson("fix " + in + " -o " + out + " --json");
+    EXPECT_TRUE(j["findingsAfter"].empty()) << j.dump(1);
+    std::set<std::string> operations;
+    for (const auto& c : j["changes"]) operations.insert(c["operation"]);
+    EXPECT_EQ(operations, (std::set<std::string>{"degrees-to-radians", "flatten-constant"}));
+    // At t = 1 the door is at 30 degrees about Y, and the lamp stays at x = 1 throughout.
+    const json s = cliJson("sample " + out + " --times 0.5,1,1.5,2.5 --json");
+    const auto& nodes = s["clips"][0]["nodes"];
+    ASSERT_EQ(nodes.size(), 2u);
+    const auto& q = nodes[0]["rotation"][1];
+    EXPECT_NEAR(q[1].get<double>(), std::sin(15 * M_PI / 180), 1e-12);
+    EXPECT_NEAR(q[3].get<double>(), std::cos(15 * M_PI / 180), 1e-12);
+    for (const auto& t : nodes[1]["translation"]) EXPECT_EQ(t[0].get<double>(), 1.0);
 }
 
 TEST(RepairCli, BadArgumentsExitWithStatus2AndSayWhy)

@@ -111,13 +111,23 @@ TEST(Normalize, ScalesKeysAndTheirTangentsToUnitLength)
     EXPECT_EQ(keys[2].value, (Quat{0, 0, 0, 1}));               // zero: the identity
 }
 
-TEST(Normalize, KeepsTheRotationsALinearTrackPlays)
+TEST(Normalize, KeepsTheKeysRotationsAndMakesSlerpTrueBetweenThem)
 {
+    // slerpFlat takes acos of the raw dot product, so non-unit keys bend the path between
+    // them; at the keys the rotation is the same, and between them it becomes true slerp:
+    // about Z by 0.2 + 0.9 t on [0, 1] and 1.1 + 0.4 (t - 1) on [1, 2].
     const Document doc = docWith({quatTrack(Interpolation::Linear, {qkey(0, aboutZ(0.2) * 1.3), qkey(1, aboutZ(1.1) * 0.8), qkey(2, aboutZ(1.5))})});
     const RepairResult r = normalizeQuaternions(doc);
     ASSERT_EQ(r.changes.size(), 1u);
-    EXPECT_LT(playedDifference(only(doc), only(r.doc), -0.5, 2.5), 1e-6);
+    EXPECT_EQ(r.changes[0].keys, std::vector<std::size_t>({0, 1}));
     for (const QuatKey& k : only(r.doc).rotation->keys) EXPECT_NEAR(norm(k.value), 1, 1e-15);
+    for (double t : {0.0, 1.0, 2.0}) EXPECT_LT(angle(rotationAt(only(doc), t, {}), rotationAt(only(r.doc), t, {})), 1e-12);
+    for (int i = 0; i <= 200; ++i) {
+        const double t = i / 100.0;
+        EXPECT_LT(angle(rotationAt(only(r.doc), t, {}), aboutZ(t <= 1 ? 0.2 + 0.9 * t : 1.1 + 0.4 * (t - 1))), 1e-9) << t;
+    }
+    // The report says how far the path moved (here several degrees: the input's path was bent).
+    EXPECT_NEAR(r.changes[0].maxDeviation, playedDifference(only(doc), only(r.doc), 0, 2), 0.05);
 }
 
 // --- Euler filter ---
