@@ -1,2 +1,2 @@
-add_executable(kinema-cli main.cpp args.cpp convert.cpp info.cpp load.cpp sample.cpp)
+add_executable(kinema-cli main.cpp args.cpp convert.cpp graph.cpp info.cpp load.cpp sample.cpp)
 target_link_libraries(kinema-cli PRIVATE kinema_io nlohmann_json::nlohmann_json kinema_warnings)

@@ -7,6 +7,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/graph.h"
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
 #include "io/kinema_file.h"
@@ -38,6 +39,9 @@ and the largest deviation from the document (units; degrees for rotations).
                    an array for json.map((c) => THREE.AnimationClip.parse(c)), with the
                    property tracks glTF cannot carry; --mode linear (its default) or step
                    (docs/EXPORT-THREE-JSON.md)
+  --graph NAME --format three-recipe   a blend graph as the three.js AnimationMixer
+                   actions that play it on the exported glTF (docs/threejs-recipe.md), or
+                   the reasons it needs baking (exit status 2)
 )";
 
 bool isJsonPath(const std::string& path)
@@ -130,7 +134,7 @@ int runImport(const std::vector<std::string>& argv)
 
 int runExport(const std::vector<std::string>& argv)
 {
-    Args args(argv, {"output", "mode", "fps", "tolerance", "clip", "format"}, {"json", "help", "allow-outside-uris"});
+    Args args(argv, {"output", "mode", "fps", "tolerance", "clip", "format", "graph"}, {"json", "help", "allow-outside-uris"});
     if (args.has("help")) {
         std::cout << kExportHelp;
         return 0;
@@ -151,8 +155,16 @@ int runExport(const std::vector<std::string>& argv)
     if (auto tol = args.value("tolerance")) options.toleranceDegrees = parseNumber(*tol, "tolerance");
     if (auto clip = args.value("clip")) options.clip = *clip;
     // --format three-json, or an output ending in .json: three.js AnimationClip JSON.
+    if (args.value("format") == "three-recipe" || args.has("graph")) {
+        if (args.value("format") != "three-recipe" || !args.has("graph"))
+            throw UsageError("export of a graph is --graph NAME --format three-recipe (kinema-cli bake makes glTF of a graph)");
+        LoadOptions load;
+        load.allowOutsideUris = args.has("allow-outside-uris");
+        return exportThreeRecipe(loadAnyDocument(args.positional()[0], load), *args.value("graph"), args.positional()[0],
+                                 *args.value("output"));
+    }
     if (auto format = args.value("format"); format && *format != "gltf" && *format != "three-json")
-        throw UsageError("--format: \"" + *format + "\" is not gltf or three-json");
+        throw UsageError("--format: \"" + *format + "\" is not gltf, three-json or three-recipe");
     if (const auto format = args.value("format"); format == "three-json" || (!format && isJsonPath(*args.value("output"))))
         return exportThreeJsonCommand(args);
     LoadOptions load;

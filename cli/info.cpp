@@ -98,6 +98,7 @@ int runInfo(const std::vector<std::string>& argv)
         out["clips"].push_back({{"name", clip->name}, {"duration", clip->duration}, {"fps", clip->fps}, {"tracks", tracks}});
     }
     out["graphs"] = nlohmann::json::array();
+    for (const auto& g : doc.graphs) out["graphs"].push_back({{"name", g->name}, {"nodes", g->nodes.size()}, {"edges", g->edges.size()}});
 
     if (args.has("json")) {
         std::cout << out.dump(2) << "\n";
@@ -109,6 +110,9 @@ int runInfo(const std::vector<std::string>& argv)
         if (!n["parent"].is_null()) std::cout << " (child of node " << n["parent"].get<int>() << ")";
         std::cout << "\n";
     }
+    for (const auto& g : out["graphs"])
+        std::cout << "graph \"" << g["name"].get<std::string>() << "\": " << g["nodes"].get<std::size_t>() << " nodes, "
+                  << g["edges"].get<std::size_t>() << " edges\n";
     for (const auto& c : out["clips"]) {
         std::cout << "clip \"" << c["name"].get<std::string>() << "\": " << c["duration"].get<double>() << " s at "
                   << c["fps"].get<double>() << " fps, " << c["tracks"].size() << " tracks\n";

@@ -6,6 +6,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/graph.h"
 #include "io/atomic_file.h"
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
@@ -20,6 +21,9 @@ commands:
   import IN.gltf|IN.glb -o DOC.kinema                  a glTF file into a document
   export IN -o OUT.glb|OUT.gltf|OUT.json [--mode cubic|linear|step] [--fps N] [--tolerance DEG]
          [--clip NAME] [--format gltf|three-json] [--json]      glTF, or three.js AnimationClip JSON
+  export DOC --graph NAME --format three-recipe -o OUT.json    a blend graph as three.js mixer actions
+  bake DOC --graph NAME -o OUT.glb [--fps N | --tolerance T]   a blend graph baked to one clip
+  sample DOC --graph NAME (--times ... | --n N) --json          Kinema's evaluation of a blend graph
 FILE and IN may be .kinema, .gltf or .glb.
 )";
 }
@@ -38,6 +42,7 @@ int main(int argc, char** argv)
         if (command == "sample") return kinema::cli::runSample(args);
         if (command == "import") return kinema::cli::runImport(args);
         if (command == "export") return kinema::cli::runExport(args);
+        if (command == "bake") return kinema::cli::runBake(args);
         std::cerr << "kinema-cli: unknown command \"" << command << "\"\n" << kHelp;
         return 2;
     } catch (const kinema::cli::UsageError& e) {

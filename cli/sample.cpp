@@ -4,6 +4,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/graph.h"
 #include "model/evaluate.h"
 
 namespace kinema::cli {
@@ -18,6 +19,8 @@ its full local TRS at each time (rotation always as a quaternion x, y, z, w):
     "weights": [[...],...]}]}]}
 "index" is the node's index in the scene (for a glTF file, its glTF node index).
   --clip NAME    only this clip (default: every clip)
+  --graph NAME   this blend graph instead, as one entry named after it (its duration:
+                 where its clips and fades end)
   --times LIST   comma-separated times in seconds
   --n N          N times evenly spaced over [0, duration], both ends included
   --json         JSON output (the only format)
@@ -54,7 +57,7 @@ nlohmann::json sampleClip(const Scene& scene, const Clip& clip, const std::vecto
 
 int runSample(const std::vector<std::string>& argv)
 {
-    Args args(argv, {"clip", "times", "n"}, {"json", "help"});
+    Args args(argv, {"clip", "graph", "times", "n"}, {"json", "help"});
     if (args.has("help")) {
         std::cout << kSampleHelp;
         return 0;
@@ -73,6 +76,12 @@ int runSample(const std::vector<std::string>& argv)
     }
     const std::string& path = args.positional()[0];
     const Document doc = loadAnyDocument(path);
+    if (auto graph = args.value("graph")) {
+        if (args.has("clip")) throw UsageError("sample takes --clip or --graph, not both");
+        const nlohmann::json entry = sampleGraphJson(doc, *graph, path, fixedTimes, count);
+        std::cout << nlohmann::json({{"clips", nlohmann::json::array({entry})}}).dump() << "\n";
+        return 0;
+    }
     std::vector<const Clip*> clips;
     if (auto name = args.value("clip")) {
         const int index = doc.clipIndex(*name);

@@ -10,7 +10,40 @@ glm::dvec3 lerp(const glm::dvec3& a, const glm::dvec3& b, double t)
     const double s = 1 - t;
     return a * s + b * t;  // PropertyMixer._lerp's operation order
 }
+double lerp(double a, double b, double t)
+{
+    const double s = 1 - t;
+    return a * s + b * t;
+}
 }  // namespace
+
+void accumulate(MixedScalar& m, double v, double w)
+{
+    if (w == 0) return;
+    if (m.weight == 0) {
+        m.accu = v;
+        m.weight = w;
+        return;
+    }
+    m.weight += w;
+    m.accu = lerp(m.accu, v, w / m.weight);
+}
+
+void accumulateAdditive(MixedScalar& m, double v, double w)
+{
+    if (w == 0) return;
+    if (m.additiveWeight == 0) m.add = 0;
+    m.add = m.add + v * w;
+    m.additiveWeight += w;
+}
+
+double result(const MixedScalar& m, double rest)
+{
+    double r = m.weight == 0 ? rest : m.accu;
+    if (m.weight > 0 && m.weight < 1) r = lerp(r, rest, 1 - m.weight);
+    if (m.additiveWeight > 0) r = r + m.add;
+    return r;
+}
 
 void accumulate(MixedVec3& m, const glm::dvec3& v, double w)
 {

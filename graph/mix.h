@@ -21,10 +21,14 @@ struct Mixed {
     double additiveWeight = 0;
 };
 
+using MixedScalar = Mixed<double>;  // morph weights and scalar properties
 using MixedVec3 = Mixed<glm::dvec3>;
 using MixedQuat = Mixed<Quat>;
 
 // Contributions with weight 0 are skipped, as the mixer skips actions of weight 0.
+void accumulate(MixedScalar& m, double v, double w);
+void accumulateAdditive(MixedScalar& m, double v, double w);
+double result(const MixedScalar& m, double rest);
 void accumulate(MixedVec3& m, const glm::dvec3& v, double w);
 void accumulate(MixedQuat& m, const Quat& q, double w);
 void accumulateAdditive(MixedVec3& m, const glm::dvec3& v, double w);

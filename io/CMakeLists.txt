@@ -9,3 +9,5 @@ target_link_libraries(kinema_io PUBLIC kinema_graph kinema_model
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json kinema_warnings)
 # three.js AnimationClip JSON export (docs/EXPORT-THREE-JSON.md).
 target_sources(kinema_io PRIVATE three_json_export.cpp)
+# Blend-graph recipe for three.js's AnimationMixer (docs/threejs-recipe.md).
+target_sources(kinema_io PRIVATE three_recipe.cpp)

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -154,6 +155,12 @@ constexpr std::pair<TrackKind, const char*> kKinds[] = {
     {TrackKind::EulerRotation, "euler"},     {TrackKind::QuatRotation, "rotation"},
     {TrackKind::Weights, "weights"},         {TrackKind::Property, "property"}};
 
+constexpr std::pair<LoopMode, const char*> kLoops[] = {
+    {LoopMode::Once, "once"}, {LoopMode::Repeat, "repeat"}, {LoopMode::PingPong, "ping-pong"}};
+constexpr std::pair<CrossfadeMode, const char*> kFadeModes[] = {
+    {CrossfadeMode::Constant, "constant"}, {CrossfadeMode::Curve, "curve"}, {CrossfadeMode::Timed, "timed"}};
+constexpr const char* kNodeKinds[] = {"clip", "crossfade", "additive", "mask", "time-scale", "output"};
+
 void checkTime(const Reader& r, double time, const double* previous, const std::string& path)
 {
     if (previous && !(time > *previous)) r.fail(path, "not greater than the previous key");
@@ -272,6 +279,173 @@ Scene readScene(const Reader& r, const json& j)
     return scene;
 }
 
+json writeCurve(const Curve& curve);
+
+const char* name(LoopMode m)
+{
+    for (const auto& [value, label] : kLoops)
+        if (value == m) return label;
+    return "repeat";
+}
+
+const char* name(CrossfadeMode m)
+{
+    for (const auto& [value, label] : kFadeModes)
+        if (value == m) return label;
+    return "constant";
+}
+
+// Graphs (version 3). The reader checks types, parameter ranges, unique ids and that
+// edges join existing ports; whether a graph is complete (an output, every input
+// connected, clips that exist) is validateGraph's, so a graph being built can be saved.
+GraphNodeParams readGraphParams(const Reader& r, const json& j, const std::string& path, const std::string& kind)
+{
+    const auto num = [&](const char* key, double fallback) {
+        const json* v = r.optional(j, key);
+        return v ? r.number(*v, Reader::join(path, key)) : fallback;
+    };
+    if (kind == "clip") {
+        ClipNode n;
+        n.clip = r.string(r.field(j, "clip", path), Reader::join(path, "clip"));
+        n.start = num("start", 0);
+        n.speed = num("speed", 1);
+        if (auto* v = r.optional(j, "loop")) n.loop = r.choice(*v, Reader::join(path, "loop"), kLoops);
+        if (auto* v = r.optional(j, "trim"); v && !v->is_null()) {
+            const std::string tp = Reader::join(path, "trim");
+            if (!v->is_array() || v->size() != 2) r.fail(tp, "expected [start, end]");
+            n.trim = TrimRange{r.number((*v)[0], tp + "[0]"), r.number((*v)[1], tp + "[1]")};
+        }
+        return n;
+    }
+    if (kind == "crossfade") {
+        CrossfadeNode n;
+        if (auto* v = r.optional(j, "mode")) n.mode = r.choice(*v, Reader::join(path, "mode"), kFadeModes);
+        n.weight = num("weight", 0.5);
+        if (auto* v = r.optional(j, "curve")) n.curve = readCurve(r, *v, Reader::join(path, "curve"));
+        n.start = num("start", 0);
+        n.duration = num("duration", 1);
+        if (auto* v = r.optional(j, "warp")) {
+            if (!v->is_boolean()) r.fail(Reader::join(path, "warp"), std::string("expected a boolean, got ") + Reader::typeName(*v));
+            n.warp = v->get<bool>();
+        }
+        return n;
+    }
+    if (kind == "additive") return AdditiveNode{num("weight", 1), num("referenceTime", 0)};
+    if (kind == "mask") {
+        MaskNode n;
+        const std::string ep = Reader::join(path, "entries");
+        const json& entries = r.array(r.field(j, "entries", path), ep);
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            const std::string p = Reader::at(ep, i);
+            const json& je = r.object(entries[i], p);
+            MaskEntry e;
+            e.node = r.id(r.field(je, "node", p), Reader::join(p, "node"));
+            if (auto* v = r.optional(je, "subtree")) {
+                if (!v->is_boolean()) r.fail(Reader::join(p, "subtree"), std::string("expected a boolean, got ") + Reader::typeName(*v));
+                e.subtree = v->get<bool>();
+            }
+            n.entries.push_back(e);
+        }
+        return n;
+    }
+    if (kind == "time-scale") return TimeScaleNode{num("scale", 1)};
+    return OutputNode{};
+}
+
+BlendGraph readGraph(const Reader& r, const json& j, const std::string& path, const Document& doc)
+{
+    r.object(j, path);
+    BlendGraph g;
+    g.name = r.string(r.field(j, "name", path), Reader::join(path, "name"));
+    if (g.name.empty()) r.fail(Reader::join(path, "name"), "a graph needs a name");
+    if (doc.graphIndex(g.name) >= 0) r.fail(Reader::join(path, "name"), "\"" + g.name + "\" is used by an earlier graph");
+    const std::string label = "graph \"" + g.name + "\"";
+    const std::string np = Reader::join(path, "nodes");
+    const json& nodes = r.array(r.field(j, "nodes", path), np);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const std::string p = Reader::at(np, i);
+        const json& jn = r.object(nodes[i], p);
+        GraphNode n;
+        n.id = r.id(r.field(jn, "id", p), Reader::join(p, "id"));
+        if (n.id == 0) r.fail(Reader::join(p, "id"), label + ": node ids start at 1");
+        if (g.find(n.id)) r.fail(Reader::join(p, "id"), label + ": node id " + std::to_string(n.id) + " is used twice");
+        if (auto* v = r.optional(jn, "name")) n.name = r.string(*v, Reader::join(p, "name"));
+        const std::string kind = r.string(r.field(jn, "kind", p), Reader::join(p, "kind"));
+        if (std::find(std::begin(kNodeKinds), std::end(kNodeKinds), kind) == std::end(kNodeKinds))
+            r.fail(Reader::join(p, "kind"), label + ": \"" + kind + "\" is not one of clip, crossfade, additive, mask, time-scale, output");
+        n.params = readGraphParams(r, jn, p, kind);
+        if (const auto problems = parameterProblems(n.params); !problems.empty())
+            r.fail(p, label + ", " + describe(n) + ": " + problems.front());
+        g.nodes.push_back(std::move(n));
+    }
+    const std::string ep = Reader::join(path, "edges");
+    const json& edges = r.array(r.field(j, "edges", path), ep);
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+        const std::string p = Reader::at(ep, i);
+        const json& je = r.object(edges[i], p);
+        Edge e;
+        e.fromNode = r.id(r.field(je, "from", p), Reader::join(p, "from"));
+        e.toNode = r.id(r.field(je, "to", p), Reader::join(p, "to"));
+        const auto port = [&](const char* key) {
+            const json* v = r.optional(je, key);
+            if (!v) return 0;
+            if (!v->is_number_unsigned() || v->get<std::uint64_t>() > 16) r.fail(Reader::join(p, key), "expected a port number");
+            return static_cast<int>(v->get<std::uint64_t>());
+        };
+        e.fromPort = port("fromPort");
+        e.toPort = port("toPort");
+        const GraphNode* from = g.find(e.fromNode);
+        const GraphNode* to = g.find(e.toNode);
+        if (!from) r.fail(Reader::join(p, "from"), label + ": no node " + std::to_string(e.fromNode));
+        if (!to) r.fail(Reader::join(p, "to"), label + ": no node " + std::to_string(e.toNode));
+        if (!hasOutput(from->params) || e.fromPort != 0)
+            r.fail(Reader::join(p, "fromPort"), label + ", " + describe(*from) + ": no output port " + std::to_string(e.fromPort));
+        if (static_cast<std::size_t>(e.toPort) >= inputPorts(to->params).size())
+            r.fail(Reader::join(p, "toPort"), label + ", " + describe(*to) + ": no input port " + std::to_string(e.toPort));
+        if (g.inputEdge(e.toNode, e.toPort))
+            r.fail(p, label + ", " + describe(*to) + ": input " + std::to_string(e.toPort) + " is connected twice");
+        g.edges.push_back(e);
+    }
+    return g;
+}
+
+json writeGraph(const BlendGraph& g)
+{
+    json nodes = json::array();
+    for (const GraphNode& n : g.nodes) {
+        json jn = {{"id", n.id}, {"kind", std::string(kindName(n.params))}};
+        if (!n.name.empty()) jn["name"] = n.name;
+        if (const auto* c = std::get_if<ClipNode>(&n.params)) {
+            jn["clip"] = c->clip;
+            jn["start"] = c->start;
+            jn["speed"] = c->speed;
+            jn["loop"] = name(c->loop);
+            if (c->trim) jn["trim"] = json::array({c->trim->start, c->trim->end});
+        } else if (const auto* f = std::get_if<CrossfadeNode>(&n.params)) {
+            jn["mode"] = name(f->mode);
+            jn["weight"] = f->weight;
+            if (f->mode == CrossfadeMode::Curve) jn["curve"] = writeCurve(f->curve);
+            jn["start"] = f->start;
+            jn["duration"] = f->duration;
+            jn["warp"] = f->warp;
+        } else if (const auto* a = std::get_if<AdditiveNode>(&n.params)) {
+            jn["weight"] = a->weight;
+            jn["referenceTime"] = a->referenceTime;
+        } else if (const auto* m = std::get_if<MaskNode>(&n.params)) {
+            json entries = json::array();
+            for (const MaskEntry& e : m->entries) entries.push_back({{"node", e.node}, {"subtree", e.subtree}});
+            jn["entries"] = entries;
+        } else if (const auto* t = std::get_if<TimeScaleNode>(&n.params)) {
+            jn["scale"] = t->scale;
+        }
+        nodes.push_back(std::move(jn));
+    }
+    json edges = json::array();
+    for (const Edge& e : g.edges)
+        edges.push_back({{"from", e.fromNode}, {"fromPort", e.fromPort}, {"to", e.toNode}, {"toPort", e.toPort}});
+    return {{"name", g.name}, {"nodes", nodes}, {"edges", edges}};
+}
+
 // Version 1 (the pre-release layout) referred to nodes by their index: nodes had no
 // "id", parents were indices, and tracks had "nodeIndex". Version 2 gives every node a
 // stable id (index + 1 for migrated files) so that tracks survive reordering.
@@ -382,6 +556,12 @@ Document parseKinema(const std::string& text, const std::string& source)
         for (std::size_t t = 0; t < tracks.size(); ++t) clip.tracks.emplace_back(readTrack(r, tracks[t], Reader::at(tp, t), scene));
         result.clips.emplace_back(std::move(clip));
     }
+    // Version 3 added graphs; older files have none.
+    if (auto* graphs = r.optional(doc, "graphs")) {
+        r.array(*graphs, "graphs");
+        for (std::size_t g = 0; g < graphs->size(); ++g)
+            result.graphs.emplace_back(readGraph(r, (*graphs)[g], Reader::at("graphs", g), result));
+    }
     if (auto* src = r.optional(doc, "source")) {
         r.object(*src, "source");
         SourceAsset asset;
@@ -443,6 +623,9 @@ std::string toKinemaJson(const Document& doc)
         clips.push_back({{"name", clip->name}, {"duration", clip->duration}, {"fps", clip->fps}, {"tracks", tracks}});
     }
     json out = {{"format", "kinema"}, {"version", kKinemaFormatVersion}, {"scene", {{"nodes", nodes}}}, {"clips", clips}};
+    json graphs = json::array();
+    for (const auto& g : doc.graphs) graphs.push_back(writeGraph(*g));
+    out["graphs"] = std::move(graphs);
     if (!doc.source->empty()) {
         json buffers = json::array();
         for (const std::string& b : doc.source->buffers) buffers.push_back(base64Encode(b));

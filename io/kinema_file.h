@@ -10,7 +10,7 @@
 
 namespace kinema {
 
-inline constexpr int kKinemaFormatVersion = 2;
+inline constexpr int kKinemaFormatVersion = 3;  // 3 added "graphs"
 
 struct LoadError : std::runtime_error {
     using std::runtime_error::runtime_error;

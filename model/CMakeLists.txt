@@ -1,7 +1,7 @@
 # model/: the document, curves, tracks, clips, rotation math, evaluation, edits and undo.
 # GLM only: no Qt, so every model test runs without a display.
 add_library(kinema_model STATIC
-  clip.cpp curve.cpp document.cpp edits.cpp evaluate.cpp history.cpp quat_curve.cpp
+  blend_graph.cpp blend_graph_edits.cpp clip.cpp curve.cpp document.cpp edits.cpp evaluate.cpp history.cpp quat_curve.cpp
   rotation.cpp scene.cpp tangents.cpp track.cpp validate.cpp)
 target_include_directories(kinema_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinema_model PUBLIC glm::glm PRIVATE kinema_warnings)

@@ -1,0 +1,96 @@
+#pragma once
+// Evaluation of a blend graph at time t, as three.js r187's AnimationMixer plays the
+// equivalent actions (docs/BLEND-GRAPHS.md). A graph is validated and then built into a
+// runtime form: the list of paths from the output to each Clip node it reaches, in
+// depth-first order (input a before b, base before layer, masked before rest). Each path
+// is one three.js AnimationAction: its weight is the product of the crossfade and additive
+// factors on the way, its clip time comes from the Clip node's start, speed, loop and trim
+// (and a warped crossfade's time scale ramp), it is additive below an Additive node's
+// layer input, and a Mask limits it to some scene nodes. Evaluation accumulates the paths'
+// values per property as PropertyMixer does (graph/mix.h), filling with the rest pose
+// where the weights sum below 1 and adding the additive ones last.
+//
+// evaluate() is const and pure; its working buffers are the caller's GraphScratch.
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "graph/mix.h"
+#include "model/blend_graph.h"
+#include "model/document.h"
+#include "model/evaluate.h"
+#include "model/pose.h"
+
+namespace kinema {
+
+struct GraphScratch {
+    std::vector<MixedVec3> translation, scale;
+    std::vector<MixedQuat> rotation;
+    std::vector<std::vector<MixedScalar>> weights;
+    std::vector<std::vector<std::pair<std::string, MixedScalar>>> properties;
+};
+
+// One factor of a path's weight.
+struct PathFactor {
+    enum Kind : unsigned char { CrossfadeA, CrossfadeB, Additive } kind = Additive;
+    std::size_t node = 0;    // index in the graph's nodes
+    double timeScale = 1;    // the node sees graph time * timeScale
+};
+
+struct GraphPath {
+    std::size_t clipNode = 0;  // index in the graph's nodes
+    std::size_t clip = 0;      // index in the document's clips
+    double timeScale = 1;      // product of the TimeScale nodes above
+    std::vector<PathFactor> factors;
+    bool additive = false;
+    double referenceTime = 0;  // additive: the innermost Additive node's
+    std::vector<char> mask;    // by scene node index; empty: every node
+    // A warped timed crossfade directly above: its node index and which side this is.
+    long warpNode = -1;
+    bool incoming = false;
+    double otherDuration = 0;  // the other side's clip duration
+    // Runtime data.
+    double duration = 0;       // the played span: trimmed length or the clip's three.js duration
+    double trimStart = 0;
+    ClipBinding binding;
+    std::vector<glm::dvec3> refVec;           // per track, additive translation/scale reference
+    std::vector<Quat> refQuatInverse;         // per track, conj(normalize(reference rotation))
+    std::vector<std::vector<double>> refScalars;  // per track, weights/property reference
+};
+
+// A clip's length as three.js plays it from exported glTF: the later of its duration and
+// its last key (io/gltf_export.h adds a held key at the duration).
+double playDuration(const Clip& clip);
+
+class GraphEvaluator {
+public:
+    // Throws GraphError (graph/validate_graph.h) if the graph is not valid for `doc`.
+    GraphEvaluator(const Document& doc, const BlendGraph& graph);
+
+    Pose evaluate(double t) const;
+    void evaluate(double t, GraphScratch& scratch, Pose& out) const;
+
+    // The weight of path `p` at graph time t, and the clip time it plays.
+    double pathWeight(const GraphPath& p, double t) const;
+    double pathClipTime(const GraphPath& p, double t) const;
+
+    const std::vector<GraphPath>& paths() const { return paths_; }
+    const BlendGraph& graph() const { return graph_; }
+    const Document& document() const { return doc_; }
+    // Scene indices of the nodes some path animates, ascending.
+    std::vector<int> animatedNodes() const;
+    // Where the graph's content ends: the latest end of a Clip node's first play (start +
+    // duration / speed) or of a timed crossfade, in graph time. Loops play on after it.
+    double naturalDuration() const;
+
+private:
+    void buildPaths(std::size_t node, GraphPath context);
+
+    Document doc_;
+    BlendGraph graph_;
+    Pose rest_;
+    std::vector<GraphPath> paths_;
+};
+
+}  // namespace kinema
