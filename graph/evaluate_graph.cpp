@@ -205,14 +205,14 @@ double GraphEvaluator::pathClipTime(const GraphPath& p, double t) const
     if (p.warpNode < 0) {
         u = node.speed * std::max(0.0, local - node.start);
     } else {
-        // crossFadeTo(b, d, true): the outgoing action's time scale ramps 1 -> D_a / D_b and
-        // the incoming one's D_b / D_a -> 1 over the fade (factors stored as float32 over
+        // crossFadeTo(b, d, true) (AnimationAction.crossFadeFrom): the outgoing action's time
+        // scale ramps 1 -> D_out / D_in and the incoming one's D_in / D_out -> 1 over the fade (factors stored as float32 over
         // the action's timeScale), then each returns to its own (_restoreTimeScale).
         const auto& fade = std::get<CrossfadeNode>(graph_.nodes[static_cast<std::size_t>(p.warpNode)].params);
         const double w0 = f32(fade.start), w1 = f32(fade.start + fade.duration);
         const double mine = p.duration, other = p.otherDuration;
         double a = p.incoming ? mine / other : 1.0;
-        double b = p.incoming ? 1.0 : other / mine;
+        double b = p.incoming ? 1.0 : mine / other;
         if (node.speed != 0) {
             a = node.speed * f32(a / node.speed);
             b = node.speed * f32(b / node.speed);

@@ -27,3 +27,6 @@ add_dependencies(conformance_export_cases_test kinema-cli)
 # three.js AnimationClip JSON export: AnimationClip.parse + AnimationMixer against Kinema.
 kinema_test(conformance_three_json_test SOURCES three_json_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
 add_dependencies(conformance_three_json_test kinema-cli)
+# Blend graphs: the three.js recipe played by AnimationMixer on Kinema's glTF export, and
+# a baked graph's export sampled by three.js, against GraphEvaluator.
+kinema_test(conformance_graph_recipe_test SOURCES graph_recipe_test.cpp LIBS ${conformance_libs} kinema_io)
