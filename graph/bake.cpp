@@ -286,7 +286,7 @@ BakeResult bakeGraph(const GraphEvaluator& g, const BakeOptions& given)
     for (std::size_t i = 0; i < keys.size(); ++i) {
         measure(keys[i].time);
         if (i + 1 < keys.size())
-            for (double s : {0.25, 0.5, 0.75}) measure(keys[i].time + s * (keys[i + 1].time - keys[i].time));
+            for (int k = 1; k < 8; ++k) measure(keys[i].time + k / 8.0 * (keys[i + 1].time - keys[i].time));
     }
     return result;
 }

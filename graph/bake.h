@@ -5,7 +5,7 @@
 //   needed until every value is within `tolerance` (units; quaternion components for
 //   rotations), down to keys 1 ms apart.
 // Either way the bake measures how far the clip plays from the graph at the keys and at
-// three points inside every segment, and reports the largest deviation (units; degrees
+// seven points inside every segment, and reports the largest deviation (units; degrees
 // for rotations).
 #include <optional>
 #include <string>

@@ -30,3 +30,5 @@ add_dependencies(conformance_three_json_test kinema-cli)
 # Blend graphs: the three.js recipe played by AnimationMixer on Kinema's glTF export, and
 # a baked graph's export sampled by three.js, against GraphEvaluator.
 kinema_test(conformance_graph_recipe_test SOURCES graph_recipe_test.cpp LIBS ${conformance_libs} kinema_io)
+kinema_test(conformance_graph_bake_test SOURCES graph_bake_test.cpp LIBS kinema_sample_compare)
+add_dependencies(conformance_graph_bake_test kinema-cli)

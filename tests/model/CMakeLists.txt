@@ -1,4 +1,4 @@
 # Unit tests for model/, one executable per unit (tests/CMakeLists.txt defines kinema_test).
-foreach(unit cow curve tangents quat_curve rotation scene track clip evaluate edits history validate)
+foreach(unit cow curve tangents quat_curve rotation scene track clip evaluate edits history validate blend_graph_edits)
   kinema_test(${unit}_test SOURCES ${unit}_test.cpp LIBS kinema_model)
 endforeach()

@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 
+#include "model/blend_graph_edits.h"
 #include "model/edits.h"
 #include "model/tangents.h"
 #include "model/validate.h"
@@ -40,6 +41,8 @@ Document deepClone(const Document& doc)
         for (auto& track : c.tracks) track = Cow<Track>(deepClone(*track));
         d.clips.emplace_back(std::move(c));
     }
+    d.graphs.clear();
+    for (const auto& graph : doc.graphs) d.graphs.emplace_back(BlendGraph(*graph));
     return d;
 }
 
@@ -159,6 +162,66 @@ std::string freshClipName(Rng& r, const Document& doc)
     }
 }
 
+std::string freshGraphName(Rng& r, const Document& doc)
+{
+    for (;;) {
+        std::string name = "graph" + std::to_string(r.between(0, 999));
+        if (doc.graphIndex(name) < 0) return name;
+    }
+}
+
+GraphNodeParams randomGraphParams(Rng& r, const Document& doc)
+{
+    switch (r.between(0, 5)) {
+    case 0: {
+        ClipNode n;
+        n.clip = doc.clips[r.index(doc.clips.size())]->name;
+        n.start = 0.25 * r.between(-4, 4);
+        n.speed = 0.25 * r.between(0, 8);
+        n.loop = static_cast<LoopMode>(r.between(0, 2));
+        if (r.chance(0.3)) n.trim = TrimRange{0.25 * r.between(0, 2), 0.25 * r.between(3, 8)};
+        return n;
+    }
+    case 1: {
+        CrossfadeNode n;
+        n.mode = static_cast<CrossfadeMode>(r.between(0, 2));
+        n.weight = r.uniform(0, 1);
+        if (n.mode == CrossfadeMode::Curve) n.curve.keys = {{0, 0}, {1, r.uniform(0, 1)}};
+        n.start = 0.25 * r.between(0, 8);
+        n.duration = 0.25 * r.between(1, 8);
+        n.warp = r.chance(0.3);
+        return n;
+    }
+    case 2: return AdditiveNode{r.uniform(0, 1), 0.25 * r.between(0, 4)};
+    case 3: {
+        MaskNode n;
+        for (int i = r.between(1, 2); i > 0; --i) n.entries.push_back({doc.scene->nodes[r.index(doc.scene->nodes.size())].id, r.chance(0.5)});
+        return n;
+    }
+    case 4: return TimeScaleNode{0.25 * r.between(0, 8)};
+    default: return OutputNode{};
+    }
+}
+
+// Nodes 1..n with edges only from a lower to a higher id, so never a cycle.
+BlendGraph randomGraph(Rng& r, const Document& doc, std::string name)
+{
+    BlendGraph g;
+    g.name = std::move(name);
+    for (int i = r.between(0, 4); i > 0; --i)
+        g.nodes.push_back({static_cast<GraphNodeId>(g.nodes.size() + 1), r.chance(0.3) ? "n" : "", randomGraphParams(r, doc)});
+    for (std::size_t to = 0; to < g.nodes.size(); ++to) {
+        const auto ports = inputPorts(g.nodes[to].params);
+        for (std::size_t port = 0; port < ports.size(); ++port) {
+            if (to == 0 || r.chance(0.3)) continue;
+            const std::size_t from = r.index(to);
+            if (hasOutput(g.nodes[from].params))
+                g.edges.push_back({g.nodes[from].id, 0, g.nodes[to].id, static_cast<int>(port)});
+        }
+    }
+    return g;
+}
+
 Document randomDoc(Rng& r)
 {
     Document doc;
@@ -179,6 +242,7 @@ Document randomDoc(Rng& r)
     // Make sure there are curves to edit.
     Clip& first = doc.clips[0].edit();
     first.tracks.emplace_back(randomTrack(r, *doc.scene));
+    if (r.chance(0.5)) doc.graphs.emplace_back(randomGraph(r, doc, freshGraphName(r, doc)));
     return doc;
 }
 
@@ -216,12 +280,14 @@ std::vector<std::size_t> randomSubset(Rng& r, std::size_t size, bool distinctOnl
     return out;
 }
 
-constexpr int kEditKinds = 20;
+constexpr int kEditKinds = 29;
 const char* const kEditNames[kEditKinds] = {
     "insertKey",     "insertKeyOnCurve", "deleteKeys",     "moveKeys",       "setKey",
     "setKeyValue",   "setKeySlopes",     "setTangentMode", "setInterpolation", "insertQuatKey",
     "deleteQuatKeys", "setQuatKey",      "setQuatInterpolation", "addTrack", "removeTrack",
     "renameTrack",   "addClip",          "removeClip",     "renameClip",     "setClipDuration",
+    "addGraph",      "removeGraph",      "renameGraph",    "addGraphNode",   "removeGraphNode",
+    "renameGraphNode", "setGraphNodeParams", "connect",   "disconnect",
 };
 
 // Edit `kind` with valid arguments, or nothing when the document has nothing it applies to.
@@ -316,6 +382,50 @@ std::optional<Document> tryEdit(const Document& doc, Rng& r, int kind)
     case 19:
         if (doc.clips.empty()) return std::nullopt;
         return setClipDuration(doc, r.index(doc.clips.size()), 0.25 * r.between(0, 40));
+    }
+    // Graph edits (model/blend_graph_edits.h).
+    if (kind == 20) return addGraph(doc, randomGraph(r, doc, freshGraphName(r, doc)));
+    if (doc.graphs.empty()) return std::nullopt;
+    const std::size_t g = r.index(doc.graphs.size());
+    const BlendGraph& graph = *doc.graphs[g];
+    const auto pickNode = [&] { return graph.nodes[r.index(graph.nodes.size())].id; };
+    switch (kind) {
+    case 21: return removeGraph(doc, g);
+    case 22: return renameGraph(doc, g, r.chance(0.1) ? graph.name : freshGraphName(r, doc));
+    case 23: return addGraphNode(doc, g, {0, r.chance(0.5) ? "added" : "", randomGraphParams(r, doc)});
+    case 24:
+        if (graph.nodes.empty()) return std::nullopt;
+        return removeGraphNode(doc, g, pickNode());
+    case 25:
+        if (graph.nodes.empty()) return std::nullopt;
+        return renameGraphNode(doc, g, pickNode(), "renamed" + std::to_string(r.between(0, 9)));
+    case 26: {
+        if (graph.nodes.empty() || doc.clips.empty()) return std::nullopt;
+        const GraphNode& node = graph.nodes[r.index(graph.nodes.size())];
+        for (;;) {  // new parameters of the node's kind
+            GraphNodeParams params = randomGraphParams(r, doc);
+            if (params.index() == node.params.index()) return setGraphNodeParams(doc, g, node.id, std::move(params));
+        }
+    }
+    case 27: {
+        std::vector<const GraphNode*> sources, sinks;
+        for (const GraphNode& n : graph.nodes) {
+            if (hasOutput(n.params)) sources.push_back(&n);
+            if (!inputPorts(n.params).empty()) sinks.push_back(&n);
+        }
+        if (sources.empty() || sinks.empty()) return std::nullopt;
+        const GraphNode& from = *pick(sources);
+        const GraphNode& to = *pick(sinks);
+        if (from.id == to.id) return std::nullopt;
+        try {
+            return connect(doc, g, {from.id, 0, to.id, static_cast<int>(r.index(inputPorts(to.params).size()))});
+        } catch (const EditError&) {
+            return std::nullopt;  // it would have made a cycle
+        }
+    }
+    case 28:
+        if (graph.edges.empty()) return std::nullopt;
+        return disconnect(doc, g, graph.edges[r.index(graph.edges.size())]);
     }
     return std::nullopt;
 }

@@ -1,0 +1,122 @@
+// Blend-graph edits (model/blend_graph_edits.h): each edit's effect, what it refuses, and
+// that only the graph edited is copied.
+#include "model/blend_graph_edits.h"
+
+#include <gtest/gtest.h>
+
+#include "model/edits.h"
+
+namespace kinema {
+namespace {
+
+ClipNode clipNode(std::string clip)
+{
+    ClipNode n;
+    n.clip = std::move(clip);
+    return n;
+}
+
+CrossfadeNode fade(double weight)
+{
+    CrossfadeNode n;
+    n.weight = weight;
+    return n;
+}
+
+Document baseDoc()
+{
+    Document doc;
+    Scene scene;
+    scene.nodes.push_back({1, "root", kNoNode, {}, {}, {1, 1, 1}, {}});
+    doc.scene = scene;
+    Clip walk;
+    walk.name = "walk";
+    walk.duration = 1;
+    doc.clips.emplace_back(walk);
+    BlendGraph g;
+    g.name = "main";
+    doc = addGraph(doc, g);
+    doc = addGraphNode(doc, 0, {0, "a", clipNode("walk")});
+    doc = addGraphNode(doc, 0, {0, "b", clipNode("walk")});
+    doc = addGraphNode(doc, 0, {0, "fade", CrossfadeNode{}});
+    doc = addGraphNode(doc, 0, {0, "out", OutputNode{}});
+    return doc;
+}
+
+TEST(BlendGraphEdits, AddNodeGivesTheNextFreeId)
+{
+    const Document doc = baseDoc();
+    ASSERT_EQ(doc.graphs[0]->nodes.size(), 4u);
+    EXPECT_EQ(doc.graphs[0]->nodes[0].id, 1u);
+    EXPECT_EQ(doc.graphs[0]->nodes[3].id, 4u);
+    EXPECT_THROW(addGraphNode(doc, 0, {2, "dup", OutputNode{}}), EditError);
+}
+
+TEST(BlendGraphEdits, ConnectReplacesTheEdgeIntoAnInputAndRefusesCycles)
+{
+    Document doc = baseDoc();
+    doc = connect(doc, 0, {1, 0, 3, 0});
+    doc = connect(doc, 0, {2, 0, 3, 0});
+    ASSERT_EQ(doc.graphs[0]->edges.size(), 1u);
+    EXPECT_EQ(doc.graphs[0]->edges[0], (Edge{2, 0, 3, 0}));
+    doc = addGraphNode(doc, 0, {0, "scale", TimeScaleNode{2}});
+    doc = connect(doc, 0, {3, 0, 5, 0});
+    try {
+        connect(doc, 0, {5, 0, 3, 1});
+        FAIL() << "a cycle was accepted";
+    } catch (const EditError& e) {
+        EXPECT_NE(std::string(e.what()).find("input \"b\""), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("cycle"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(connect(doc, 0, {4, 0, 3, 1}), EditError);  // an output node has no output
+    EXPECT_THROW(connect(doc, 0, {1, 0, 3, 2}), EditError);  // a crossfade has inputs 0 and 1
+    EXPECT_THROW(connect(doc, 0, {1, 0, 9, 0}), EditError);  // no node 9
+}
+
+TEST(BlendGraphEdits, RemovingANodeRemovesItsEdges)
+{
+    Document doc = baseDoc();
+    doc = connect(doc, 0, {1, 0, 3, 0});
+    doc = connect(doc, 0, {2, 0, 3, 1});
+    doc = connect(doc, 0, {3, 0, 4, 0});
+    doc = removeGraphNode(doc, 0, 3);
+    EXPECT_TRUE(doc.graphs[0]->edges.empty());
+    EXPECT_EQ(doc.graphs[0]->nodes.size(), 3u);
+    EXPECT_THROW(disconnect(doc, 0, {1, 0, 3, 0}), EditError);
+}
+
+TEST(BlendGraphEdits, ParametersAreCheckedAndKeepTheirKind)
+{
+    const Document doc = baseDoc();
+    CrossfadeNode heavy;
+    heavy.weight = 1.5;
+    try {
+        setGraphNodeParams(doc, 0, 3, heavy);
+        FAIL() << "weight 1.5 was accepted";
+    } catch (const EditError& e) {
+        EXPECT_NE(std::string(e.what()).find("node 3 \"fade\" (crossfade): weight"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(setGraphNodeParams(doc, 0, 3, AdditiveNode{}), EditError);
+    EXPECT_THROW(setGraphNodeParams(doc, 0, 1, clipNode("run")), EditError);  // no such clip
+    const Document set = setGraphNodeParams(doc, 0, 3, fade(0.25));
+    EXPECT_EQ(std::get<CrossfadeNode>(set.graphs[0]->nodes[2].params).weight, 0.25);
+}
+
+TEST(BlendGraphEdits, GraphNamesAreUniqueAndOnlyTheEditedGraphIsCopied)
+{
+    Document doc = baseDoc();
+    BlendGraph other;
+    other.name = "main";
+    EXPECT_THROW(addGraph(doc, other), EditError);
+    other.name = "second";
+    doc = addGraph(doc, other);
+    const Document renamed = renameGraphNode(doc, 0, 1, "left");
+    EXPECT_TRUE(renamed.graphs[1].sharesWith(doc.graphs[1]));
+    EXPECT_FALSE(renamed.graphs[0].sharesWith(doc.graphs[0]));
+    EXPECT_TRUE(renamed.clips[0].sharesWith(doc.clips[0]));
+    EXPECT_THROW(renameGraph(doc, 1, "main"), EditError);
+    EXPECT_EQ(removeGraph(doc, 0).graphs.size(), 1u);
+}
+
+}  // namespace
+}  // namespace kinema
