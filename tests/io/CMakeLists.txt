@@ -1,4 +1,5 @@
 kinema_test(kinema_file_test SOURCES kinema_file_test.cpp LIBS kinema_io)
+kinema_test(kinema_graphs_test SOURCES kinema_graphs_test.cpp LIBS kinema_io)
 kinema_test(atomic_file_test SOURCES atomic_file_test.cpp LIBS kinema_io)
 
 # The validator's test files through import, with AddressSanitizer and UBSan: model/ and

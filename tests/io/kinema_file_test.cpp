@@ -99,9 +99,9 @@ TEST(KinemaFile, WrongType)
 TEST(KinemaFile, NewerVersionIsRefused)
 {
     nlohmann::json j = validJson();
-    j["version"] = 3;
+    j["version"] = 4;
     EXPECT_EQ(errorOf(j.dump()),
-              "bad.kinema: version: format version 3 is newer than this Kinema reads (2): open it with a newer Kinema");
+              "bad.kinema: version: format version 4 is newer than this Kinema reads (3): open it with a newer Kinema");
 }
 
 TEST(KinemaFile, NonIncreasingKeyTimes)
@@ -178,9 +178,9 @@ TEST(KinemaFile, Version1IsMigrated)
     // The migrated clip still moves the arm: halfway along a linear 0 -> 2 is 1.
     const Pose pose = sampleClip(*doc.scene, *doc.clips[0], 0.5);
     EXPECT_DOUBLE_EQ(pose.nodes[1].translation.x, 1.0);
-    // Saved again, it is a version 2 document that loads to the same thing.
+    // Saved again, it is a current-version document that loads to the same thing.
     const nlohmann::json saved = nlohmann::json::parse(toKinemaJson(doc));
-    EXPECT_EQ(saved["version"], 2);
+    EXPECT_EQ(saved["version"], kKinemaFormatVersion);
     EXPECT_EQ(parseKinema(saved.dump(), "new.kinema"), doc);
 
     const std::string bad = std::string(v1).replace(std::string(v1).find("\"nodeIndex\": 1"), 14, "\"nodeIndex\": 5");

@@ -1,0 +1,90 @@
+// Blend graphs in .kinema files (format version 3): every node kind round-trips, version 2
+// files load with no graphs, and errors name the JSON path, the graph and the node.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "io/kinema_file.h"
+
+namespace kinema {
+namespace {
+
+nlohmann::json withGraph()
+{
+    return nlohmann::json::parse(R"({
+      "format": "kinema", "version": 3,
+      "scene": {"nodes": [{"id": 1, "name": "root"}, {"id": 2, "name": "arm", "parent": 1}]},
+      "clips": [{"name": "a", "duration": 1, "tracks": []}, {"name": "b", "duration": 2, "tracks": []}],
+      "graphs": [{"name": "blend", "nodes": [
+          {"id": 1, "kind": "clip", "clip": "a", "start": 0.5, "speed": 2, "loop": "ping-pong", "trim": [0, 0.5]},
+          {"id": 2, "kind": "clip", "clip": "b", "loop": "once"},
+          {"id": 3, "name": "fade", "kind": "crossfade", "mode": "timed", "start": 1, "duration": 0.5, "warp": true},
+          {"id": 4, "kind": "crossfade", "mode": "curve", "curve": {"keys": [{"time": 0, "value": 0}, {"time": 1, "value": 1}]}},
+          {"id": 5, "kind": "additive", "weight": 0.5, "referenceTime": 0.25},
+          {"id": 6, "kind": "mask", "entries": [{"node": 2, "subtree": true}]},
+          {"id": 7, "kind": "time-scale", "scale": 0.5},
+          {"id": 8, "kind": "output"}],
+        "edges": [{"from": 1, "to": 3, "toPort": 0}, {"from": 2, "fromPort": 0, "to": 3, "toPort": 1},
+                  {"from": 3, "to": 7}, {"from": 7, "to": 8}]}]
+    })");
+}
+
+std::string errorOf(const std::string& text)
+{
+    try {
+        parseKinema(text, "bad.kinema");
+    } catch (const LoadError& e) {
+        return e.what();
+    }
+    return "(loaded)";
+}
+
+TEST(KinemaGraphs, EveryNodeKindRoundTrips)
+{
+    const Document doc = parseKinema(withGraph().dump(), "g.kinema");
+    ASSERT_EQ(doc.graphs.size(), 1u);
+    const BlendGraph& g = *doc.graphs[0];
+    ASSERT_EQ(g.nodes.size(), 8u);
+    const auto& clip = std::get<ClipNode>(g.nodes[0].params);
+    EXPECT_EQ(clip.loop, LoopMode::PingPong);
+    EXPECT_EQ(clip.trim, (TrimRange{0, 0.5}));
+    EXPECT_TRUE(std::get<CrossfadeNode>(g.nodes[2].params).warp);
+    EXPECT_EQ(std::get<CrossfadeNode>(g.nodes[3].params).curve.keys.size(), 2u);
+    EXPECT_EQ(std::get<MaskNode>(g.nodes[5].params).entries[0], (MaskEntry{2, true}));
+    EXPECT_EQ(g.edges[2], (Edge{3, 0, 7, 0}));
+    EXPECT_EQ(parseKinema(toKinemaJson(doc), "again.kinema"), doc);
+}
+
+TEST(KinemaGraphs, Version2FilesLoadWithoutGraphs)
+{
+    nlohmann::json j = withGraph();
+    j["version"] = 2;
+    j.erase("graphs");
+    EXPECT_TRUE(parseKinema(j.dump(), "old.kinema").graphs.empty());
+}
+
+TEST(KinemaGraphs, ErrorsNameThePathTheGraphAndTheNode)
+{
+    nlohmann::json j = withGraph();
+    j["graphs"][0]["nodes"][4]["weight"] = 2;
+    EXPECT_EQ(errorOf(j.dump()), "bad.kinema: graphs[0].nodes[4]: graph \"blend\", node 5 (additive): weight 2.000000 is not in [0, 1]");
+    j = withGraph();
+    j["graphs"][0]["nodes"][6]["kind"] = "blend";
+    EXPECT_EQ(errorOf(j.dump()),
+              "bad.kinema: graphs[0].nodes[6].kind: graph \"blend\": \"blend\" is not one of clip, crossfade, additive, mask, time-scale, output");
+    j = withGraph();
+    j["graphs"][0]["edges"][0]["to"] = 9;
+    EXPECT_EQ(errorOf(j.dump()), "bad.kinema: graphs[0].edges[0].to: graph \"blend\": no node 9");
+    j = withGraph();
+    j["graphs"][0]["edges"][1]["toPort"] = 0;
+    EXPECT_EQ(errorOf(j.dump()), "bad.kinema: graphs[0].edges[1]: graph \"blend\", node 3 \"fade\" (crossfade): input 0 is connected twice");
+    j = withGraph();
+    j["graphs"][0]["nodes"][1]["id"] = 1;
+    EXPECT_EQ(errorOf(j.dump()), "bad.kinema: graphs[0].nodes[1].id: graph \"blend\": node id 1 is used twice");
+    j = withGraph();
+    j["graphs"][0]["nodes"][2]["warp"] = "yes";
+    EXPECT_EQ(errorOf(j.dump()), "bad.kinema: graphs[0].nodes[2].warp: expected a boolean, got a string");
+}
+
+}  // namespace
+}  // namespace kinema
