@@ -3,7 +3,7 @@
 find_package(benchmark REQUIRED)
 
 # The synthetic data, shared by kinema-bench and kinema-gltf-fixture.
-add_library(kinema_bench_fixtures STATIC fixtures.cpp gltf_fixture.cpp)
+add_library(kinema_bench_fixtures STATIC fixtures.cpp gltf_fixture.cpp graph_fixture.cpp)
 target_link_libraries(kinema_bench_fixtures PUBLIC kinema_model kinema_io PRIVATE kinema_warnings)
 target_include_directories(kinema_bench_fixtures PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -13,10 +13,15 @@ add_executable(kinema-bench
   pose_evaluation.cpp
   bind_clip.cpp
   edit_undo.cpp
-  gltf_io.cpp)
-target_link_libraries(kinema-bench PRIVATE kinema_bench_fixtures kinema_model kinema_io
+  gltf_io.cpp
+  graph_bench.cpp)
+target_link_libraries(kinema-bench PRIVATE kinema_bench_fixtures kinema_model kinema_graph kinema_io
   benchmark::benchmark benchmark::benchmark_main kinema_warnings)
 
 # Writes the glTF throughput fixture for bench/gltf_side_by_side.sh (three.js parses it).
 add_executable(kinema-gltf-fixture make_gltf_fixture.cpp)
 target_link_libraries(kinema-gltf-fixture PRIVATE kinema_bench_fixtures kinema_warnings)
+
+# Writes the blend-graph benchmark's clips for bench/graph_side_by_side.sh (three.js's mixer).
+add_executable(kinema-graph-fixture make_graph_fixture.cpp)
+target_link_libraries(kinema-graph-fixture PRIVATE kinema_bench_fixtures kinema_warnings)
