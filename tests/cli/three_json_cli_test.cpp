@@ -53,7 +53,7 @@ TEST(ThreeJsonCli, UnknownFormatIsRefused)
     const std::string out = temp("bogus.json");
     const Result r = cli("export " + kDemo + " -o " + out + " --format bogus");
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("--format: \"bogus\" is not gltf or three-json"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--format: \"bogus\" is not gltf, three-json or three-recipe"), std::string::npos) << r.err;
     EXPECT_FALSE(exists(out));
 }
 

@@ -208,7 +208,7 @@ TEST(GraphRecipeConformance, GeneratedGraphsPlayAsInThreeJs)
         for (int k = 0; k < 120; ++k) s.times.push_back(uniform(rng, 0, end));
         std::sort(s.times.begin(), s.times.end());
         request["scenarios"].push_back(
-                {{"file", s.file}, {"recipe", json::parse(threeRecipeJson(recipe))}, {"times", s.times}, {"fineStep", 2e-6}});
+                {{"file", s.file}, {"recipe", json::parse(threeRecipeJson(recipe))}, {"times", s.times}, {"fineStep", 1e-6}});
         scenarios.push_back(std::move(s));
     }
     const json response = runThree("graph_recipe.mjs", request).at("scenarios");
