@@ -29,7 +29,7 @@ function(kinema_test name)
   endif()
 endfunction()
 
-set(KINEMA_TEST_DIRS "model;io;cli;conformance;editor" CACHE STRING "Test folders to build")
+set(KINEMA_TEST_DIRS "model;graph;io;cli;conformance;editor" CACHE STRING "Test folders to build")
 foreach(dir ${KINEMA_TEST_DIRS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

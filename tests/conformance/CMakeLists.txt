@@ -32,3 +32,8 @@ add_dependencies(conformance_three_json_test kinema-cli)
 # Rotation repair: three.js plays what kinema-cli fix wrote as intended (docs/ROTATION-REPAIR.md).
 kinema_test(conformance_repair_test SOURCES repair_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
 add_dependencies(conformance_repair_test kinema-cli)
+# Blend graphs: the three.js recipe played by AnimationMixer on Kinema's glTF export, and
+# a baked graph's export sampled by three.js, against GraphEvaluator.
+kinema_test(conformance_graph_recipe_test SOURCES graph_recipe_test.cpp LIBS ${conformance_libs} kinema_io)
+kinema_test(conformance_graph_bake_test SOURCES graph_bake_test.cpp LIBS kinema_sample_compare)
+add_dependencies(conformance_graph_bake_test kinema-cli)
