@@ -3,7 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <string_view>
 #include <set>
 
 #include "io/atomic_file.h"
@@ -587,51 +590,121 @@ Document parseKinema(const std::string& text, const std::string& source)
     return result;
 }
 
+namespace {
+
+// The .kinema text is written directly, key by key: building the whole document as an
+// nlohmann::json tree first (one std::map per key) took 6.9 GB for an imported 21 MB
+// glTF of 1.6 M keys. Small parts (nodes, graphs) still go through nlohmann.
+class TextWriter {
+public:
+    std::string text;
+
+    TextWriter& raw(std::string_view s)
+    {
+        text += s;
+        return *this;
+    }
+    // A double as nlohmann writes it: shortest round trip, ".0" on integral values, null
+    // for what JSON cannot hold.
+    TextWriter& number(double v)
+    {
+        if (!std::isfinite(v)) return raw("null");
+        char buffer[32];
+        const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+        const std::string_view digits(buffer, static_cast<std::size_t>(result.ptr - buffer));
+        text += digits;
+        if (digits.find_first_of(".e") == std::string_view::npos) text += ".0";
+        return *this;
+    }
+    TextWriter& integer(std::uint64_t v)
+    {
+        text += std::to_string(v);
+        return *this;
+    }
+    TextWriter& string(const std::string& s)
+    {
+        text += json(s).dump();
+        return *this;
+    }
+    TextWriter& quat(const Quat& q)
+    {
+        raw("[").number(q.x).raw(", ").number(q.y).raw(", ").number(q.z).raw(", ").number(q.w).raw("]");
+        return *this;
+    }
+};
+
+void writeTrack(TextWriter& w, const Track& t)
+{
+    w.raw("    {\"node\": ").integer(t.node).raw(", \"kind\": ").string(std::string(toString(t.kind)));
+    if (!t.name.empty()) w.raw(", \"name\": ").string(t.name);
+    if (t.kind == TrackKind::QuatRotation) {
+        w.raw(", \"interpolation\": \"").raw(name(t.rotation->interpolation)).raw("\", \"keys\": [");
+        const auto& keys = t.rotation->keys;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            const QuatKey& k = keys[i];
+            w.raw(i ? ",\n      " : "\n      ").raw("{\"time\": ").number(k.time).raw(", \"value\": ").quat(k.value);
+            w.raw(", \"in\": ").quat(k.inTangent).raw(", \"out\": ").quat(k.outTangent).raw("}");
+        }
+        w.raw("]}");
+        return;
+    }
+    if (t.kind == TrackKind::EulerRotation) w.raw(", \"order\": ").string(std::string(toString(t.order)));
+    if (t.kind == TrackKind::Property) w.raw(", \"property\": ").string(t.property);
+    w.raw(", \"curves\": [");
+    for (std::size_t c = 0; c < t.curves.size(); ++c) {
+        w.raw(c ? ",\n     {\"keys\": [" : "\n     {\"keys\": [");
+        const auto& keys = t.curves[c]->keys;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            const Key& k = keys[i];
+            w.raw(i ? ",\n      " : "\n      ").raw("{\"time\": ").number(k.time).raw(", \"value\": ").number(k.value);
+            w.raw(", \"in\": ").number(k.inSlope).raw(", \"out\": ").number(k.outSlope);
+            w.raw(", \"interpolation\": \"").raw(name(k.interpolation)).raw("\", \"tangent\": \"").raw(name(k.tangentMode)).raw("\"}");
+        }
+        w.raw("]}");
+    }
+    w.raw("]}");
+}
+
+}  // namespace
+
 std::string toKinemaJson(const Document& doc)
 {
-    json nodes = json::array();
-    for (const Node& n : doc.scene->nodes) {
+    TextWriter w;
+    w.raw("{\"format\": \"kinema\", \"version\": ").integer(static_cast<std::uint64_t>(kKinemaFormatVersion));
+    w.raw(",\n \"scene\": {\"nodes\": [");
+    for (std::size_t i = 0; i < doc.scene->nodes.size(); ++i) {
+        const Node& n = doc.scene->nodes[i];
         json jn = {{"id", n.id}, {"name", n.name}, {"translation", writeVec3(n.translation)},
                    {"rotation", writeQuat(n.rotation)}, {"scale", writeVec3(n.scale)}};
         jn["parent"] = n.parent == kNoNode ? json(nullptr) : json(n.parent);
         if (!n.weights.empty()) jn["weights"] = n.weights;
-        nodes.push_back(std::move(jn));
+        w.raw(i ? ",\n  " : "\n  ").raw(jn.dump());
     }
-    json clips = json::array();
-    for (const auto& clip : doc.clips) {
-        json tracks = json::array();
-        for (const auto& tp : clip->tracks) {
-            const Track& t = *tp;
-            json jt = {{"node", t.node}, {"kind", std::string(toString(t.kind))}};
-            if (!t.name.empty()) jt["name"] = t.name;
-            if (t.kind == TrackKind::QuatRotation) {
-                jt["interpolation"] = name(t.rotation->interpolation);
-                json keys = json::array();
-                for (const QuatKey& k : t.rotation->keys)
-                    keys.push_back({{"time", k.time}, {"value", writeQuat(k.value)}, {"in", writeQuat(k.inTangent)},
-                                    {"out", writeQuat(k.outTangent)}});
-                jt["keys"] = std::move(keys);
-            } else {
-                if (t.kind == TrackKind::EulerRotation) jt["order"] = std::string(toString(t.order));
-                if (t.kind == TrackKind::Property) jt["property"] = t.property;
-                json curves = json::array();
-                for (const auto& c : t.curves) curves.push_back(writeCurve(*c));
-                jt["curves"] = std::move(curves);
-            }
-            tracks.push_back(std::move(jt));
+    w.raw("]},\n \"clips\": [");
+    for (std::size_t c = 0; c < doc.clips.size(); ++c) {
+        const Clip& clip = *doc.clips[c];
+        w.raw(c ? ",\n  " : "\n  ").raw("{\"name\": ").string(clip.name).raw(", \"duration\": ").number(clip.duration);
+        w.raw(", \"fps\": ").number(clip.fps).raw(", \"tracks\": [");
+        for (std::size_t t = 0; t < clip.tracks.size(); ++t) {
+            w.raw(t ? ",\n" : "\n");
+            writeTrack(w, *clip.tracks[t]);
         }
-        clips.push_back({{"name", clip->name}, {"duration", clip->duration}, {"fps", clip->fps}, {"tracks", tracks}});
+        w.raw("]}");
     }
-    json out = {{"format", "kinema"}, {"version", kKinemaFormatVersion}, {"scene", {{"nodes", nodes}}}, {"clips", clips}};
-    json graphs = json::array();
-    for (const auto& g : doc.graphs) graphs.push_back(writeGraph(*g));
-    out["graphs"] = std::move(graphs);
+    w.raw("],\n \"graphs\": [");
+    for (std::size_t g = 0; g < doc.graphs.size(); ++g) w.raw(g ? ",\n  " : "\n  ").raw(writeGraph(*doc.graphs[g]).dump(1));
+    w.raw("]");
     if (!doc.source->empty()) {
-        json buffers = json::array();
-        for (const std::string& b : doc.source->buffers) buffers.push_back(base64Encode(b));
-        out["source"] = {{"gltf", json::parse(doc.source->gltfJson)}, {"buffers", buffers}, {"folder", doc.source->folder}};
+        if (!json::accept(doc.source->gltfJson)) throw std::invalid_argument("the document's imported glTF JSON is not valid JSON");
+        // gltfJson is the canonical dump of the imported file's JSON, so it goes in as is;
+        // base64 needs no escaping.
+        w.raw(",\n \"source\": {\"folder\": ").string(doc.source->folder).raw(",\n  \"buffers\": [");
+        for (std::size_t b = 0; b < doc.source->buffers.size(); ++b)
+            w.raw(b ? ",\n   \"" : "\n   \"").raw(base64Encode(doc.source->buffers[b])).raw("\"");
+        w.raw("],\n  \"gltf\": ").raw(doc.source->gltfJson).raw("}");
     }
-    return out.dump(1) + "\n";
+    w.raw("}\n");
+    return std::move(w.text);
 }
 
 Document loadKinema(const std::string& path)

@@ -4,6 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstring>
+#include <iterator>
+
 #include "io/kinema_file.h"
 #include "model/edits.h"
 #include "model/evaluate.h"
@@ -48,6 +51,32 @@ TEST(KinemaFile, DemoLoadsAndRoundTripsExactly)
     ASSERT_EQ(demo.clips.size(), 3u);
     const Document again = parseKinema(toKinemaJson(demo), "again");
     EXPECT_EQ(again, demo);
+}
+
+// The writer formats numbers itself (it streams the document instead of building a JSON
+// tree): every double comes back bit for bit, whatever its size, and names with quotes,
+// backslashes and control characters stay what they were.
+TEST(KinemaFile, EveryDoubleAndEveryNameComesBackExactly)
+{
+    Document doc = parseKinema(validJson().dump(), "valid");
+    const double values[] = {0.1, -0.0, 5e-324, 2.2250738585072014e-308, 1e300, -1.7976931348623157e308, 123456789.0,
+                             1.0 / 3.0, 4.35, 1e21, 1e-7, 100.0};
+    double t = 0;
+    for (double v : values) {
+        doc = insertKey(doc, {1, 0, 2}, Key{t += 0.125, v, v, -v, Interpolation::Cubic, TangentMode::Broken});
+    }
+    doc = renameClip(doc, 0, "quote \" back \\ tab \t bell \a é");
+    const std::string text = toKinemaJson(doc);
+    EXPECT_TRUE(nlohmann::json::accept(text));
+    const Document again = parseKinema(text, "again");
+    EXPECT_EQ(again, doc);
+    const auto& keys = again.clips[1]->tracks[0]->curves[2]->keys;
+    std::size_t found = 0;
+    for (double v : values)
+        for (const Key& k : keys)
+            if (std::memcmp(&k.value, &v, sizeof v) == 0 && k.outSlope == -v) ++found;  // -0.0 keeps its sign
+    EXPECT_EQ(found, std::size(values));
+    EXPECT_EQ(again.clips[0]->name, "quote \" back \\ tab \t bell \a é");
 }
 
 TEST(KinemaFile, SaveThenLoadGivesTheSameDocument)
