@@ -9,7 +9,9 @@ add_library(kinema_editor STATIC
   curve_edits.cpp curve_edits.h
   curve_painter.cpp curve_painter.h
   curve_view.cpp curve_view.h
-  curve_editor.cpp curve_editor.h)
+  curve_editor.cpp curve_editor.h
+  repair_actions.cpp repair_actions.h
+  problems_panel.cpp problems_panel.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)

@@ -11,6 +11,8 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 #include "editor/curve_view.h"
 
 namespace kinema::editor {
@@ -112,6 +114,46 @@ void CurveEditor::documentChanged()
 {
     view_->documentChanged();
     rebuildList();
+}
+
+bool CurveEditor::showTrack(std::size_t track, const std::vector<double>& times)
+{
+    const auto& channels = view_->channels();
+    QTreeWidgetItem* row = nullptr;
+    std::vector<KeyId> ids;
+    for (int n = 0; n < list_->topLevelItemCount(); ++n) {
+        QTreeWidgetItem* nodeItem = list_->topLevelItem(n);
+        for (int t = 0; t < nodeItem->childCount(); ++t) {
+            QTreeWidgetItem* trackItem = nodeItem->child(t);
+            for (int c = 0; c < trackItem->childCount(); ++c) {
+                const std::size_t i = trackItem->child(c)->data(kName, kChannelRole).toULongLong();
+                if (i >= channels.size() || channels[i].ref.track != track) continue;
+                row = trackItem;
+                const ChannelKeys keys(history_.current(), channels[i]);
+                for (double time : times) {
+                    const std::size_t k = keys.lowerBound(time - 1e-9);
+                    if (k < keys.size() && std::abs(keys.time(k) - time) <= 1e-9) ids.push_back({i, k, KeyPart::Key});
+                }
+            }
+        }
+    }
+    if (!row) return false;
+    list_->setCurrentItem(row);
+    Selection selection;
+    selection.set(std::move(ids));
+    view_->setSelection(std::move(selection));
+    return true;
+}
+
+int CurveEditor::currentTrack() const
+{
+    QTreeWidgetItem* item = list_->currentItem();
+    if (!item || !item->parent()) return -1;  // none, or a node row
+    if (item->childCount() > 0) item = item->child(0);  // a track row: its first component
+    const QVariant index = item->data(kName, kChannelRole);
+    const auto& channels = view_->channels();
+    if (!index.isValid() || index.toULongLong() >= channels.size()) return -1;
+    return static_cast<int>(channels[index.toULongLong()].ref.track);
 }
 
 void CurveEditor::rebuildList()

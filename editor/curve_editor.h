@@ -4,6 +4,9 @@
 // normalise options, the curve view, and numeric entry for the selected keys.
 #include <QWidget>
 
+#include <cstddef>
+#include <vector>
+
 #include "model/history.h"
 
 class QCheckBox;
@@ -27,6 +30,11 @@ public:
     CurveView* view() const { return view_; }
     void setNormalised(bool on);
     QTreeWidget* channelList() const { return list_; }
+    // Makes track `track` of the clip shown the list's current row and selects its keys at
+    // `times` (within 1e-9 s) in every channel of the track; false if the clip has no such track.
+    bool showTrack(std::size_t track, const std::vector<double>& times);
+    // The track of the list's current row (a track or component row), or -1.
+    int currentTrack() const;
 
 signals:
     void edited();

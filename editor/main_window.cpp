@@ -1,6 +1,7 @@
 #include "editor/main_window.h"
 
 #include <QAction>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
@@ -11,9 +12,13 @@
 #include <QTreeWidget>
 
 #include "editor/curve_editor.h"
+#include "editor/problems_panel.h"
+#include "editor/repair_actions.h"
 #include "io/atomic_file.h"
 #include "io/kinema_file.h"
+#include "model/diagnose.h"
 #include "model/evaluate.h"
+#include "model/rotation.h"
 
 namespace kinema::editor {
 
@@ -55,6 +60,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     });
     connect(curves_, &CurveEditor::edited, this, &MainWindow::updateState);
 
+    problems_ = new ProblemsPanel(history_, this);
+    problemsDock_ = new QDockWidget(tr("Problems"), this);
+    problemsDock_->setObjectName(QStringLiteral("problemsDock"));
+    problemsDock_->setWidget(problems_);
+    addDockWidget(Qt::BottomDockWidgetArea, problemsDock_);
+    connect(problems_, &ProblemsPanel::findingSelected, this, &MainWindow::showFinding);
+    connect(problems_, &ProblemsPanel::edited, this, &MainWindow::repaired);
+    connect(problems_, &ProblemsPanel::reported, this, [this](const QString& report) { statusBar()->showMessage(report); });
+
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* openAction = file->addAction(tr("&Open…"), this, &MainWindow::open);
     openAction->setShortcut(QKeySequence::Open);
@@ -68,6 +82,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     undo_->setShortcut(QKeySequence::Undo);
     redo_ = edit->addAction(tr("&Redo"), this, &MainWindow::redo);
     redo_->setShortcut(QKeySequence::Redo);
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(problemsDock_->toggleViewAction());
+    buildRotationMenu(menuBar()->addMenu(tr("&Rotation")));
     resize(1400, 800);
     refresh();
 }
@@ -127,6 +144,80 @@ void MainWindow::showClip(int clip)
     curves_->setClip(clip);
 }
 
+void MainWindow::showFinding(const Finding& finding)
+{
+    if (finding.track.clip >= static_cast<std::size_t>(tree_->topLevelItemCount())) return;
+    QTreeWidgetItem* clipItem = tree_->topLevelItem(static_cast<int>(finding.track.clip));
+    const auto track = static_cast<int>(finding.track.track);
+    tree_->setCurrentItem(track < clipItem->childCount() ? clipItem->child(track) : clipItem);  // shows the clip
+    curves_->showTrack(finding.track.track, finding.times);
+}
+
+void MainWindow::repaired(const QString& report)
+{
+    curves_->documentChanged();
+    updateState();
+    statusBar()->showMessage(QString(report).replace(QLatin1Char('\n'), QStringLiteral("; ")));
+}
+
+std::optional<TrackRef> MainWindow::rotationTarget() const
+{
+    if (clip_ >= 0) {
+        const int track = curves_->currentTrack();
+        if (track >= 0) return TrackRef{static_cast<std::size_t>(clip_), static_cast<std::size_t>(track)};
+    }
+    if (const auto i = problems_->currentFinding()) return problems_->findings()[*i].track;
+    return std::nullopt;
+}
+
+bool MainWindow::applyToTrack(const std::string& operation, const std::string& order, const std::string& label)
+{
+    const std::optional<TrackRef> target = rotationTarget();
+    if (!target) {
+        statusBar()->showMessage(tr("%1: select a track in the channel list or a finding first").arg(QString::fromStdString(label)));
+        return false;
+    }
+    try {
+        const AppliedRepair r = applyOperation(history_, operation, *target, eulerOrderFromString(order), label);
+        if (r.changed) repaired(r.report);
+        else statusBar()->showMessage(r.report);
+        return r.changed;
+    } catch (const EditError& e) {
+        statusBar()->showMessage(QStringLiteral("%1: %2").arg(QString::fromStdString(label), QString::fromStdString(e.what())));
+        return false;
+    }
+}
+
+void MainWindow::buildRotationMenu(QMenu* menu)
+{
+    menu->setToolTipsVisible(true);
+    auto add = [this](QMenu* m, const QString& text, std::string op, std::string order, std::string label) {
+        QAction* a = m->addAction(text, this, [this, op, order, label] { applyToTrack(op, order, label); });
+        a->setObjectName(QString::fromStdString(op + (order.empty() ? std::string() : "-" + order)));
+        return a;
+    };
+    add(menu, tr("Convert Euler → &quaternion"), "to-quaternion", "", "Convert to quaternion")
+        ->setToolTip(tr("The selected Euler track becomes a CUBICSPLINE quaternion track (within 0.01°)"));
+    struct Sub {
+        QString title;
+        std::string op, label;
+    };
+    for (const Sub& sub : {Sub{tr("Convert quaternion → &Euler"), "to-euler", "Convert to Euler"},
+                           Sub{tr("&Change Euler order (keep motion)"), "change-order", "Change Euler order"},
+                           Sub{tr("&Reinterpret Euler order (keep numbers)"), "reinterpret-order", "Reinterpret Euler order"}}) {
+        QMenu* orders = menu->addMenu(sub.title);
+        for (EulerOrder order : kAllEulerOrders) {
+            const std::string name(toString(order));
+            add(orders, QString::fromStdString(name), sub.op, name, sub.label + " " + name);
+        }
+    }
+    menu->addSeparator();
+    add(menu, tr("&Degrees → radians"), "degrees-to-radians", "", "Degrees to radians")
+        ->setToolTip(tr("Values and slopes of the selected Euler track times π/180"));
+    add(menu, tr("Euler &filter"), "euler-filter", "", "Euler filter")
+        ->setToolTip(tr("Each key brought to the equivalent angles nearest the previous key"));
+}
+
 void MainWindow::undo()
 {
     if (!history_.undo()) return;
@@ -149,12 +240,15 @@ void MainWindow::updateState()
         const Clip& clip = *doc.clips[static_cast<std::size_t>(c)];
         std::size_t keys = 0;
         for (int t = 0; t < clipItem->childCount() && static_cast<std::size_t>(t) < clip.tracks.size(); ++t) {
-            const std::size_t n = clip.tracks[static_cast<std::size_t>(t)]->keyCount();
+            const Track& track = *clip.tracks[static_cast<std::size_t>(t)];
+            const std::size_t n = track.keyCount();
+            clipItem->child(t)->setText(0, trackLabel(track, *doc.scene));  // a conversion changes the kind
             clipItem->child(t)->setText(1, QString::number(n));
             keys += n;
         }
         clipItem->setText(1, QString::number(keys));
     }
+    problems_->documentChanged();
     undo_->setEnabled(history_.canUndo());
     redo_->setEnabled(history_.canRedo());
     undo_->setText(history_.canUndo() ? tr("&Undo %1").arg(QString::fromStdString(history_.undoLabel())) : tr("&Undo"));

@@ -5,15 +5,25 @@
 #include <QMainWindow>
 
 #include <memory>
+#include <optional>
+#include <string>
 
+#include "model/edits.h"
 #include "model/history.h"
 
 class QAction;
+class QDockWidget;
+class QMenu;
 class QTreeWidget;
+
+namespace kinema {
+struct Finding;
+}  // namespace kinema
 
 namespace kinema::editor {
 
 class CurveEditor;
+class ProblemsPanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -24,6 +34,16 @@ public:
     bool openFile(const QString& path);
     const History& history() const { return history_; }
     CurveEditor* curveEditor() const { return curves_; }
+    ProblemsPanel* problemsPanel() const { return problems_; }
+    QDockWidget* problemsDock() const { return problemsDock_; }
+    int currentClip() const { return clip_; }
+    // What the Rotation menu acts on: the track selected in the curve editor's channel list,
+    // else the selected finding's track.
+    std::optional<TrackRef> rotationTarget() const;
+    // Runs repair `operation` (model/repair_plan.h; `order` "XYZ".. for those that need one)
+    // on the rotation target as one undo step labelled `label`; false (and the status bar
+    // says why) when there is no target or nothing changed.
+    bool applyToTrack(const std::string& operation, const std::string& order, const std::string& label);
     // Shows clip `name` in the curve editor; false if there is none.
     bool selectClip(const QString& name);
     void undo();
@@ -36,11 +56,17 @@ private:
     // After an edit: the title's dirty mark, the key counts, Undo/Redo's state.
     void updateState();
     void showClip(int clip);
+    void showFinding(const Finding& finding);
+    // After the panel or the Rotation menu pushed an edit.
+    void repaired(const QString& report);
+    void buildRotationMenu(QMenu* menu);
 
     History history_;
     QString path_;
     QTreeWidget* tree_ = nullptr;
     CurveEditor* curves_ = nullptr;
+    ProblemsPanel* problems_ = nullptr;
+    QDockWidget* problemsDock_ = nullptr;
     QAction* undo_ = nullptr;
     QAction* redo_ = nullptr;
     int clip_ = -1;

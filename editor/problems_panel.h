@@ -1,0 +1,66 @@
+#pragma once
+// The Problems panel: diagnose()'s findings for the open document (model/diagnose.h), one
+// row each, with Fix (the finding's repair, on its track only) and Fix all (what
+// `kinema-cli fix` does). Each fix is one undo entry pushed to the History it is given.
+// The panel diagnoses again only when the document value changed.
+#include <QWidget>
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "model/diagnose.h"
+#include "model/history.h"
+
+class QLabel;
+class QPushButton;
+class QTreeWidget;
+
+namespace kinema::editor {
+
+class ProblemsPanel : public QWidget {
+    Q_OBJECT
+public:
+    enum Column { kSeverity, kClip, kNode, kTrack, kKind, kTimes, kMessage, kFix, kColumns };
+
+    explicit ProblemsPanel(History& history, QWidget* parent = nullptr);
+
+    // Call after every document change (open, edit, undo, redo); cheap when the value is the same.
+    void documentChanged();
+    const std::vector<Finding>& findings() const { return findings_; }
+    std::size_t diagnoseRuns() const { return diagnoseRuns_; }
+    QTreeWidget* list() const { return list_; }
+    QPushButton* fixButton() const { return fix_; }
+    QPushButton* fixAllButton() const { return fixAll_; }
+
+    // The finding of the list's current row, if any.
+    std::optional<std::size_t> currentFinding() const;
+    void selectFinding(std::size_t index);
+    // Applies finding `index`'s repair to its track; false when it has none or nothing changed.
+    bool fix(std::size_t index);
+    bool fixAll();
+
+signals:
+    // The user chose a finding: show its clip, track and keys.
+    void findingSelected(const kinema::Finding& finding);
+    // A fix was pushed to the history; `report` says what it changed.
+    void edited(const QString& report);
+    // A fix ran and changed nothing, or failed.
+    void reported(const QString& report);
+
+private:
+    void rebuild();
+    void currentChanged();
+    void contextMenu(const QPoint& pos);
+
+    History& history_;
+    std::optional<Document> diagnosed_;  // the value findings_ belong to
+    std::vector<Finding> findings_;
+    std::size_t diagnoseRuns_ = 0;
+    QTreeWidget* list_ = nullptr;
+    QPushButton* fix_ = nullptr;
+    QPushButton* fixAll_ = nullptr;
+    QLabel* report_ = nullptr;
+};
+
+}  // namespace kinema::editor

@@ -1,0 +1,101 @@
+#include "editor/repair_actions.h"
+
+#include <QStringList>
+
+#include <algorithm>
+
+#include "model/history.h"
+
+namespace kinema::editor {
+
+QString describeChanges(const Document& doc, const std::vector<RepairChange>& changes)
+{
+    QStringList lines;
+    for (const RepairChange& c : changes) {
+        const Clip& clip = *doc.clips[c.track.clip];
+        const Track& track = *clip.tracks[c.track.track];
+        // As kinema-cli fix: rotations (and the conversions' results) deviate in degrees.
+        const bool rotation = track.kind == TrackKind::EulerRotation || track.kind == TrackKind::QuatRotation ||
+                              c.operation == "to-quaternion" || c.operation == "to-euler";
+        lines << QStringLiteral("clip \"%1\" track %2 (node %3) %4: %5 keys changed, %6 added; motion moved up to %7%8 — %9")
+                     .arg(QString::fromStdString(clip.name))
+                     .arg(c.track.track)
+                     .arg(doc.scene->indexOf(track.node))
+                     .arg(QString::fromStdString(c.operation))
+                     .arg(c.keys.size() - std::min(c.keys.size(), c.keysAdded))
+                     .arg(c.keysAdded)
+                     .arg(c.maxDeviation, 0, 'g', 4)
+                     .arg(rotation ? QStringLiteral("°") : QString())
+                     .arg(QString::fromStdString(c.message));
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
+namespace {
+AppliedRepair push(History& history, RepairResult result, const std::string& label)
+{
+    AppliedRepair applied;
+    applied.changed = !(result.doc == history.current());
+    applied.report = applied.changed ? describeChanges(result.doc, result.changes)
+                                     : QStringLiteral("%1: nothing to change").arg(QString::fromStdString(label));
+    applied.changes = std::move(result.changes);
+    if (applied.changed) history.push(std::move(result.doc), label);
+    return applied;
+}
+}  // namespace
+
+AppliedRepair applyRepair(History& history, const RepairPlanOptions& options, const std::string& label)
+{
+    RepairPlanResult plan = repairDocument(history.current(), options);
+    return push(history, RepairResult{std::move(plan.doc), std::move(plan.changes)}, label);
+}
+
+AppliedRepair applyOperation(History& history, const std::string& op, TrackRef track, std::optional<EulerOrder> order,
+                             const std::string& label)
+{
+    RepairOptions o;
+    o.tracks = {track};
+    const bool needsOrder = op == "to-euler" || op == "change-order" || op == "reinterpret-order";
+    if (needsOrder && !order) throw EditError(op + " needs an Euler order");
+    Document doc = history.current();
+    RepairResult r;
+    if (op == "reinterpret-order") r = reinterpretEulerOrder(std::move(doc), *order, o);
+    else if (op == "change-order") r = changeEulerOrder(std::move(doc), *order, o);
+    else if (op == "to-euler") r = quaternionToEuler(std::move(doc), *order, o);
+    else if (op == "to-quaternion") r = eulerToQuaternion(std::move(doc), o);
+    else if (op == "degrees-to-radians") r = degreesToRadians(std::move(doc), o);
+    else if (op == "euler-filter") r = eulerFilter(std::move(doc), o);
+    else if (op == "normalize") r = normalizeQuaternions(std::move(doc), o);
+    else if (op == "hemisphere") r = hemisphereContinuity(std::move(doc), o);
+    else if (op == "flatten-constant") r = flattenConstantChannels(std::move(doc), o);
+    else if (op == "zero-end-tangents") r = zeroEndTangents(std::move(doc), o);
+    else if (op == "densify") r = densifyRotations(std::move(doc), o);
+    else throw EditError("unknown repair \"" + op + "\"");
+    return push(history, std::move(r), label);
+}
+
+RepairPlanOptions fixOptions(const Finding& f)
+{
+    RepairPlanOptions options;
+    options.only = {f.kind};
+    options.repair.tracks = {f.track};
+    return options;
+}
+
+QString whyNoFix(const Finding& f)
+{
+    if (!f.fix.empty()) return {};
+    // docs/ROTATION-REPAIR.md: the kinds no repair can guess.
+    if (f.kind == "non-finite") return QStringLiteral("No automatic fix: which number was meant cannot be guessed; edit the key by hand.");
+    if (f.kind == "non-increasing-times")
+        return QStringLiteral("No automatic fix: which key time is wrong cannot be guessed; retime the keys by hand.");
+    if (f.kind == "duplicate-target")
+        return QStringLiteral("No automatic fix: which of the two tracks was meant is a guess; delete one of them.");
+    if (f.kind == "gimbal")
+        return QStringLiteral("No automatic fix: the keys are valid. Convert the track to quaternion (Rotation menu) if it matters.");
+    if (f.kind == "cubic-norm-dip")
+        return QStringLiteral("No automatic fix: the dip does not come from a sign flip, so flipping keys would not remove it.");
+    return QStringLiteral("No automatic fix for this finding.");
+}
+
+}  // namespace kinema::editor
