@@ -120,7 +120,7 @@ bool CurveEditor::showTrack(std::size_t track, const std::vector<double>& times)
 {
     const auto& channels = view_->channels();
     QTreeWidgetItem* row = nullptr;
-    std::vector<KeyId> ids;
+    std::vector<KeyId> ids, whole;
     for (int n = 0; n < list_->topLevelItemCount(); ++n) {
         QTreeWidgetItem* nodeItem = list_->topLevelItem(n);
         for (int t = 0; t < nodeItem->childCount(); ++t) {
@@ -130,6 +130,7 @@ bool CurveEditor::showTrack(std::size_t track, const std::vector<double>& times)
                 if (i >= channels.size() || channels[i].ref.track != track) continue;
                 row = trackItem;
                 const ChannelKeys keys(history_.current(), channels[i]);
+                for (std::size_t k = 0; k < keys.size(); ++k) whole.push_back({i, k, KeyPart::Key});
                 for (double time : times) {
                     const std::size_t k = keys.lowerBound(time - 1e-9);
                     if (k < keys.size() && std::abs(keys.time(k) - time) <= 1e-9) ids.push_back({i, k, KeyPart::Key});
@@ -139,7 +140,13 @@ bool CurveEditor::showTrack(std::size_t track, const std::vector<double>& times)
     }
     if (!row) return false;
     list_->setCurrentItem(row);
+    // Frame the whole track, so the keys are seen in their context at the track's scale
+    // (a quaternion's components beside Euler degrees would be a flat line otherwise).
     Selection selection;
+    selection.set(std::move(whole));
+    view_->setSelection(selection);
+    view_->frameSelection();
+    view_->setViewTransform(view_->viewTransform());  // keep this framing when the window resizes
     selection.set(std::move(ids));
     view_->setSelection(std::move(selection));
     return true;

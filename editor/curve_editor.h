@@ -30,8 +30,9 @@ public:
     CurveView* view() const { return view_; }
     void setNormalised(bool on);
     QTreeWidget* channelList() const { return list_; }
-    // Makes track `track` of the clip shown the list's current row and selects its keys at
-    // `times` (within 1e-9 s) in every channel of the track; false if the clip has no such track.
+    // Makes track `track` of the clip shown the list's current row, frames all its keys and
+    // selects those at `times` (within 1e-9 s) in every channel of the track; false if the
+    // clip has no such track.
     bool showTrack(std::size_t track, const std::vector<double>& times);
     // The track of the list's current row (a track or component row), or -1.
     int currentTrack() const;

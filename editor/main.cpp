@@ -4,6 +4,7 @@
 #include "editor/curve_editor.h"
 #include "editor/curve_view.h"
 #include "editor/main_window.h"
+#include "editor/problems_panel.h"
 
 int main(int argc, char** argv)
 {
@@ -22,6 +23,13 @@ int main(int argc, char** argv)
     const QCommandLineOption normalisedOption(QStringLiteral("normalised"),
                                               QStringLiteral("Start the curve editor in normalised mode"));
     parser.addOption(normalisedOption);
+    const QCommandLineOption findingOption(QStringLiteral("select-finding"),
+                                           QStringLiteral("Select finding N in the Problems panel (for screenshots)"),
+                                           QStringLiteral("N"));
+    parser.addOption(findingOption);
+    const QCommandLineOption fixOption(QStringLiteral("fix-finding"),
+                                       QStringLiteral("Fix finding N as its Fix button does (for screenshots)"), QStringLiteral("N"));
+    parser.addOption(fixOption);
     parser.process(app);
 
     kinema::editor::MainWindow window;
@@ -31,5 +39,7 @@ int main(int argc, char** argv)
     window.show();
     if (parser.isSet(normalisedOption)) window.curveEditor()->setNormalised(true);
     if (parser.isSet(selectOption)) window.curveEditor()->view()->selectAll();
+    if (parser.isSet(findingOption)) window.problemsPanel()->selectFinding(parser.value(findingOption).toULongLong());
+    if (parser.isSet(fixOption)) window.problemsPanel()->fix(parser.value(fixOption).toULongLong());
     return app.exec();
 }

@@ -66,7 +66,8 @@ ProblemsPanel::ProblemsPanel(History& history, QWidget* parent) : QWidget(parent
     report_ = new QLabel(this);
     report_->setObjectName(QStringLiteral("fixReport"));
     report_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    report_->setWordWrap(true);
+    // One line (the first change; the tooltip has them all), so a report never resizes the dock.
+    report_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(fix_);
@@ -166,14 +167,14 @@ bool ProblemsPanel::fix(std::size_t index)
     const Finding f = findings_[index];  // the list is rebuilt by what follows
     try {
         AppliedRepair r = applyRepair(history_, fixOptions(f), "Fix " + f.kind);
-        report_->setText(r.report);
+        showReport(r.report);
         documentChanged();
         if (r.changed) emit edited(r.report);
         else emit reported(r.report);
         return r.changed;
     } catch (const EditError& e) {
-        report_->setText(QString::fromStdString(e.what()));
-        emit reported(report_->text());
+        showReport(QString::fromStdString(e.what()));
+        emit reported(report_->toolTip());
         return false;
     }
 }
@@ -182,16 +183,23 @@ bool ProblemsPanel::fixAll()
 {
     try {
         AppliedRepair r = applyRepair(history_, RepairPlanOptions{}, "Fix all");
-        report_->setText(r.report);
+        showReport(r.report);
         documentChanged();
         if (r.changed) emit edited(r.report);
         else emit reported(r.report);
         return r.changed;
     } catch (const EditError& e) {
-        report_->setText(QString::fromStdString(e.what()));
-        emit reported(report_->text());
+        showReport(QString::fromStdString(e.what()));
+        emit reported(report_->toolTip());
         return false;
     }
+}
+
+void ProblemsPanel::showReport(const QString& report)
+{
+    const QStringList lines = report.split(QLatin1Char('\n'));
+    report_->setText(lines.size() > 1 ? tr("%1 (+%2 more)").arg(lines.front()).arg(lines.size() - 1) : report);
+    report_->setToolTip(report);
 }
 
 void ProblemsPanel::contextMenu(const QPoint& pos)

@@ -52,6 +52,7 @@ private:
     void rebuild();
     void currentChanged();
     void contextMenu(const QPoint& pos);
+    void showReport(const QString& report);
 
     History& history_;
     std::optional<Document> diagnosed_;  // the value findings_ belong to
