@@ -135,6 +135,39 @@ private slots:
         QCOMPARE(k.time, 0.625);
         QCOMPARE(history->size(), std::size_t(3));  // one entry per field
     }
+
+    void showTrackMakesItCurrentFramesItAndSelectsTheKeysAtTimes()
+    {
+        // Track 2 of "nod" is head's quaternion: its keys, at the track's own scale.
+        const auto& keys = history->current().clips[0]->tracks[2]->rotation->keys;
+        QVERIFY(keys.size() >= 3);
+        QVERIFY(editor->showTrack(2, {keys[1].time}));
+        QCOMPARE(editor->currentTrack(), 2);
+        const auto& items = editor->view()->selection().items();
+        QCOMPARE(items.size(), std::size_t(4));  // x, y, z and w at that time
+        for (const KeyId& id : items) {
+            QCOMPARE(editor->view()->channels()[id.channel].ref.track, std::size_t(2));
+            QCOMPARE(id.key, std::size_t(1));
+        }
+        // Every key of the track is inside the plot, and its components (within -1..1) fill
+        // more than a tenth of the height: framed to the track, not to the Euler degrees.
+        const ViewTransform& v = editor->view()->viewTransform();
+        const QRectF plot = editor->view()->rect();
+        double lo = 1e9, hi = -1e9;
+        for (const QuatKey& k : keys)
+            for (double c : {k.value.x, k.value.y, k.value.z, k.value.w}) {
+                QVERIFY(plot.contains(v.toPixel(k.time, c)));
+                lo = std::min(lo, v.y(c));
+                hi = std::max(hi, v.y(c));
+            }
+        QVERIFY2(hi - lo > plot.height() / 10, qPrintable(QString::number(hi - lo)));
+        QVERIFY(!editor->showTrack(3, {}));  // "nod" has three tracks
+        QTreeWidget* list = editor->channelList();
+        list->setCurrentItem(list->topLevelItem(0));  // a node row names no track
+        QCOMPARE(editor->currentTrack(), -1);
+        list->setCurrentItem(list->topLevelItem(0)->child(0)->child(1));  // a component row
+        QCOMPARE(editor->currentTrack(), 0);
+    }
 };
 
 QTEST_MAIN(CurveEditorTest)
