@@ -84,7 +84,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     redo_->setShortcut(QKeySequence::Redo);
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(problemsDock_->toggleViewAction());
-    buildRotationMenu(menuBar()->addMenu(tr("&Rotation")));
+    QMenu* rotation = menuBar()->addMenu(tr("&Rotation"));
+    buildRotationMenu(rotation);
+    problems_->setTrackMenu(rotation);
     resize(1400, 800);
     refresh();
 }

@@ -217,6 +217,10 @@ void ProblemsPanel::contextMenu(const QPoint& pos)
     menu.setToolTipsVisible(true);
     QAction* allAction = menu.addAction(tr("Fix all"));
     allAction->setEnabled(fixAll_->isEnabled());
+    if (trackMenu_) {
+        menu.addSeparator();
+        menu.addMenu(trackMenu_);
+    }
     const std::size_t index = *i;
     QAction* chosen = menu.exec(list_->viewport()->mapToGlobal(pos));
     if (chosen == fixAction) fix(index);

@@ -13,6 +13,7 @@
 #include "model/history.h"
 
 class QLabel;
+class QMenu;
 class QPushButton;
 class QTreeWidget;
 
@@ -32,6 +33,9 @@ public:
     QTreeWidget* list() const { return list_; }
     QPushButton* fixButton() const { return fix_; }
     QPushButton* fixAllButton() const { return fixAll_; }
+    // Shown as a submenu of a finding's context menu (the main window's Rotation menu,
+    // which acts on the selected finding's track); not owned.
+    void setTrackMenu(QMenu* menu) { trackMenu_ = menu; }
 
     // The finding of the list's current row, if any.
     std::optional<std::size_t> currentFinding() const;
@@ -62,6 +66,7 @@ private:
     QPushButton* fix_ = nullptr;
     QPushButton* fixAll_ = nullptr;
     QLabel* report_ = nullptr;
+    QMenu* trackMenu_ = nullptr;
 };
 
 }  // namespace kinema::editor

@@ -5,7 +5,9 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
+#include <QTimer>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTreeWidget>
@@ -241,6 +243,23 @@ private slots:
         QTreeWidgetItem* row = panel->list()->topLevelItem(static_cast<int>(gimbal[0]));
         QCOMPARE(row->text(ProblemsPanel::kFix), QStringLiteral("none"));
         QCOMPARE(row->toolTip(ProblemsPanel::kFix), panel->fixButton()->toolTip());
+        // The row's context menu: Fix disabled with the reason, Fix all, the Rotation menu.
+        QStringList texts;
+        bool fixEnabled = true;
+        QString fixTip;
+        QTimer::singleShot(0, [&] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu) return;
+            for (QAction* a : menu->actions()) texts << a->text();
+            fixEnabled = menu->actions().front()->isEnabled();
+            fixTip = menu->actions().front()->toolTip();
+            menu->close();
+        });
+        const QRect rect = panel->list()->visualItemRect(row);
+        emit panel->list()->customContextMenuRequested(rect.center());
+        QCOMPARE(texts, (QStringList{QStringLiteral("Fix (none)"), QStringLiteral("Fix all"), QString(), QStringLiteral("&Rotation")}));
+        QVERIFY(!fixEnabled);
+        QCOMPARE(fixTip, panel->fixButton()->toolTip());
         const std::size_t entries = window.history().size();
         QVERIFY(!panel->fix(gimbal[0]));
         QCOMPARE(window.history().size(), entries);
