@@ -164,25 +164,16 @@ void ProblemsPanel::currentChanged()
 bool ProblemsPanel::fix(std::size_t index)
 {
     if (index >= findings_.size() || findings_[index].fix.empty()) return false;
-    const Finding f = findings_[index];  // the list is rebuilt by what follows
-    try {
-        AppliedRepair r = applyRepair(history_, fixOptions(f), "Fix " + f.kind);
-        showReport(r.report);
-        documentChanged();
-        if (r.changed) emit edited(r.report);
-        else emit reported(r.report);
-        return r.changed;
-    } catch (const EditError& e) {
-        showReport(QString::fromStdString(e.what()));
-        emit reported(report_->toolTip());
-        return false;
-    }
+    const Finding& f = findings_[index];
+    return run(fixOptions(f), "Fix " + f.kind);  // the options are copies: the list may be rebuilt
 }
 
-bool ProblemsPanel::fixAll()
+bool ProblemsPanel::fixAll() { return run(RepairPlanOptions{}, "Fix all"); }
+
+bool ProblemsPanel::run(const RepairPlanOptions& options, const std::string& label)
 {
     try {
-        AppliedRepair r = applyRepair(history_, RepairPlanOptions{}, "Fix all");
+        const AppliedRepair r = applyRepair(history_, options, label);
         showReport(r.report);
         documentChanged();
         if (r.changed) emit edited(r.report);

@@ -7,10 +7,12 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "model/diagnose.h"
 #include "model/history.h"
+#include "model/repair_plan.h"
 
 class QLabel;
 class QMenu;
@@ -57,6 +59,8 @@ private:
     void currentChanged();
     void contextMenu(const QPoint& pos);
     void showReport(const QString& report);
+    // Applies a plan as one undo entry labelled `label` and reports it.
+    bool run(const RepairPlanOptions& options, const std::string& label);
 
     History& history_;
     std::optional<Document> diagnosed_;  // the value findings_ belong to
