@@ -1,6 +1,9 @@
 #include <QApplication>
 #include <QCommandLineParser>
 
+#include <cstdio>
+#include <cstring>
+
 #include "editor/curve_editor.h"
 #include "editor/curve_view.h"
 #include "editor/main_window.h"
@@ -8,6 +11,20 @@
 
 int main(int argc, char** argv)
 {
+    // Without a display Qt aborts before it parses anything: help needs no window, and a
+    // real run gets a message saying what to do instead of Qt's plugin error.
+    const bool platformChosen = !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+    const bool display = !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+    if (!platformChosen && !display) {
+        bool help = false;
+        for (int i = 1; i < argc; ++i)
+            help |= !std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "--help-all");
+        if (!help) {
+            std::fprintf(stderr, "kinema: no display (DISPLAY is not set). Run it under xvfb-run, or use kinema-cli.\n");
+            return 2;
+        }
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("Kinema"));
     QCommandLineParser parser;
