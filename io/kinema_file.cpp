@@ -219,12 +219,12 @@ QuatCurve readQuatCurve(const Reader& r, const json& j, const std::string& path)
     return curve;
 }
 
-Track readTrack(const Reader& r, const json& j, const std::string& path, const Scene& scene)
+Track readTrack(const Reader& r, const json& j, const std::string& path, const NodeLookup& nodes)
 {
     r.object(j, path);
     Track track;
     track.node = r.id(r.field(j, "node", path), Reader::join(path, "node"));
-    if (scene.indexOf(track.node) < 0) r.fail(Reader::join(path, "node"), "no node with id " + std::to_string(track.node));
+    if (nodes.indexOf(track.node) < 0) r.fail(Reader::join(path, "node"), "no node with id " + std::to_string(track.node));
     track.kind = r.choice(r.field(j, "kind", path), Reader::join(path, "kind"), kKinds);
     if (auto* v = r.optional(j, "name")) track.name = r.string(*v, Reader::join(path, "name"));
     if (track.kind == TrackKind::QuatRotation) {
@@ -274,9 +274,10 @@ Scene readScene(const Reader& r, const json& j)
         }
         scene.nodes.push_back(std::move(node));
     }
+    const NodeLookup lookup(scene);  // linear look-ups made big scenes quadratic to load
     for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
         const NodeId parent = scene.nodes[i].parent;
-        if (parent != kNoNode && scene.indexOf(parent) < 0)
+        if (parent != kNoNode && lookup.indexOf(parent) < 0)
             r.fail(Reader::join(Reader::at("scene.nodes", i), "parent"), "no node with id " + std::to_string(parent));
     }
     return scene;
@@ -540,6 +541,7 @@ Document parseKinema(const std::string& text, const std::string& source)
     Document result;
     result.scene = readScene(r, r.field(doc, "scene", ""));
     const Scene& scene = *result.scene;
+    const NodeLookup nodeLookup(scene);
     const json& clips = r.array(r.field(doc, "clips", ""), "clips");
     for (std::size_t c = 0; c < clips.size(); ++c) {
         const std::string cp = Reader::at("clips", c);
@@ -556,7 +558,7 @@ Document parseKinema(const std::string& text, const std::string& source)
         }
         const std::string tp = Reader::join(cp, "tracks");
         const json& tracks = r.array(r.field(jc, "tracks", cp), tp);
-        for (std::size_t t = 0; t < tracks.size(); ++t) clip.tracks.emplace_back(readTrack(r, tracks[t], Reader::at(tp, t), scene));
+        for (std::size_t t = 0; t < tracks.size(); ++t) clip.tracks.emplace_back(readTrack(r, tracks[t], Reader::at(tp, t), nodeLookup));
         result.clips.emplace_back(std::move(clip));
     }
     // Version 3 added graphs; older files have none.
