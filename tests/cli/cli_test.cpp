@@ -2,9 +2,6 @@
 // messages.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -12,36 +9,13 @@
 #include <sstream>
 #include <vector>
 
+#include "cli_run.h"
+
 namespace {
 
-struct Result {
-    int status = -1;
-    std::string out, err;
-};
-
-std::string slurp(const std::string& path)
-{
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-Result cli(const std::string& args)
-{
-    // ctest runs tests in parallel: each test gets its own output files.
-    const std::string base = ::testing::TempDir() + "/cli-" +
-                             ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" +
-                             std::to_string(::getpid());
-    const std::string out = base + ".out", err = base + ".err";
-    const std::string command = std::string(KINEMA_CLI) + " " + args + " >" + out + " 2>" + err;
-    const int raw = std::system(command.c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-}
+using kinema::clitest::cli;
+using kinema::clitest::Result;
+using kinema::clitest::slurp;
 
 std::string writeDoc(const std::string& name, const std::string& text)
 {

@@ -2,41 +2,20 @@
 // sample --graph has the clip shape, bake writes glTF with a deviation report, export
 // --format three-recipe writes the recipe or explains why the graph needs baking.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_run.h"
+
 namespace {
 
-struct Result {
-    int status = -1;
-    std::string out, err;
-};
+using kinema::clitest::cli;
+using kinema::clitest::Result;
+using kinema::clitest::slurp;
 
-std::string slurp(const std::string& path)
-{
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string temp(const std::string& name)
-{
-    return ::testing::TempDir() + "/graphcli-" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" +
-           std::to_string(::getpid()) + "-" + name;
-}
-
-Result cli(const std::string& args)
-{
-    const std::string out = temp("stdout"), err = temp("stderr");
-    const int raw = std::system((std::string(KINEMA_CLI) + " " + args + " >" + out + " 2>" + err).c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
+std::string temp(const std::string& name) { return kinema::clitest::temp("graphcli", name); }
 
 const std::string kDemo = std::string(KINEMA_SOURCE_DIR) + "/resources/demo.kinema";
 

@@ -4,9 +4,6 @@
 // What the files hold is checked through Kinema's importer, independently of diagnose.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -18,39 +15,17 @@
 #include "model/document.h"
 #include "model/rotation.h"
 
+#include "cli_run.h"
+
 namespace {
 
 using nlohmann::json;
 
-struct Result {
-    int status = -1;
-    std::string out, err;
-};
+using kinema::clitest::cli;
+using kinema::clitest::Result;
+using kinema::clitest::slurp;
 
-std::string slurp(const std::string& path)
-{
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string temp(const std::string& name)
-{
-    return ::testing::TempDir() + "/repair-" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" +
-           std::to_string(::getpid()) + "-" + name;
-}
-
-Result cli(const std::string& args)
-{
-    const std::string out = temp("stdout"), err = temp("stderr");
-    const int raw = std::system((std::string(KINEMA_CLI) + " " + args + " >" + out + " 2>" + err).c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-}
+std::string temp(const std::string& name) { return kinema::clitest::temp("repair", name); }
 
 json cliJson(const std::string& args)
 {

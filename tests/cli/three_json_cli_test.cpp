@@ -2,47 +2,21 @@
 // (three.js playing the files is tests/conformance/three_json_test.cpp.)
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
 
+#include "cli_run.h"
+
 namespace {
 
-struct Result {
-    int status = -1;
-    std::string out, err;
-};
+using kinema::clitest::cli;
+using kinema::clitest::Result;
+using kinema::clitest::slurp;
 
-std::string slurp(const std::string& path)
-{
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string temp(const std::string& name)
-{
-    return ::testing::TempDir() + "/three-json-cli-" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" +
-           std::to_string(::getpid()) + "-" + name;
-}
-
-Result cli(const std::string& args)
-{
-    static int counter = 0;
-    const std::string base = temp("run" + std::to_string(counter++));
-    const int raw = std::system((std::string(KINEMA_CLI) + " " + args + " >" + base + ".out 2>" + base + ".err").c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(base + ".out");
-    r.err = slurp(base + ".err");
-    return r;
-}
+std::string temp(const std::string& name) { return kinema::clitest::temp("three-json-cli", name); }
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
