@@ -55,29 +55,8 @@ nlohmann::json sampleGraphJson(const Document& doc, const std::string& graph, co
         for (long i = 0; i < count; ++i)
             times[static_cast<std::size_t>(i)] = count == 1 ? 0.0 : duration * static_cast<double>(i) / static_cast<double>(count - 1);
     }
-    const Scene& scene = *doc.scene;
-    const std::vector<int> nodes = g.animatedNodes();
-    std::vector<nlohmann::json> t(nodes.size()), r(nodes.size()), s(nodes.size()), w(nodes.size());
     GraphScratch scratch;
-    Pose pose;
-    for (double time : times) {
-        g.evaluate(time, scratch, pose);
-        for (std::size_t i = 0; i < nodes.size(); ++i) {
-            const NodePose& p = pose.nodes[static_cast<std::size_t>(nodes[i])];
-            t[i].push_back({p.translation.x, p.translation.y, p.translation.z});
-            r[i].push_back({p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w});
-            s[i].push_back({p.scale.x, p.scale.y, p.scale.z});
-            w[i].push_back(p.weights);
-        }
-    }
-    nlohmann::json jnodes = nlohmann::json::array();
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-        const Node& node = scene.nodes[static_cast<std::size_t>(nodes[i])];
-        nlohmann::json jn = {{"index", nodes[i]}, {"name", node.name}, {"translation", t[i]}, {"rotation", r[i]}, {"scale", s[i]}};
-        if (!w[i].empty() && !w[i][0].empty()) jn["weights"] = w[i];
-        jnodes.push_back(std::move(jn));
-    }
-    return {{"name", graph}, {"duration", duration}, {"times", times}, {"nodes", jnodes}};
+    return sampleEntry(*doc.scene, graph, duration, times, g.animatedNodes(), [&](double t, Pose& pose) { g.evaluate(t, scratch, pose); });
 }
 
 int exportThreeRecipe(const Document& doc, const std::string& graph, const std::string& path, const std::string& out)

@@ -2,12 +2,19 @@
 // Blend-graph parts of kinema-cli (cli/graph.cpp).
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "model/document.h"
+#include "model/pose.h"
 
 namespace kinema::cli {
+
+// One entry of `kinema-cli sample --json` (cli/sample.cpp): `poseAt(t, pose)` fills the
+// pose at each time; every node in `nodes` (scene indices) is reported.
+nlohmann::json sampleEntry(const Scene& scene, const std::string& name, double duration, const std::vector<double>& times,
+                           const std::vector<int>& nodes, const std::function<void(double, Pose&)>& poseAt);
 
 int runBake(const std::vector<std::string>& args);
 

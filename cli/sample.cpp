@@ -28,30 +28,12 @@ its full local TRS at each time (rotation always as a quaternion x, y, z, w):
 
 nlohmann::json sampleClip(const Scene& scene, const Clip& clip, const std::vector<double>& times)
 {
-    const std::vector<int> nodes = animatedNodes(scene, clip);
     const ClipBinding binding = bindClip(scene, clip);
     const Pose rest = restPose(scene);
-    std::vector<nlohmann::json> t(nodes.size()), r(nodes.size()), s(nodes.size()), w(nodes.size());
-    for (double time : times) {
-        Pose pose = rest;
-        applyClip(clip, binding, time, pose);
-        for (std::size_t i = 0; i < nodes.size(); ++i) {
-            const NodePose& p = pose.nodes[static_cast<std::size_t>(nodes[i])];
-            t[i].push_back({p.translation.x, p.translation.y, p.translation.z});
-            r[i].push_back({p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w});
-            s[i].push_back({p.scale.x, p.scale.y, p.scale.z});
-            w[i].push_back(p.weights);
-        }
-    }
-    nlohmann::json jnodes = nlohmann::json::array();
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-        const Node& node = scene.nodes[static_cast<std::size_t>(nodes[i])];
-        nlohmann::json jn = {{"index", nodes[i]}, {"name", node.name}, {"translation", t[i]}, {"rotation", r[i]}, {"scale", s[i]}};
-        if (!rest.nodes[static_cast<std::size_t>(nodes[i])].weights.empty() || (!w[i].empty() && !w[i][0].empty()))
-            jn["weights"] = w[i];
-        jnodes.push_back(std::move(jn));
-    }
-    return {{"name", clip.name}, {"duration", clip.duration}, {"times", times}, {"nodes", jnodes}};
+    return sampleEntry(scene, clip.name, clip.duration, times, animatedNodes(scene, clip), [&](double t, Pose& pose) {
+        pose = rest;
+        applyClip(clip, binding, t, pose);
+    });
 }
 }  // namespace
 
@@ -102,6 +84,32 @@ int runSample(const std::vector<std::string>& argv)
     }
     std::cout << out.dump() << "\n";
     return 0;
+}
+
+nlohmann::json sampleEntry(const Scene& scene, const std::string& name, double duration, const std::vector<double>& times,
+                           const std::vector<int>& nodes, const std::function<void(double, Pose&)>& poseAt)
+{
+    std::vector<nlohmann::json> t(nodes.size()), r(nodes.size()), s(nodes.size()), w(nodes.size());
+    Pose pose;
+    for (double time : times) {
+        poseAt(time, pose);
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            const NodePose& p = pose.nodes[static_cast<std::size_t>(nodes[i])];
+            t[i].push_back({p.translation.x, p.translation.y, p.translation.z});
+            r[i].push_back({p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w});
+            s[i].push_back({p.scale.x, p.scale.y, p.scale.z});
+            w[i].push_back(p.weights);
+        }
+    }
+    nlohmann::json jnodes = nlohmann::json::array();
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const Node& node = scene.nodes[static_cast<std::size_t>(nodes[i])];
+        nlohmann::json jn = {{"index", nodes[i]}, {"name", node.name}, {"translation", t[i]}, {"rotation", r[i]}, {"scale", s[i]}};
+        // A pose starts from the rest pose, so a node with rest weights has them in every sample.
+        if (!w[i].empty() && !w[i][0].empty()) jn["weights"] = w[i];
+        jnodes.push_back(std::move(jn));
+    }
+    return {{"name", name}, {"duration", duration}, {"times", times}, {"nodes", jnodes}};
 }
 
 }  // namespace kinema::cli

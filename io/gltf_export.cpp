@@ -160,6 +160,18 @@ double GltfExportReport::maxDeviation(bool rotations) const
     return worst;
 }
 
+TrackExport trackReport(const Clip& clip, const Track& track, const Scene& scene, int node)
+{
+    TrackExport te;
+    te.clip = clip.name;
+    te.node = node;
+    te.nodeName = node >= 0 ? scene.nodes[static_cast<std::size_t>(node)].name : "";
+    te.property = track.kind == TrackKind::Property ? track.property : pathOf(track.kind);
+    te.unit = track.kind == TrackKind::EulerRotation || track.kind == TrackKind::QuatRotation ? "deg" : "";
+    if (track.kind == TrackKind::EulerRotation) te.notes.push_back("Euler " + std::string(toString(track.order)) + " written as quaternions");
+    return te;
+}
+
 GltfExportReport exportGltf(const Document& doc, const std::string& path, const GltfExportOptions& options)
 {
     const std::string ext = lowerExtension(path);
@@ -202,6 +214,7 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
     json animations = json::array();
     gltf::SamplerOptions sopt{options.mode, options.fps, options.toleranceDegrees};
     bool anyClip = false;
+    const NodeLookup nodes(scene);
     for (const auto& clipPtr : doc.clips) {
         const Clip& clip = *clipPtr;
         if (!options.clip.empty() && clip.name != options.clip) continue;
@@ -212,14 +225,8 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
         std::vector<std::size_t> reportIndex;
         for (const auto& trackPtr : clip.tracks) {
             const Track& track = *trackPtr;
-            const int index = scene.indexOf(track.node);
-            TrackExport te;
-            te.clip = clip.name;
-            te.node = index;
-            te.nodeName = index >= 0 ? scene.nodes[static_cast<std::size_t>(index)].name : "";
-            te.property = track.kind == TrackKind::Property ? track.property : (pathOf(track.kind) ? pathOf(track.kind) : "");
-            te.unit = track.kind == TrackKind::EulerRotation || track.kind == TrackKind::QuatRotation ? "deg" : "";
-            if (track.kind == TrackKind::EulerRotation) te.notes.push_back("Euler " + std::string(toString(track.order)) + " written as quaternions");
+            const int index = nodes.indexOf(track.node);
+            TrackExport te = trackReport(clip, track, scene, index);
             auto skip = [&](const std::string& why) {
                 te.skipped = true;
                 te.notes.push_back(why);

@@ -43,6 +43,11 @@ struct TrackExport {
     std::vector<std::string> notes;
 };
 
+// A track's report entry before its keys are written (clip, node, property, unit, and a
+// note for Euler tracks); `node` is the track's scene index, -1 when it has none. Both
+// exports (glTF, three.js JSON) start from it.
+TrackExport trackReport(const Clip& clip, const Track& track, const Scene& scene, int node);
+
 struct GltfExportReport {
     std::vector<TrackExport> tracks;
     std::vector<std::string> warnings;

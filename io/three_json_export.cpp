@@ -95,19 +95,6 @@ std::string contentUuid(const std::string& text)
     return uuid;
 }
 
-const char* propertyOf(TrackKind kind)
-{
-    switch (kind) {
-    case TrackKind::Translation: return "translation";
-    case TrackKind::EulerRotation:
-    case TrackKind::QuatRotation: return "rotation";
-    case TrackKind::Scale: return "scale";
-    case TrackKind::Weights: return "weights";
-    case TrackKind::Property: return "";
-    }
-    return "";
-}
-
 // The Object3D property a track animates (GLTFLoader's names) and its ValueTypeName.
 std::pair<std::string, const char*> threeTarget(const Track& track)
 {
@@ -354,6 +341,7 @@ ThreeJsonClips toThreeJson(const Document& doc, const ThreeJsonExportOptions& op
 
     std::vector<std::string> clipTexts;
     bool anyClip = false;
+    const NodeLookup nodes(scene);
     for (const auto& clipPtr : doc.clips) {
         const Clip& clip = *clipPtr;
         if (!options.clip.empty() && clip.name != options.clip) continue;
@@ -363,14 +351,8 @@ ThreeJsonClips toThreeJson(const Document& doc, const ThreeJsonExportOptions& op
         std::map<std::string, std::size_t> writtenAt;  // track name -> report index
         for (const auto& trackPtr : clip.tracks) {
             const Track& track = *trackPtr;
-            const int index = scene.indexOf(track.node);
-            TrackExport te;
-            te.clip = clip.name;
-            te.node = index;
-            te.nodeName = index >= 0 ? scene.nodes[static_cast<std::size_t>(index)].name : "";
-            te.property = track.kind == TrackKind::Property ? track.property : propertyOf(track.kind);
-            te.unit = track.kind == TrackKind::EulerRotation || track.kind == TrackKind::QuatRotation ? "deg" : "";
-            if (track.kind == TrackKind::EulerRotation) te.notes.push_back("Euler " + std::string(toString(track.order)) + " written as quaternions");
+            const int index = nodes.indexOf(track.node);
+            TrackExport te = trackReport(clip, track, scene, index);
             auto skip = [&](const std::string& why) {
                 te.skipped = true;
                 te.notes.push_back(why);
