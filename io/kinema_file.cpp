@@ -100,6 +100,12 @@ public:
         return v;
     }
 
+    bool boolean(const json& j, const std::string& path) const
+    {
+        if (!j.is_boolean()) fail(path, std::string("expected a boolean, got ") + typeName(j));
+        return j.get<bool>();
+    }
+
     std::string string(const json& j, const std::string& path) const
     {
         if (!j.is_string()) fail(path, std::string("expected a string, got ") + typeName(j));
@@ -328,10 +334,7 @@ GraphNodeParams readGraphParams(const Reader& r, const json& j, const std::strin
         if (auto* v = r.optional(j, "curve")) n.curve = readCurve(r, *v, Reader::join(path, "curve"));
         n.start = num("start", 0);
         n.duration = num("duration", 1);
-        if (auto* v = r.optional(j, "warp")) {
-            if (!v->is_boolean()) r.fail(Reader::join(path, "warp"), std::string("expected a boolean, got ") + Reader::typeName(*v));
-            n.warp = v->get<bool>();
-        }
+        if (auto* v = r.optional(j, "warp")) n.warp = r.boolean(*v, Reader::join(path, "warp"));
         return n;
     }
     if (kind == "additive") return AdditiveNode{num("weight", 1), num("referenceTime", 0)};
@@ -344,10 +347,7 @@ GraphNodeParams readGraphParams(const Reader& r, const json& j, const std::strin
             const json& je = r.object(entries[i], p);
             MaskEntry e;
             e.node = r.id(r.field(je, "node", p), Reader::join(p, "node"));
-            if (auto* v = r.optional(je, "subtree")) {
-                if (!v->is_boolean()) r.fail(Reader::join(p, "subtree"), std::string("expected a boolean, got ") + Reader::typeName(*v));
-                e.subtree = v->get<bool>();
-            }
+            if (auto* v = r.optional(je, "subtree")) e.subtree = r.boolean(*v, Reader::join(p, "subtree"));
             n.entries.push_back(e);
         }
         return n;
