@@ -146,22 +146,18 @@ Built buildGltf(const std::vector<Channel>& channels, Layout layout)
             break;
         }
         case Layout::Interleaved: {
-            // [time, value] per key; a CUBICSPLINE key's three elements go in three slots.
-            const int perKey = ch.interpolation == "CUBICSPLINE" ? 3 : 1;
-            const int stride = 4 + perKey * ((elementBytes + 3) / 4 * 4);
+            // [time, value] per key, each padded to 4 bytes. Elements of one accessor are
+            // byteStride apart, so only one output element per key can interleave with its
+            // time: the caller keeps CUBICSPLINE (and weights) out of this layout.
+            EXPECT_EQ(count, ch.times.size()) << "interleaving needs one output element per key";
+            const int padded = (elementBytes + 3) / 4 * 4;
             std::string bytes;
             for (std::size_t k = 0; k < ch.times.size(); ++k) {
                 bytes.append(reinterpret_cast<const char*>(&ch.times[k]), 4);
-                for (int e = 0; e < perKey; ++e) {
-                    std::string el = encode(&ch.values[(k * perKey + e) * n], n, ch.componentType);
-                    el.append(static_cast<std::size_t>((elementBytes + 3) / 4 * 4 - elementBytes), '\0');
-                    bytes += el;
-                }
+                bytes += encode(&ch.values[k * n], n, ch.componentType);
+                bytes.append(static_cast<std::size_t>(padded - elementBytes), '\0');
             }
-            // Elements of one accessor must be byteStride apart, so a CUBICSPLINE output
-            // cannot interleave with its times this way: keep those cases LINEAR/STEP.
-            EXPECT_EQ(perKey, 1) << "interleaving needs one output element per key";
-            const std::size_t v = w.view(bytes, stride);
+            const std::size_t v = w.view(bytes, 4 + padded);
             input["bufferView"] = v;
             output["bufferView"] = v;
             output["byteOffset"] = 4;
