@@ -2,6 +2,7 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets)
 set(CMAKE_AUTOMOC ON)
 add_library(kinema_editor STATIC
   main_window.cpp main_window.h
+  document_model.cpp document_model.h
   view_transform.cpp view_transform.h
   channels.cpp channels.h
   selection.cpp selection.h

@@ -49,6 +49,8 @@ std::vector<Channel> buildChannels(const Document& doc, std::size_t clipIndex)
         const Track& track = *clip.tracks[t];
         const int nodeIndex = doc.scene->indexOf(track.node);
         Channel base;
+        base.clip = clip.id;
+        base.track = track.id;
         base.node = track.node;
         base.nodeName = nodeIndex >= 0 ? QString::fromStdString(doc.scene->nodes[static_cast<std::size_t>(nodeIndex)].name)
                                        : QStringLiteral("(missing node)");
@@ -90,8 +92,7 @@ void keepToggles(std::vector<Channel>& fresh, const std::vector<Channel>& old)
 {
     for (Channel& ch : fresh)
         for (const Channel& o : old)
-            if (o.ref.track == ch.ref.track && o.ref.curve == ch.ref.curve && o.quat == ch.quat &&
-                o.ref.clip == ch.ref.clip) {
+            if (o.clip == ch.clip && o.track == ch.track && o.ref.curve == ch.ref.curve && o.quat == ch.quat) {
                 ch.visible = o.visible;
                 ch.locked = o.locked;
                 ch.solo = o.solo;

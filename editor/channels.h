@@ -18,6 +18,8 @@ namespace kinema::editor {
 
 struct Channel {
     CurveRef ref;        // for a quaternion component, ref.curve is the component (x=0 .. w=3)
+    ClipId clip = 0;     // the ids of ref's clip and track: what the toggles follow
+    TrackId track = 0;
     bool quat = false;   // a component of the track's quaternion curve (shown, not editable)
     NodeId node = kNoNode;
     QString nodeName, trackName, componentName;
@@ -39,8 +41,9 @@ struct Channel {
 // The channels of clip `clip` in track order. Throws EditError for a bad clip index.
 std::vector<Channel> buildChannels(const Document& doc, std::size_t clip);
 
-// Copies visibility, lock and solo from `old` to the channels of `fresh` with the same
-// address (after an undo or a clip switch the list keeps what the user set).
+// Copies visibility, lock and solo from `old` to the channels of `fresh` of the same clip
+// id, track id and component (after an undo, a clip switch or a deleted track the list
+// keeps what the user set on each track, wherever the track now is).
 void keepToggles(std::vector<Channel>& fresh, const std::vector<Channel>& old);
 
 // Whether a channel is drawn: visible, not filtered out, and soloed when any channel is.

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "editor/curve_view.h"
+#include "editor/document_model.h"
 
 namespace kinema::editor {
 
@@ -22,9 +23,9 @@ enum Column { kName, kVisible, kLocked, kSolo };
 constexpr int kChannelRole = Qt::UserRole + 1;  // channel index on component rows
 }  // namespace
 
-CurveEditor::CurveEditor(History& history, QWidget* parent) : QWidget(parent), history_(history)
+CurveEditor::CurveEditor(DocumentModel& model, QWidget* parent) : QWidget(parent), model_(model)
 {
-    view_ = new CurveView(history_, this);
+    view_ = new CurveView(model_, this);
 
     auto* left = new QWidget(this);
     auto* leftLayout = new QVBoxLayout(left);
@@ -100,21 +101,11 @@ CurveEditor::CurveEditor(History& history, QWidget* parent) : QWidget(parent), h
     connect(list_, &QTreeWidget::itemChanged, this, &CurveEditor::listItemChanged);
     connect(view_, &CurveView::selectionChanged, this, &CurveEditor::showSelectedKey);
     connect(view_, &CurveView::edited, this, &CurveEditor::edited);
-}
-
-void CurveEditor::setClip(int clip)
-{
-    view_->setClip(clip);
+    connect(view_, &CurveView::channelsRebuilt, this, &CurveEditor::rebuildList);
     rebuildList();
 }
 
 void CurveEditor::setNormalised(bool on) { normalised_->setChecked(on); }
-
-void CurveEditor::documentChanged()
-{
-    view_->documentChanged();
-    rebuildList();
-}
 
 bool CurveEditor::showTrack(std::size_t track, const std::vector<double>& times)
 {
@@ -129,7 +120,7 @@ bool CurveEditor::showTrack(std::size_t track, const std::vector<double>& times)
                 const std::size_t i = trackItem->child(c)->data(kName, kChannelRole).toULongLong();
                 if (i >= channels.size() || channels[i].ref.track != track) continue;
                 row = trackItem;
-                const ChannelKeys keys(history_.current(), channels[i]);
+                const ChannelKeys keys(model_.document(), channels[i]);
                 for (std::size_t k = 0; k < keys.size(); ++k) whole.push_back({i, k, KeyPart::Key});
                 for (double time : times) {
                     const std::size_t k = keys.lowerBound(time - 1e-9);
@@ -251,7 +242,7 @@ void CurveEditor::showSelectedKey()
     for (const KeyId& id : sel.items()) {
         if (id.channel >= channels.size() || channels[id.channel].quat) continue;
         ch = &channels[id.channel];
-        const Curve& curve = curveAt(history_.current(), ch->ref);
+        const Curve& curve = curveAt(model_.document(), ch->ref);
         if (id.key < curve.keys.size()) key = &curve.keys[id.key];
         break;
     }

@@ -7,7 +7,6 @@
 #include <cstddef>
 #include <vector>
 
-#include "model/history.h"
 
 class QCheckBox;
 class QDoubleSpinBox;
@@ -18,15 +17,14 @@ class QTreeWidgetItem;
 namespace kinema::editor {
 
 class CurveView;
+class DocumentModel;
 
 class CurveEditor : public QWidget {
     Q_OBJECT
 public:
-    explicit CurveEditor(History& history, QWidget* parent = nullptr);
+    // Shows the document's current clip and follows its changes.
+    explicit CurveEditor(DocumentModel& model, QWidget* parent = nullptr);
 
-    void setClip(int clip);
-    // After undo, redo or opening a document.
-    void documentChanged();
     CurveView* view() const { return view_; }
     void setNormalised(bool on);
     QTreeWidget* channelList() const { return list_; }
@@ -47,7 +45,7 @@ private:
     void showSelectedKey();
     void fieldEdited(int field);
 
-    History& history_;
+    DocumentModel& model_;
     CurveView* view_ = nullptr;
     QTreeWidget* list_ = nullptr;
     QLineEdit* filter_ = nullptr;

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "editor/curve_geometry.h"
+#include "editor/document_model.h"
 #include "editor/curve_painter.h"
 
 namespace kinema::editor {
@@ -23,23 +24,35 @@ const char* const kKeyDragMerge = "curve-view.drag-keys";
 const char* const kHandleDragMerge = "curve-view.drag-handle";
 }  // namespace
 
-CurveView::CurveView(History& history, QWidget* parent) : QWidget(parent), history_(history)
+CurveView::CurveView(DocumentModel& model, QWidget* parent) : QWidget(parent), model_(model)
 {
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(false);
     setMinimumSize(320, 200);
     setAttribute(Qt::WA_OpaquePaintEvent);
+    connect(&model_, &DocumentModel::documentReset, this, [this] {
+        channels_.clear();  // nothing of the previous document's view carries over
+        clip_ = 0;
+    });
+    connect(&model_, &DocumentModel::currentClipChanged, this, &CurveView::showClip);
+    connect(&model_, &DocumentModel::documentChanged, this, &CurveView::documentChanged);
+    connect(&model_, &DocumentModel::timeChanged, this, &CurveView::showTime);
+    playhead_ = model_.time();
+    showClip(model_.currentClip());
 }
+
+const Document& CurveView::doc() const { return model_.document(); }
 
 const Clip* CurveView::currentClip() const
 {
-    if (clip_ < 0 || static_cast<std::size_t>(clip_) >= doc().clips.size()) return nullptr;
-    return &*doc().clips[static_cast<std::size_t>(clip_)];
+    if (clipIndex_ < 0) return nullptr;
+    return &*doc().clips[static_cast<std::size_t>(clipIndex_)];
 }
 
-void CurveView::setClip(int clip)
+void CurveView::showClip(ClipId clip)
 {
     clip_ = clip;
+    clipIndex_ = clip == 0 ? -1 : doc().clipIndexOf(clip);
     selection_.clear();
     channels_.clear();
     rebuildChannels();
@@ -52,16 +65,21 @@ void CurveView::setClip(int clip)
 void CurveView::rebuildChannels()
 {
     std::vector<Channel> fresh;
-    if (currentClip()) fresh = buildChannels(doc(), static_cast<std::size_t>(clip_));
+    if (currentClip()) fresh = buildChannels(doc(), static_cast<std::size_t>(clipIndex_));
     keepToggles(fresh, channels_);
     channels_ = std::move(fresh);
     normalise(channels_, doc(), normalised_);
     shown_ = shownChannels(channels_);
+    emit channelsRebuilt();
 }
 
 void CurveView::documentChanged()
 {
-    if (clip_ >= 0 && !currentClip()) clip_ = -1;
+    clipIndex_ = clip_ == 0 ? -1 : doc().clipIndexOf(clip_);
+    if (gesture_ != Gesture::None && dragStarted_) {
+        update();  // our own drag: same channels, normalisation frozen until release
+        return;
+    }
     rebuildChannels();
     dropStaleSelection();
     update();
@@ -96,7 +114,9 @@ void CurveView::setViewTransform(const ViewTransform& view)
     update();
 }
 
-void CurveView::setPlayhead(double t)
+void CurveView::setPlayhead(double t) { model_.setTime(t); }
+
+void CurveView::showTime(double t)
 {
     if (t == playhead_) return;
     playhead_ = t;
@@ -155,9 +175,8 @@ void CurveView::selectNone() { setSelection({}); }
 void CurveView::push(Document next, const QString& label, const char* mergeKey)
 {
     if (next == doc() && !mergeKey) return;  // nothing changed: no undo entry
-    history_.push(std::move(next), label.toStdString(),
-                  HistoryPush{mergeKey ? std::string(mergeKey) : std::string(), mergeKey == nullptr});
-    update();
+    model_.push(std::move(next), label.toStdString(),
+                HistoryPush{mergeKey ? std::string(mergeKey) : std::string(), mergeKey == nullptr});
     emit edited();
 }
 
@@ -365,8 +384,8 @@ void CurveView::mouseReleaseEvent(QMouseEvent* event)
             emit selectionChanged();
         }
         if (dragStarted_) {
-            history_.commit();
-            normalise(channels_, doc(), normalised_);  // frozen during the drag
+            model_.commit();
+            documentChanged();  // channels and normalisation, frozen during the drag
             emit edited();
         }
         update();

@@ -1,7 +1,7 @@
 #pragma once
 // The curve view: a plain QWidget (QPainter, so it runs offscreen) that turns mouse and
-// key events into the editor's edits (curve_edits.h) and pushes them to the History it is
-// given. Drawing is curve_painter.h, hit-testing curve_geometry.h; this class only keeps
+// key events into the editor's edits (curve_edits.h) and pushes them to the document it is
+// given (editor/document_model.h), whose current clip and time it shows. Drawing is curve_painter.h, hit-testing curve_geometry.h; this class only keeps
 // the gesture in progress. A drag pushes start document + total offset on every move
 // with one merge key and commits on release: one undo step per drag.
 #include <QWidget>
@@ -13,23 +13,21 @@
 #include "editor/curve_edits.h"
 #include "editor/selection.h"
 #include "editor/view_transform.h"
-#include "model/history.h"
 
 class QMenu;
 
 namespace kinema::editor {
 
+class DocumentModel;
+
 class CurveView : public QWidget {
     Q_OBJECT
 public:
-    explicit CurveView(History& history, QWidget* parent = nullptr);
+    explicit CurveView(DocumentModel& model, QWidget* parent = nullptr);
 
-    // Shows clip `clip` of the current document (-1: none) and frames all its keys.
-    void setClip(int clip);
-    int clip() const { return clip_; }
+    // The clip shown: the document's current clip (0: none).
+    ClipId clip() const { return clip_; }
 
-    // Call after the document changed outside the view (undo, redo, another panel).
-    void documentChanged();
     // Call after the channel toggles (visible, locked, solo, filtered) changed.
     void channelsChanged();
 
@@ -42,6 +40,7 @@ public:
     void setViewTransform(const ViewTransform& view);
 
     double playhead() const { return playhead_; }
+    // Sets the document's current time, which every view shows.
     void setPlayhead(double t);
     SnapOptions& snap() { return snap_; }
     bool normalised() const { return normalised_; }
@@ -66,6 +65,8 @@ signals:
     void edited();
     void selectionChanged();
     void playheadChanged(double t);
+    // channels() was built afresh (another clip, or the document changed outside a drag).
+    void channelsRebuilt();
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -79,15 +80,20 @@ protected:
 
 private:
     enum class Gesture { None, Pan, Scrub, Box, Keys, Handle };
-    const Document& doc() const { return history_.current(); }
+    const Document& doc() const;
     const Clip* currentClip() const;
+    // The document's current clip became `clip`: shows it and frames all its keys.
+    void showClip(ClipId clip);
+    void documentChanged();
+    void showTime(double t);
     void rebuildChannels();
     void dropStaleSelection();
     void push(Document doc, const QString& label, const char* mergeKey = nullptr);
     void scrubTo(double x);
 
-    History& history_;
-    int clip_ = -1;
+    DocumentModel& model_;
+    ClipId clip_ = 0;
+    int clipIndex_ = -1;  // clip_'s index in the current document value
     std::vector<Channel> channels_;
     std::vector<char> shown_;
     Selection selection_;

@@ -12,6 +12,7 @@
 #include <QTreeWidget>
 
 #include "editor/curve_editor.h"
+#include "editor/document_model.h"
 #include "editor/problems_panel.h"
 #include "editor/repair_actions.h"
 #include "io/atomic_file.h"
@@ -39,14 +40,14 @@ QString trackLabel(const Track& track, const Scene& scene)
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 {
-    setWindowTitle(QStringLiteral("Kinema"));
+    model_ = new DocumentModel(this);
     tree_ = new QTreeWidget(this);
     tree_->setColumnCount(3);
     tree_->setHeaderLabels({tr("Clip / track"), tr("Keys"), tr("Duration")});
     tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     tree_->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
-    curves_ = new CurveEditor(history_, this);
+    curves_ = new CurveEditor(*model_, this);
     auto* splitter = new QSplitter(this);
     splitter->addWidget(tree_);
     splitter->addWidget(curves_);
@@ -56,11 +57,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
         if (!item) return;
         while (item->parent()) item = item->parent();
-        showClip(tree_->indexOfTopLevelItem(item));
+        const int c = tree_->indexOfTopLevelItem(item);
+        const Document& doc = model_->document();
+        if (c >= 0 && static_cast<std::size_t>(c) < doc.clips.size()) model_->setCurrentClip(doc.clips[static_cast<std::size_t>(c)]->id);
     });
-    connect(curves_, &CurveEditor::edited, this, &MainWindow::updateState);
+    connect(model_, &DocumentModel::documentReset, this, &MainWindow::refresh);
+    connect(model_, &DocumentModel::documentChanged, this, &MainWindow::updateState);
+    connect(model_, &DocumentModel::modifiedChanged, this, &MainWindow::updateTitle);
 
-    problems_ = new ProblemsPanel(history_, this);
+    problems_ = new ProblemsPanel(*model_, this);
     problemsDock_ = new QDockWidget(tr("Problems"), this);
     problemsDock_->setObjectName(QStringLiteral("problemsDock"));
     problemsDock_->setWidget(problems_);
@@ -95,12 +100,7 @@ bool MainWindow::openFile(const QString& path)
 {
     try {
         Document doc = loadKinema(path.toStdString());
-        history_ = History(std::move(doc));
-        path_ = path;
-        clip_ = -1;
-        curves_->setClip(-1);  // nothing of the previous document's view carries over
-        refresh();
-        if (tree_->topLevelItemCount() > 0) tree_->setCurrentItem(tree_->topLevelItem(0));
+        model_->reset(std::move(doc), path);
         statusBar()->showMessage(tr("Opened %1").arg(path));
         return true;
     } catch (const std::exception& e) {
@@ -117,33 +117,28 @@ void MainWindow::open()
 
 void MainWindow::save()
 {
-    QString path = path_;
+    QString path = model_->path();
     if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Save document"), QString(), tr("Kinema documents (*.kinema)"));
     if (path.isEmpty()) return;
     try {
-        saveKinema(history_.current(), path.toStdString());
-        history_.markClean();
-        path_ = path;
+        saveKinema(model_->document(), path.toStdString());
+        model_->markSaved(path);
         statusBar()->showMessage(tr("Saved %1").arg(path));
     } catch (const std::exception& e) {
         QMessageBox::warning(this, tr("Cannot save"), QString::fromStdString(e.what()));
     }
-    refresh();
 }
+
+const History& MainWindow::history() const { return model_->history(); }
+
+int MainWindow::currentClip() const { return model_->currentClipIndex(); }
 
 bool MainWindow::selectClip(const QString& name)
 {
-    const int index = history_.current().clipIndex(name.toStdString());
+    const int index = model_->document().clipIndex(name.toStdString());
     if (index < 0 || index >= tree_->topLevelItemCount()) return false;
     tree_->setCurrentItem(tree_->topLevelItem(index));
     return true;
-}
-
-void MainWindow::showClip(int clip)
-{
-    if (clip == clip_) return;
-    clip_ = clip;
-    curves_->setClip(clip);
 }
 
 void MainWindow::showFinding(const Finding& finding)
@@ -157,16 +152,14 @@ void MainWindow::showFinding(const Finding& finding)
 
 void MainWindow::repaired(const QString& report)
 {
-    curves_->documentChanged();
-    updateState();
     statusBar()->showMessage(QString(report).replace(QLatin1Char('\n'), QStringLiteral("; ")));
 }
 
 std::optional<TrackRef> MainWindow::rotationTarget() const
 {
-    if (clip_ >= 0) {
+    if (const int clip = model_->currentClipIndex(); clip >= 0) {
         const int track = curves_->currentTrack();
-        if (track >= 0) return TrackRef{static_cast<std::size_t>(clip_), static_cast<std::size_t>(track)};
+        if (track >= 0) return TrackRef{static_cast<std::size_t>(clip), static_cast<std::size_t>(track)};
     }
     if (const auto i = problems_->currentFinding()) return problems_->findings()[*i].track;
     return std::nullopt;
@@ -180,7 +173,7 @@ bool MainWindow::applyToTrack(const std::string& operation, const std::string& o
         return false;
     }
     try {
-        const AppliedRepair r = applyOperation(history_, operation, *target, eulerOrderFromString(order), label);
+        const AppliedRepair r = applyOperation(*model_, operation, *target, eulerOrderFromString(order), label);
         if (r.changed) repaired(r.report);
         else statusBar()->showMessage(r.report);
         return r.changed;
@@ -220,23 +213,14 @@ void MainWindow::buildRotationMenu(QMenu* menu)
         ->setToolTip(tr("Each key brought to the equivalent angles nearest the previous key"));
 }
 
-void MainWindow::undo()
-{
-    if (!history_.undo()) return;
-    curves_->documentChanged();
-    updateState();
-}
+void MainWindow::undo() { model_->undo(); }
 
-void MainWindow::redo()
-{
-    if (!history_.redo()) return;
-    curves_->documentChanged();
-    updateState();
-}
+void MainWindow::redo() { model_->redo(); }
 
 void MainWindow::updateState()
 {
-    const Document& doc = history_.current();
+    const Document& doc = model_->document();
+    const History& history = model_->history();
     for (int c = 0; c < tree_->topLevelItemCount() && static_cast<std::size_t>(c) < doc.clips.size(); ++c) {
         QTreeWidgetItem* clipItem = tree_->topLevelItem(c);
         const Clip& clip = *doc.clips[static_cast<std::size_t>(c)];
@@ -250,20 +234,22 @@ void MainWindow::updateState()
         }
         clipItem->setText(1, QString::number(keys));
     }
-    problems_->documentChanged();
-    undo_->setEnabled(history_.canUndo());
-    redo_->setEnabled(history_.canRedo());
-    undo_->setText(history_.canUndo() ? tr("&Undo %1").arg(QString::fromStdString(history_.undoLabel())) : tr("&Undo"));
-    redo_->setText(history_.canRedo() ? tr("&Redo %1").arg(QString::fromStdString(history_.redoLabel())) : tr("&Redo"));
-    const QString name = path_.isEmpty() ? tr("untitled") : QFileInfo(path_).fileName();
-    setWindowTitle(QStringLiteral("%1%2 — Kinema").arg(name, history_.isClean() ? QString() : QStringLiteral("*")));
+    undo_->setEnabled(history.canUndo());
+    redo_->setEnabled(history.canRedo());
+    undo_->setText(history.canUndo() ? tr("&Undo %1").arg(QString::fromStdString(history.undoLabel())) : tr("&Undo"));
+    redo_->setText(history.canRedo() ? tr("&Redo %1").arg(QString::fromStdString(history.redoLabel())) : tr("&Redo"));
+    updateTitle();
+}
+
+void MainWindow::updateTitle()
+{
+    setWindowTitle(QStringLiteral("%1%2 — Kinema").arg(model_->displayName(), model_->isModified() ? QStringLiteral("*") : QString()));
 }
 
 void MainWindow::refresh()
 {
-    const int keep = clip_;
     tree_->clear();
-    const Document& doc = history_.current();
+    const Document& doc = model_->document();
     const Scene& scene = *doc.scene;
     for (const auto& clip : doc.clips) {
         auto* clipItem = new QTreeWidgetItem(tree_);
@@ -279,8 +265,8 @@ void MainWindow::refresh()
         clipItem->setText(2, tr("%1 s").arg(clip->duration));
         clipItem->setExpanded(true);
     }
-    if (keep >= 0 && keep < tree_->topLevelItemCount()) tree_->setCurrentItem(tree_->topLevelItem(keep));
-    curves_->documentChanged();
+    if (const int c = model_->currentClipIndex(); c >= 0 && c < tree_->topLevelItemCount())
+        tree_->setCurrentItem(tree_->topLevelItem(c));
     updateState();
 }
 

@@ -9,7 +9,6 @@
 #include <string>
 
 #include "model/edits.h"
-#include "model/history.h"
 
 class QAction;
 class QDockWidget;
@@ -17,12 +16,14 @@ class QMenu;
 class QTreeWidget;
 
 namespace kinema {
+class History;
 struct Finding;
 }  // namespace kinema
 
 namespace kinema::editor {
 
 class CurveEditor;
+class DocumentModel;
 class ProblemsPanel;
 
 class MainWindow : public QMainWindow {
@@ -32,11 +33,13 @@ public:
 
     // Returns false (and shows why) when the file cannot be opened; the open document is kept.
     bool openFile(const QString& path);
-    const History& history() const { return history_; }
+    const History& history() const;
+    DocumentModel& model() const { return *model_; }
     CurveEditor* curveEditor() const { return curves_; }
     ProblemsPanel* problemsPanel() const { return problems_; }
     QDockWidget* problemsDock() const { return problemsDock_; }
-    int currentClip() const { return clip_; }
+    // The current clip's index, or -1.
+    int currentClip() const;
     // What the Rotation menu acts on: the track selected in the curve editor's channel list,
     // else the selected finding's track.
     std::optional<TrackRef> rotationTarget() const;
@@ -53,23 +56,21 @@ private:
     void open();
     void save();
     void refresh();
-    // After an edit: the title's dirty mark, the key counts, Undo/Redo's state.
+    // After an edit: the key counts, Undo/Redo's state.
     void updateState();
-    void showClip(int clip);
+    void updateTitle();
     void showFinding(const Finding& finding);
     // After the panel or the Rotation menu pushed an edit.
     void repaired(const QString& report);
     void buildRotationMenu(QMenu* menu);
 
-    History history_;
-    QString path_;
+    DocumentModel* model_ = nullptr;
     QTreeWidget* tree_ = nullptr;
     CurveEditor* curves_ = nullptr;
     ProblemsPanel* problems_ = nullptr;
     QDockWidget* problemsDock_ = nullptr;
     QAction* undo_ = nullptr;
     QAction* redo_ = nullptr;
-    int clip_ = -1;
 };
 
 }  // namespace kinema::editor

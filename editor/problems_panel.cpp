@@ -10,6 +10,7 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include "editor/document_model.h"
 #include "editor/repair_actions.h"
 
 namespace kinema::editor {
@@ -45,7 +46,7 @@ QString timesText(const Finding& f)
 }
 }  // namespace
 
-ProblemsPanel::ProblemsPanel(History& history, QWidget* parent) : QWidget(parent), history_(history)
+ProblemsPanel::ProblemsPanel(DocumentModel& model, QWidget* parent) : QWidget(parent), model_(model)
 {
     list_ = new QTreeWidget(this);
     list_->setObjectName(QStringLiteral("problemsList"));
@@ -84,12 +85,15 @@ ProblemsPanel::ProblemsPanel(History& history, QWidget* parent) : QWidget(parent
         if (auto f = currentFinding()) fix(*f);
     });
     connect(fixAll_, &QPushButton::clicked, this, &ProblemsPanel::fixAll);
+    connect(&model_, &DocumentModel::documentChanged, this, &ProblemsPanel::documentChanged);
+    connect(&model_, &DocumentModel::documentReset, this, &ProblemsPanel::documentChanged);
+    documentChanged();
     currentChanged();
 }
 
 void ProblemsPanel::documentChanged()
 {
-    const Document& doc = history_.current();
+    const Document& doc = model_.document();
     if (diagnosed_ && *diagnosed_ == doc) return;  // shared parts compare by pointer: cheap
     diagnosed_ = doc;
     std::vector<Finding> fresh = diagnose(doc);
@@ -104,7 +108,7 @@ void ProblemsPanel::documentChanged()
 void ProblemsPanel::rebuild()
 {
     list_->clear();
-    const Document& doc = history_.current();
+    const Document& doc = model_.document();
     for (std::size_t i = 0; i < findings_.size(); ++i) {
         const Finding& f = findings_[i];
         const Clip& clip = *doc.clips[f.track.clip];
@@ -173,9 +177,8 @@ bool ProblemsPanel::fixAll() { return run(RepairPlanOptions{}, "Fix all"); }
 bool ProblemsPanel::run(const RepairPlanOptions& options, const std::string& label)
 {
     try {
-        const AppliedRepair r = applyRepair(history_, options, label);
+        const AppliedRepair r = applyRepair(model_, options, label);
         showReport(r.report);
-        documentChanged();
         if (r.changed) emit edited(r.report);
         else emit reported(r.report);
         return r.changed;

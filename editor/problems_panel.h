@@ -1,8 +1,8 @@
 #pragma once
 // The Problems panel: diagnose()'s findings for the open document (model/diagnose.h), one
 // row each, with Fix (the finding's repair, on its track only) and Fix all (what
-// `kinema-cli fix` does). Each fix is one undo entry pushed to the History it is given.
-// The panel diagnoses again only when the document value changed.
+// `kinema-cli fix` does). Each fix is one undo entry pushed to the document it is given,
+// which it follows; it diagnoses again only when the document value changed.
 #include <QWidget>
 
 #include <cstddef>
@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "model/diagnose.h"
-#include "model/history.h"
 #include "model/repair_plan.h"
 
 class QLabel;
@@ -21,15 +20,15 @@ class QTreeWidget;
 
 namespace kinema::editor {
 
+class DocumentModel;
+
 class ProblemsPanel : public QWidget {
     Q_OBJECT
 public:
     enum Column { kSeverity, kClip, kNode, kTrack, kKind, kTimes, kMessage, kFix, kColumns };
 
-    explicit ProblemsPanel(History& history, QWidget* parent = nullptr);
+    explicit ProblemsPanel(DocumentModel& model, QWidget* parent = nullptr);
 
-    // Call after every document change (open, edit, undo, redo); cheap when the value is the same.
-    void documentChanged();
     const std::vector<Finding>& findings() const { return findings_; }
     std::size_t diagnoseRuns() const { return diagnoseRuns_; }
     QTreeWidget* list() const { return list_; }
@@ -55,6 +54,8 @@ signals:
     void reported(const QString& report);
 
 private:
+    // After every change of the document value; cheap when the value is the same.
+    void documentChanged();
     void rebuild();
     void currentChanged();
     void contextMenu(const QPoint& pos);
@@ -62,7 +63,7 @@ private:
     // Applies a plan as one undo entry labelled `label` and reports it.
     bool run(const RepairPlanOptions& options, const std::string& label);
 
-    History& history_;
+    DocumentModel& model_;
     std::optional<Document> diagnosed_;  // the value findings_ belong to
     std::vector<Finding> findings_;
     std::size_t diagnoseRuns_ = 0;

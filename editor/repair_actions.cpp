@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "model/history.h"
+#include "editor/document_model.h"
 
 namespace kinema::editor {
 
@@ -32,32 +32,32 @@ QString describeChanges(const Document& doc, const std::vector<RepairChange>& ch
 }
 
 namespace {
-AppliedRepair push(History& history, RepairResult result, const std::string& label)
+AppliedRepair push(DocumentModel& model, RepairResult result, const std::string& label)
 {
     AppliedRepair applied;
-    applied.changed = !(result.doc == history.current());
+    applied.changed = !(result.doc == model.document());
     applied.report = applied.changed ? describeChanges(result.doc, result.changes)
                                      : QStringLiteral("%1: nothing to change").arg(QString::fromStdString(label));
     applied.changes = std::move(result.changes);
-    if (applied.changed) history.push(std::move(result.doc), label);
+    if (applied.changed) model.push(std::move(result.doc), label);
     return applied;
 }
 }  // namespace
 
-AppliedRepair applyRepair(History& history, const RepairPlanOptions& options, const std::string& label)
+AppliedRepair applyRepair(DocumentModel& model, const RepairPlanOptions& options, const std::string& label)
 {
-    RepairPlanResult plan = repairDocument(history.current(), options);
-    return push(history, RepairResult{std::move(plan.doc), std::move(plan.changes)}, label);
+    RepairPlanResult plan = repairDocument(model.document(), options);
+    return push(model, RepairResult{std::move(plan.doc), std::move(plan.changes)}, label);
 }
 
-AppliedRepair applyOperation(History& history, const std::string& op, TrackRef track, std::optional<EulerOrder> order,
+AppliedRepair applyOperation(DocumentModel& model, const std::string& op, TrackRef track, std::optional<EulerOrder> order,
                              const std::string& label)
 {
     RepairOptions o;
     o.tracks = {track};
     const bool needsOrder = op == "to-euler" || op == "change-order" || op == "reinterpret-order";
     if (needsOrder && !order) throw EditError(op + " needs an Euler order");
-    Document doc = history.current();
+    Document doc = model.document();
     RepairResult r;
     if (op == "reinterpret-order") r = reinterpretEulerOrder(std::move(doc), *order, o);
     else if (op == "change-order") r = changeEulerOrder(std::move(doc), *order, o);
@@ -71,7 +71,7 @@ AppliedRepair applyOperation(History& history, const std::string& op, TrackRef t
     else if (op == "zero-end-tangents") r = zeroEndTangents(std::move(doc), o);
     else if (op == "densify") r = densifyRotations(std::move(doc), o);
     else throw EditError("unknown repair \"" + op + "\"");
-    return push(history, std::move(r), label);
+    return push(model, std::move(r), label);
 }
 
 RepairPlanOptions fixOptions(const Finding& f)

@@ -1,6 +1,6 @@
 #pragma once
 // The editor's side of the rotation repairs (model/repair_plan.h, docs/ROTATION-REPAIR.md):
-// run a plan on the history's current document and push the result as one undo entry,
+// run a plan on the document's current value and push the result as one undo entry,
 // then say what changed with the same facts `kinema-cli fix` prints.
 #include <QString>
 
@@ -8,10 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "model/history.h"
 #include "model/repair_plan.h"
 
 namespace kinema::editor {
+
+class DocumentModel;
 
 struct AppliedRepair {
     bool changed = false;   // false: the document was equal to the input; nothing was pushed
@@ -19,13 +20,13 @@ struct AppliedRepair {
     QString report;         // one line per change, or why nothing changed
 };
 
-// Runs repairDocument(history.current(), options) and, when the document changed, pushes
+// Runs repairDocument(model.document(), options) and, when the document changed, pushes
 // it with `label`. Throws EditError (unknown operation, missing order), pushing nothing.
-AppliedRepair applyRepair(History& history, const RepairPlanOptions& options, const std::string& label);
+AppliedRepair applyRepair(DocumentModel& model, const RepairPlanOptions& options, const std::string& label);
 // Runs one repair (model/repair.h, by its repairOperations() name) on exactly `track`, the
 // way naming a track does (degrees-to-radians converts it whether flagged or not), and
 // pushes it as above. Throws EditError when the operation does not apply to the track.
-AppliedRepair applyOperation(History& history, const std::string& operation, TrackRef track,
+AppliedRepair applyOperation(DocumentModel& model, const std::string& operation, TrackRef track,
                              std::optional<EulerOrder> order, const std::string& label);
 
 // One line per change: clip, track, node, operation, keys changed/added, max deviation.

@@ -229,6 +229,7 @@ Track readTrack(const Reader& r, const json& j, const std::string& path, const N
 {
     r.object(j, path);
     Track track;
+    if (auto* v = r.optional(j, "id")) track.id = r.id(*v, Reader::join(path, "id"));
     track.node = r.id(r.field(j, "node", path), Reader::join(path, "node"));
     if (nodes.indexOf(track.node) < 0) r.fail(Reader::join(path, "node"), "no node with id " + std::to_string(track.node));
     track.kind = r.choice(r.field(j, "kind", path), Reader::join(path, "kind"), kKinds);
@@ -360,6 +361,8 @@ BlendGraph readGraph(const Reader& r, const json& j, const std::string& path, co
 {
     r.object(j, path);
     BlendGraph g;
+    if (auto* v = r.optional(j, "id")) g.id = r.id(*v, Reader::join(path, "id"));
+    if (g.id != 0 && doc.graphIndexOf(g.id) >= 0) r.fail(Reader::join(path, "id"), "graph id " + std::to_string(g.id) + " is used by an earlier graph");
     g.name = r.string(r.field(j, "name", path), Reader::join(path, "name"));
     if (g.name.empty()) r.fail(Reader::join(path, "name"), "a graph needs a name");
     if (doc.graphIndex(g.name) >= 0) r.fail(Reader::join(path, "name"), "\"" + g.name + "\" is used by an earlier graph");
@@ -447,7 +450,9 @@ json writeGraph(const BlendGraph& g)
     json edges = json::array();
     for (const Edge& e : g.edges)
         edges.push_back({{"from", e.fromNode}, {"fromPort", e.fromPort}, {"to", e.toNode}, {"toPort", e.toPort}});
-    return {{"name", g.name}, {"nodes", nodes}, {"edges", edges}};
+    json out = {{"name", g.name}, {"nodes", nodes}, {"edges", edges}};
+    if (g.id != 0) out["id"] = g.id;
+    return out;
 }
 
 // Version 1 (the pre-release layout) referred to nodes by their index: nodes had no
@@ -547,6 +552,10 @@ Document parseKinema(const std::string& text, const std::string& source)
         const std::string cp = Reader::at("clips", c);
         const json& jc = r.object(clips[c], cp);
         Clip clip;
+        // Ids are optional (files before them, and files written by hand); 0 means none.
+        if (auto* jid = r.optional(jc, "id")) clip.id = r.id(*jid, Reader::join(cp, "id"));
+        if (clip.id != 0 && result.clipIndexOf(clip.id) >= 0)
+            r.fail(Reader::join(cp, "id"), "clip id " + std::to_string(clip.id) + " is used by an earlier clip");
         clip.name = r.string(r.field(jc, "name", cp), Reader::join(cp, "name"));
         if (clip.name.empty()) r.fail(Reader::join(cp, "name"), "a clip needs a name");
         if (result.clipIndex(clip.name) >= 0) r.fail(Reader::join(cp, "name"), "\"" + clip.name + "\" is used by an earlier clip");
@@ -558,7 +567,12 @@ Document parseKinema(const std::string& text, const std::string& source)
         }
         const std::string tp = Reader::join(cp, "tracks");
         const json& tracks = r.array(r.field(jc, "tracks", cp), tp);
-        for (std::size_t t = 0; t < tracks.size(); ++t) clip.tracks.emplace_back(readTrack(r, tracks[t], Reader::at(tp, t), nodeLookup));
+        for (std::size_t t = 0; t < tracks.size(); ++t) {
+            Track track = readTrack(r, tracks[t], Reader::at(tp, t), nodeLookup);
+            if (track.id != 0 && clip.trackIndex(track.id) >= 0)
+                r.fail(Reader::join(Reader::at(tp, t), "id"), "track id " + std::to_string(track.id) + " is used by an earlier track of this clip");
+            clip.tracks.emplace_back(std::move(track));
+        }
         result.clips.emplace_back(std::move(clip));
     }
     // Version 3 added graphs; older files have none.
@@ -637,7 +651,9 @@ public:
 
 void writeTrack(TextWriter& w, const Track& t)
 {
-    w.raw("    {\"node\": ").integer(t.node).raw(", \"kind\": ").string(std::string(toString(t.kind)));
+    w.raw("    {");
+    if (t.id != 0) w.raw("\"id\": ").integer(t.id).raw(", ");
+    w.raw("\"node\": ").integer(t.node).raw(", \"kind\": ").string(std::string(toString(t.kind)));
     if (!t.name.empty()) w.raw(", \"name\": ").string(t.name);
     if (t.kind == TrackKind::QuatRotation) {
         w.raw(", \"interpolation\": \"").raw(name(t.rotation->interpolation)).raw("\", \"keys\": [");
@@ -685,7 +701,9 @@ std::string toKinemaJson(const Document& doc)
     w.raw("]},\n \"clips\": [");
     for (std::size_t c = 0; c < doc.clips.size(); ++c) {
         const Clip& clip = *doc.clips[c];
-        w.raw(c ? ",\n  " : "\n  ").raw("{\"name\": ").string(clip.name).raw(", \"duration\": ").number(clip.duration);
+        w.raw(c ? ",\n  " : "\n  ").raw("{");
+        if (clip.id != 0) w.raw("\"id\": ").integer(clip.id).raw(", ");
+        w.raw("\"name\": ").string(clip.name).raw(", \"duration\": ").number(clip.duration);
         w.raw(", \"fps\": ").number(clip.fps).raw(", \"tracks\": [");
         for (std::size_t t = 0; t < clip.tracks.size(); ++t) {
             w.raw(t ? ",\n" : "\n");

@@ -5,16 +5,16 @@
 
 namespace kinema {
 
-const GraphNode* BlendGraph::find(GraphNodeId id) const
+const GraphNode* BlendGraph::find(GraphNodeId node) const
 {
-    const int i = indexOf(id);
+    const int i = indexOf(node);
     return i < 0 ? nullptr : &nodes[static_cast<std::size_t>(i)];
 }
 
-int BlendGraph::indexOf(GraphNodeId id) const
+int BlendGraph::indexOf(GraphNodeId node) const
 {
     for (std::size_t i = 0; i < nodes.size(); ++i)
-        if (nodes[i].id == id) return static_cast<int>(i);
+        if (nodes[i].id == node) return static_cast<int>(i);
     return -1;
 }
 

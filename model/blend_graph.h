@@ -101,15 +101,18 @@ struct Edge {
     bool operator==(const Edge&) const = default;
 };
 
+using GraphId = std::uint32_t;  // unique in its document; 0: not assigned (model/ids.h)
+
 struct BlendGraph {
+    GraphId id = 0;
     std::string name;
     std::vector<GraphNode> nodes;
     std::vector<Edge> edges;
     bool operator==(const BlendGraph&) const = default;
 
     // nullptr / -1 when no node has this id.
-    const GraphNode* find(GraphNodeId id) const;
-    int indexOf(GraphNodeId id) const;
+    const GraphNode* find(GraphNodeId node) const;
+    int indexOf(GraphNodeId node) const;
     GraphNodeId nextFreeId() const;
     // The edge into (node, port), or nullptr.
     const Edge* inputEdge(GraphNodeId node, int port) const;

@@ -82,6 +82,7 @@ Document addGraph(Document doc, BlendGraph graph)
     if (graph.name.empty()) throw EditError("a graph needs a name");
     if (doc.graphIndex(graph.name) >= 0) throw EditError("a graph named \"" + graph.name + "\" exists already");
     BlendGraph built;
+    built.id = graph.id == 0 || doc.graphIndexOf(graph.id) >= 0 ? doc.nextGraphId() : graph.id;
     built.name = graph.name;
     doc.graphs.emplace_back(built);
     const std::size_t index = doc.graphs.size() - 1;

@@ -23,6 +23,11 @@ struct Document {
     // -1 when no clip has this name.
     int clipIndex(const std::string& name) const;
     int graphIndex(const std::string& name) const;
+    // -1 when no clip / graph has this id.
+    int clipIndexOf(ClipId id) const;
+    int graphIndexOf(GraphId id) const;
+    ClipId nextClipId() const;
+    GraphId nextGraphId() const;
 };
 
 }  // namespace kinema

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "model/ids.h"
 #include "model/rotation.h"
 #include "model/tangents.h"
 #include "model/validate.h"
@@ -395,7 +396,9 @@ Document addTrack(Document doc, std::size_t clip, Track track)
         throw EditError("a weights track needs a curve per morph target");
     if (doc.scene->indexOf(track.node) < 0) throw EditError("no node with id " + std::to_string(track.node));
     requireValid(validate(track, *doc.scene, "the new track (" + describe(track, *doc.scene) + ")"));
-    editClip(doc, clip).tracks.emplace_back(std::move(track));
+    Clip& edited = editClip(doc, clip);
+    if (track.id == 0 || edited.trackIndex(track.id) >= 0) track.id = edited.nextTrackId();
+    edited.tracks.emplace_back(std::move(track));
     return doc;
 }
 
@@ -420,6 +423,8 @@ Document addClip(Document doc, Clip clip)
     requireFinite(clip.duration, "clip duration");
     if (clip.duration < 0) throw EditError("clip duration is negative");
     requireValid(validate(clip, *doc.scene));
+    if (clip.id == 0 || doc.clipIndexOf(clip.id) >= 0) clip.id = doc.nextClipId();
+    assignMissingIds(clip);
     doc.clips.emplace_back(std::move(clip));
     return doc;
 }

@@ -41,4 +41,12 @@ bool History::redo()
     return true;
 }
 
+bool History::goTo(std::size_t entry)
+{
+    if (entry >= entries_.size() || entry == index_) return false;
+    entries_[index_].open = false;
+    index_ = entry;
+    return true;
+}
+
 }  // namespace kinema

@@ -37,6 +37,9 @@ public:
     bool canRedo() const { return index_ + 1 < entries_.size(); }
     bool undo();
     bool redo();
+    // Makes entry `entry` current (undo or redo as many times as it takes); false if there is
+    // no such entry or it is current already.
+    bool goTo(std::size_t entry);
 
     // Entry 0 is the initial state; undoLabel is the label undo() would revert.
     std::size_t size() const { return entries_.size(); }
@@ -48,6 +51,10 @@ public:
     // The clean marker: the entry that matches what is saved.
     void markClean() { clean_ = static_cast<long>(index_); }
     bool isClean() const { return clean_ == static_cast<long>(index_); }
+    // The entry that matches the saved file, or -1 when none does any more.
+    long cleanEntry() const { return clean_; }
+    // Forgets the saved state (the file was deleted, or the document was never saved).
+    void markDirty() { clean_ = -1; }
 
 private:
     struct Entry {

@@ -32,6 +32,7 @@ std::vector<TrackRef> chosenTracks(const Document& doc, const std::vector<TrackR
 void replaceTrack(Document& doc, TrackRef ref, Track track)
 {
     Clip& clip = doc.clips[ref.clip].edit();
+    track.id = clip.tracks[ref.track]->id;  // a repaired track is the same track to the views
     clip.tracks[ref.track] = std::move(track);
 }
 

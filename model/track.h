@@ -23,7 +23,10 @@ enum class TrackKind : unsigned char { Translation, Scale, EulerRotation, QuatRo
 std::string_view toString(TrackKind kind);
 std::optional<TrackKind> trackKindFromString(std::string_view text);
 
+using TrackId = std::uint32_t;  // unique within its clip; 0: not assigned (model/clip.h)
+
 struct Track {
+    TrackId id = 0;
     NodeId node = kNoNode;
     TrackKind kind = TrackKind::Translation;
     std::string name;      // the user's label; empty shows "node.property"

@@ -10,6 +10,7 @@
 
 #include "editor/curve_editor.h"
 #include "editor/curve_view.h"
+#include "editor/document_model.h"
 #include "io/kinema_file.h"
 #include "model/edits.h"
 
@@ -36,24 +37,25 @@ QTreeWidgetItem* findRow(QTreeWidget* list, const QString& text)
 class CurveEditorTest : public QObject {
     Q_OBJECT
 
-    History* history = nullptr;
+    DocumentModel* model = nullptr;
     CurveEditor* editor = nullptr;
 
 private slots:
     void init()
     {
-        history = new History(loadKinema(KINEMA_SOURCE_DIR "/resources/demo.kinema"));
-        editor = new CurveEditor(*history);
+        model = new DocumentModel;
+        model->reset(loadKinema(KINEMA_SOURCE_DIR "/resources/demo.kinema"));
+        editor = new CurveEditor(*model);
         editor->resize(1200, 700);
         editor->show();
         QVERIFY(QTest::qWaitForWindowExposed(editor));
-        editor->setClip(0);  // "nod": lower_arm and upper_arm Euler, head quaternion
+        model->setCurrentClip(model->document().clips[0]->id);  // "nod": lower_arm and upper_arm Euler, head quaternion
     }
 
     void cleanup()
     {
         delete editor;
-        delete history;
+        delete model;
     }
 
     void listsNodesTracksAndComponents()
@@ -116,30 +118,30 @@ private slots:
         auto* value = editor->findChild<QLineEdit*>(QStringLiteral("field1"));
         auto* time = editor->findChild<QLineEdit*>(QStringLiteral("field0"));
         QVERIFY(value && value->isEnabled());
-        const Key before = curveAt(history->current(), {0, 0, 0}).keys[1];
+        const Key before = curveAt(model->document(), {0, 0, 0}).keys[1];
         // Enter on a field the user did not change pushes nothing, though it shows 10 digits.
         QTest::keyClick(value, Qt::Key_Return);
-        QCOMPARE(history->size(), std::size_t(1));
+        QCOMPARE(model->history().size(), std::size_t(1));
         // Shown in degrees, to 10 significant digits.
         QVERIFY(std::abs(value->text().toDouble() - before.value * 180 / std::numbers::pi) < 1e-8);
         value->selectAll();
         QTest::keyClicks(value, QStringLiteral("45"));
         QTest::keyClick(value, Qt::Key_Return);
-        Key k = curveAt(history->current(), {0, 0, 0}).keys[1];
+        Key k = curveAt(model->document(), {0, 0, 0}).keys[1];
         QVERIFY(std::abs(k.value - std::numbers::pi / 4) < 1e-12);
         QCOMPARE(k.time, before.time);
         time->selectAll();
         QTest::keyClicks(time, QStringLiteral("0.625"));
         QTest::keyClick(time, Qt::Key_Return);
-        k = curveAt(history->current(), {0, 0, 0}).keys[1];
+        k = curveAt(model->document(), {0, 0, 0}).keys[1];
         QCOMPARE(k.time, 0.625);
-        QCOMPARE(history->size(), std::size_t(3));  // one entry per field
+        QCOMPARE(model->history().size(), std::size_t(3));  // one entry per field
     }
 
     void showTrackMakesItCurrentFramesItAndSelectsTheKeysAtTimes()
     {
         // Track 2 of "nod" is head's quaternion: its keys, at the track's own scale.
-        const auto& keys = history->current().clips[0]->tracks[2]->rotation->keys;
+        const auto& keys = model->document().clips[0]->tracks[2]->rotation->keys;
         QVERIFY(keys.size() >= 3);
         QVERIFY(editor->showTrack(2, {keys[1].time}));
         QCOMPARE(editor->currentTrack(), 2);

@@ -14,8 +14,9 @@
 #include "editor/curve_geometry.h"
 #include "editor/curve_painter.h"
 #include "editor/curve_view.h"
+#include "editor/document_model.h"
 #include "model/edits.h"
-#include "model/history.h"
+#include "model/ids.h"
 
 using namespace kinema;
 using namespace kinema::editor;
@@ -93,7 +94,7 @@ const CurveRef kRotX{0, 1, 0};
 class CurveViewTest : public QObject {
     Q_OBJECT
 
-    History* history = nullptr;
+    DocumentModel* model = nullptr;
     CurveView* view = nullptr;
     Document original;
 
@@ -101,19 +102,21 @@ private slots:
     void init()
     {
         original = makeDocument();
-        history = new History(original);
-        view = new CurveView(*history);
+        assignMissingIds(original);  // as the document model does, so undo can be compared with it
+        model = new DocumentModel;
+        model->reset(original);
+        view = new CurveView(*model);
         view->resize(900, 500);
         view->show();
         QVERIFY(QTest::qWaitForWindowExposed(view));
-        view->setClip(0);
+        model->setCurrentClip(original.clips[0]->id);
         view->setViewTransform(testTransform());
     }
 
     void cleanup()
     {
         delete view;
-        delete history;
+        delete model;
     }
 
     void showsOneChannelPerComponent()
@@ -130,11 +133,11 @@ private slots:
     {
         const ViewTransform v = testTransform();
         drag(view, px(v, 1, 0.5), px(v, 1, 0.5) + QPoint(40, -30));
-        const Key& k = curveAt(history->current(), kX).keys[1];
+        const Key& k = curveAt(model->document(), kX).keys[1];
         // 40 px / 200 px/s = 0.2 s; 30 px up / 100 px/unit = +0.3.
         QCOMPARE(k.time, 1.2);
         QVERIFY(std::abs(k.value - 0.8) < 1e-12);
-        QCOMPARE(history->size(), std::size_t(2));
+        QCOMPARE(model->history().size(), std::size_t(2));
     }
 
     void dragOnARotationMovesDegrees()
@@ -145,7 +148,7 @@ private slots:
         const double deg = 0.5 * 180 / std::numbers::pi;
         const QPoint at = px(v, 0, deg);
         drag(view, at, at + QPoint(0, 50), Qt::ShiftModifier);
-        const Key& k = curveAt(history->current(), kRotX).keys[0];
+        const Key& k = curveAt(model->document(), kRotX).keys[0];
         // 50 px down at 10 px per degree: -5 degrees, plus the rounding of the press pixel.
         const double pressDeg = v.valueAt(at.y());
         const double expected = (pressDeg - 5 - (pressDeg - deg)) * std::numbers::pi / 180;
@@ -158,12 +161,12 @@ private slots:
         const ViewTransform v = testTransform();
         const QPoint at = px(v, 1, 0.5);
         drag(view, at, at + QPoint(40, -10), Qt::ShiftModifier);  // mostly horizontal: time only
-        Key k = curveAt(history->current(), kX).keys[1];
+        Key k = curveAt(model->document(), kX).keys[1];
         QCOMPARE(k.time, 1.2);
         QCOMPARE(k.value, 0.5);
         const QPoint at2 = px(v, 1.2, 0.5);
         drag(view, at2, at2 + QPoint(6, -30), Qt::ShiftModifier);  // mostly vertical: value only
-        k = curveAt(history->current(), kX).keys[1];
+        k = curveAt(model->document(), kX).keys[1];
         QCOMPARE(k.time, 1.2);
         QVERIFY(std::abs(k.value - 0.8) < 1e-12);
     }
@@ -176,7 +179,7 @@ private slots:
         const ViewTransform v = testTransform();
         const QPoint at = px(v, 1, 0.5);
         drag(view, at, at + QPoint(37, -33));
-        const Key& k = curveAt(history->current(), kX).keys[1];
+        const Key& k = curveAt(model->document(), kX).keys[1];
         // 1 + 37/200 = 1.185 s = frame 35.55 -> frame 36 at 30 fps; 0.5 + 0.33 -> 0.75.
         QVERIFY(std::abs(k.time - 36.0 / 30) < 1e-12);
         QVERIFY(std::abs(k.value - 0.75) < 1e-12);
@@ -187,7 +190,7 @@ private slots:
         const ViewTransform v = testTransform();
         const QPoint at = px(v, 1, 0.5);
         drag(view, at, at + QPoint(300, 0));  // to t = 2.5, past the key at 2
-        const auto& keys = curveAt(history->current(), kX).keys;
+        const auto& keys = curveAt(model->document(), kX).keys;
         QCOMPARE(keys.size(), std::size_t(4));
         QCOMPARE(keys[1].time, 2.0);
         QCOMPARE(keys[2].time, 2.5);
@@ -219,7 +222,7 @@ private slots:
         QCOMPARE(view->selection().size(), std::size_t(6));
         QTest::keyClick(view, Qt::Key_A, Qt::AltModifier);
         QVERIFY(view->selection().empty());
-        QCOMPARE(history->size(), std::size_t(1));  // selecting is not an edit
+        QCOMPARE(model->history().size(), std::size_t(1));  // selecting is not an edit
     }
 
     void boxSelectsTheKeysInside()
@@ -236,37 +239,37 @@ private slots:
         drag(view, px(v, 0.7, 0.8), px(v, 1.3, 0.2), Qt::ControlModifier);
         QCOMPARE(view->selection().size(), std::size_t(2));
         QVERIFY(!view->selection().contains({0, 1, KeyPart::Key}));
-        QCOMPARE(history->size(), std::size_t(1));
+        QCOMPARE(model->history().size(), std::size_t(1));
     }
 
     void handleDragSetsTheExpectedSlope()
     {
         const ViewTransform v = testTransform();
         QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, px(v, 1, 0.5));
-        const Key before = curveAt(history->current(), kX).keys[1];
+        const Key before = curveAt(model->document(), kX).keys[1];
         // Out-handle at 1/3 of the next segment (dt = 1): (1 + 1/3, 0.5 + m/3).
         const double ht = 1 + 1.0 / 3, hv = 0.5 + before.outSlope / 3;
         const QPoint hp = px(v, ht, hv);
         // Drag straight up by 30 px: the handle's value rises by 0.3 at the same time.
         drag(view, hp, hp + QPoint(0, -30));
         QVERIFY(view->selection().contains({0, 1, KeyPart::OutHandle}));  // handles are selectable
-        const Key& k = curveAt(history->current(), kX).keys[1];
+        const Key& k = curveAt(model->document(), kX).keys[1];
         const double pressT = v.timeAt(hp.x()), pressV = v.valueAt(hp.y()) + 0.3;
         const double expected = (pressV - 0.5) / (pressT - 1);
         QVERIFY2(std::abs(k.outSlope - expected) < 1e-9, qPrintable(QString::number(k.outSlope)));
         QCOMPARE(k.inSlope, k.outSlope);  // mirrored
         QCOMPARE(k.tangentMode, TangentMode::Free);
-        QCOMPARE(history->size(), std::size_t(2));
+        QCOMPARE(model->history().size(), std::size_t(2));
     }
 
     void ctrlHandleDragBreaksTheTangent()
     {
         const ViewTransform v = testTransform();
         QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, px(v, 1, 0.5));
-        const Key before = curveAt(history->current(), kX).keys[1];
+        const Key before = curveAt(model->document(), kX).keys[1];
         const QPoint hp = px(v, 1 + 1.0 / 3, 0.5 + before.outSlope / 3);
         drag(view, hp, hp + QPoint(0, 40), Qt::ControlModifier);
-        const Key& k = curveAt(history->current(), kX).keys[1];
+        const Key& k = curveAt(model->document(), kX).keys[1];
         QCOMPARE(k.inSlope, before.inSlope);  // the other side keeps its slope
         const double expected = (v.valueAt(hp.y()) - 0.4 - 0.5) / (v.timeAt(hp.x()) - 1);
         QVERIFY(std::abs(k.outSlope - expected) < 1e-9);
@@ -280,7 +283,7 @@ private slots:
         const double t = v.timeAt(400);  // 1.5 s
         const QPoint at(400, static_cast<int>(std::lround(v.y(evaluate(before, t)))));
         QTest::mouseClick(view, Qt::LeftButton, Qt::ControlModifier, at);
-        const Curve& after = curveAt(history->current(), kX);
+        const Curve& after = curveAt(model->document(), kX);
         QCOMPARE(after.keys.size(), before.keys.size() + 1);
         QCOMPARE(after.keys[2].time, t);
         double worst = 0;
@@ -289,7 +292,7 @@ private slots:
             worst = std::max(worst, std::abs(evaluate(after, s) - evaluate(before, s)));
         }
         QVERIFY2(worst <= 1e-9, qPrintable(QString::number(worst)));
-        QCOMPARE(history->size(), std::size_t(2));
+        QCOMPARE(model->history().size(), std::size_t(2));
         QVERIFY(view->selection().contains({0, 2, KeyPart::Key}));
     }
 
@@ -297,25 +300,25 @@ private slots:
     {
         const ViewTransform v = testTransform();
         drag(view, px(v, 1, 0.5), px(v, 1, 0.5) + QPoint(130, 70));
-        QVERIFY(!(history->current() == original));
-        QVERIFY(history->undo());
-        QVERIFY(history->current() == original);
-        QVERIFY(history->redo());
-        QCOMPARE(curveAt(history->current(), kX).keys[1].time, 1.65);
+        QVERIFY(!(model->document() == original));
+        QVERIFY(model->undo());
+        QVERIFY(model->document() == original);
+        QVERIFY(model->redo());
+        QCOMPARE(curveAt(model->document(), kX).keys[1].time, 1.65);
     }
 
     void twoDragsAreTwoUndoEntries()
     {
         const ViewTransform v = testTransform();
         drag(view, px(v, 1, 0.5), px(v, 1, 0.5) + QPoint(20, 0));
-        const Document afterFirst = history->current();
+        const Document afterFirst = model->document();
         drag(view, px(v, 1.1, 0.5), px(v, 1.1, 0.5) + QPoint(20, 0));
-        QCOMPARE(history->size(), std::size_t(3));
-        QCOMPARE(curveAt(history->current(), kX).keys[1].time, 1.2);
-        QVERIFY(history->undo());
-        QVERIFY(history->current() == afterFirst);
-        QVERIFY(history->undo());
-        QVERIFY(history->current() == original);
+        QCOMPARE(model->history().size(), std::size_t(3));
+        QCOMPARE(curveAt(model->document(), kX).keys[1].time, 1.2);
+        QVERIFY(model->undo());
+        QVERIFY(model->document() == afterFirst);
+        QVERIFY(model->undo());
+        QVERIFY(model->document() == original);
     }
 
     void deleteCopyPasteAndModes()
@@ -323,24 +326,24 @@ private slots:
         const ViewTransform v = testTransform();
         QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, px(v, 1, 0.5));
         QTest::keyClick(view, Qt::Key_3);  // flat
-        QCOMPARE(curveAt(history->current(), kX).keys[1].tangentMode, TangentMode::Flat);
-        QCOMPARE(curveAt(history->current(), kX).keys[1].outSlope, 0.0);
+        QCOMPARE(curveAt(model->document(), kX).keys[1].tangentMode, TangentMode::Flat);
+        QCOMPARE(curveAt(model->document(), kX).keys[1].outSlope, 0.0);
         QTest::keyClick(view, Qt::Key_1, Qt::AltModifier);  // constant
-        QCOMPARE(curveAt(history->current(), kX).keys[1].interpolation, Interpolation::Constant);
+        QCOMPARE(curveAt(model->document(), kX).keys[1].interpolation, Interpolation::Constant);
         QTest::keyClick(view, Qt::Key_C, Qt::ControlModifier);
         view->setPlayhead(2.5);
         QTest::keyClick(view, Qt::Key_V, Qt::ControlModifier);
-        const auto& keys = curveAt(history->current(), kX).keys;
+        const auto& keys = curveAt(model->document(), kX).keys;
         QCOMPARE(keys.size(), std::size_t(5));
         QCOMPARE(keys[3].time, 2.5);
         QCOMPARE(keys[3].value, 0.5);
         QCOMPARE(keys[3].interpolation, Interpolation::Constant);
         QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, px(v, 2.5, 0.5));
         QTest::keyClick(view, Qt::Key_Delete);
-        QCOMPARE(curveAt(history->current(), kX).keys.size(), std::size_t(4));
-        QCOMPARE(history->size(), std::size_t(5));  // flat, constant, paste, delete
-        for (int i = 0; i < 4; ++i) QVERIFY(history->undo());
-        QVERIFY(history->current() == original);
+        QCOMPARE(curveAt(model->document(), kX).keys.size(), std::size_t(4));
+        QCOMPARE(model->history().size(), std::size_t(5));  // flat, constant, paste, delete
+        for (int i = 0; i < 4; ++i) QVERIFY(model->undo());
+        QVERIFY(model->document() == original);
     }
 
     void numericEntrySetsTheSelectedKey()
@@ -355,13 +358,13 @@ private slots:
         s.inSlope = 2;
         s.outSlope = -1;
         view->setFields(s, QStringLiteral("Set slopes"));
-        const Key& k = curveAt(history->current(), kX).keys[1];
+        const Key& k = curveAt(model->document(), kX).keys[1];
         QCOMPARE(k.time, 1.25);
         QCOMPARE(k.value, -0.125);
         QCOMPARE(k.inSlope, 2.0);
         QCOMPARE(k.outSlope, -1.0);
         QCOMPARE(k.tangentMode, TangentMode::Broken);
-        QCOMPARE(history->size(), std::size_t(3));
+        QCOMPARE(model->history().size(), std::size_t(3));
     }
 
     void wheelZoomKeepsThePointUnderTheCursor()
@@ -397,7 +400,7 @@ private slots:
         drag(view, to, from, Qt::AltModifier);
         QVERIFY(std::abs(view->viewTransform().timeAt(from.x()) - t) < 1e-9);
         QVERIFY(std::abs(view->viewTransform().valueAt(from.y()) - val) < 1e-9);
-        QCOMPARE(history->size(), std::size_t(1));
+        QCOMPARE(model->history().size(), std::size_t(1));
     }
 
     void homeAndFFrame()
@@ -440,7 +443,7 @@ private slots:
         view->setViewTransform(testTransform());
         const QPoint at = px(testTransform(), 1, 1);
         drag(view, at, at + QPoint(0, -10));
-        QVERIFY(std::abs(curveAt(history->current(), kX).keys[1].value - 0.55) < 1e-12);
+        QVERIFY(std::abs(curveAt(model->document(), kX).keys[1].value - 0.55) < 1e-12);
     }
 
     void scrubbingTheRulerMovesThePlayheadToFrames()
@@ -448,7 +451,7 @@ private slots:
         const ViewTransform v = testTransform();
         drag(view, QPoint(static_cast<int>(v.x(1)) + 3, 10), QPoint(static_cast<int>(v.x(2)) + 2, 12));
         QCOMPARE(view->playhead(), 60.0 / 30);
-        QCOMPARE(history->size(), std::size_t(1));
+        QCOMPARE(model->history().size(), std::size_t(1));
     }
 
     void lockedChannelsDoNotMove()
@@ -457,8 +460,8 @@ private slots:
         view->channelsChanged();
         const ViewTransform v = testTransform();
         drag(view, px(v, 1, 0.5), px(v, 1, 0.5) + QPoint(40, -30));
-        QVERIFY(history->current() == original);
-        QCOMPARE(history->size(), std::size_t(1));
+        QVERIFY(model->document() == original);
+        QCOMPARE(model->history().size(), std::size_t(1));
     }
 
     void lockedHandlesDoNotMove()
@@ -467,11 +470,11 @@ private slots:
         QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, px(v, 1, 0.5));
         view->channels()[0].locked = true;
         view->channelsChanged();
-        const Key before = curveAt(history->current(), kX).keys[1];
+        const Key before = curveAt(model->document(), kX).keys[1];
         const QPoint hp = px(v, 1 + 1.0 / 3, 0.5 + before.outSlope / 3);
         drag(view, hp, hp + QPoint(0, -30));
-        QVERIFY(history->current() == original);
-        QCOMPARE(history->size(), std::size_t(1));
+        QVERIFY(model->document() == original);
+        QCOMPARE(model->history().size(), std::size_t(1));
     }
 
     void contextMenuSetsTheTangentMode()
@@ -496,12 +499,12 @@ private slots:
         QContextMenuEvent event(QContextMenuEvent::Mouse, at, view->mapToGlobal(at));
         QApplication::sendEvent(view, &event);
         QVERIFY(picked);
-        const Key& k = curveAt(history->current(), kX).keys[2];
+        const Key& k = curveAt(model->document(), kX).keys[2];
         QCOMPARE(k.tangentMode, TangentMode::Linear);
         // Linear tangents: the secants of the two segments, (-0.5 - 0.5) / 1 and (0.25 + 0.5) / 1.
         QCOMPARE(k.inSlope, -1.0);
         QCOMPARE(k.outSlope, 0.75);
-        QCOMPARE(history->size(), std::size_t(2));
+        QCOMPARE(model->history().size(), std::size_t(2));
     }
 
     void soloShowsOnlySoloedChannels()

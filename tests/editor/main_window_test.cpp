@@ -8,6 +8,7 @@
 #include "editor/curve_editor.h"
 #include "editor/curve_view.h"
 #include "editor/main_window.h"
+#include "model/history.h"
 #include "model/edits.h"
 
 using kinema::editor::MainWindow;
@@ -50,10 +51,12 @@ private slots:
         MainWindow window;
         QVERIFY(window.openFile(QStringLiteral(KINEMA_SOURCE_DIR "/resources/demo.kinema")));
         kinema::editor::CurveView* view = window.curveEditor()->view();
-        QCOMPARE(view->clip(), 0);
+        const kinema::Document& doc = window.history().current();
+        QCOMPARE(view->clip(), doc.clips[0]->id);
         auto* tree = window.findChild<QTreeWidget*>();
         tree->setCurrentItem(tree->topLevelItem(2)->child(1));  // a track row of switch_on
-        QCOMPARE(view->clip(), 2);
+        QCOMPARE(view->clip(), doc.clips[2]->id);
+        QVERIFY(doc.clips[2]->id != doc.clips[0]->id);
         QCOMPARE(view->channels().size(), std::size_t(10));  // translation 3, scale 3, property 1, translation 3
     }
 

@@ -18,6 +18,7 @@
 #include "editor/curve_editor.h"
 #include "editor/curve_view.h"
 #include "editor/main_window.h"
+#include "model/history.h"
 #include "editor/problems_panel.h"
 #include "io/kinema_file.h"
 #include "model/diagnose.h"
@@ -281,7 +282,7 @@ private slots:
 
         QCOMPARE(window.currentClip(), 1);
         kinema::editor::CurveView* view = window.curveEditor()->view();
-        QCOMPARE(view->clip(), 1);
+        QCOMPARE(view->clip(), window.history().current().clips[1]->id);
         QCOMPARE(window.curveEditor()->currentTrack(), 1);
         // The key at t = 2 in each of the quaternion's four component channels.
         const auto& items = view->selection().items();
@@ -328,8 +329,7 @@ private slots:
         QVERIFY(open(window, makeDoc({{degreesTrack(2)}, {flippedQuatTrack(1)}}), QStringLiteral("cheap")));
         ProblemsPanel* panel = window.problemsPanel();
         const std::size_t runs = panel->diagnoseRuns();
-        QVERIFY(window.selectClip(QStringLiteral("clip1")));
-        panel->documentChanged();
+        QVERIFY(window.selectClip(QStringLiteral("clip1")));  // not an edit
         QCOMPARE(panel->diagnoseRuns(), runs);
         // An edit in the curve editor is diagnosed once.
         kinema::editor::CurveView* view = window.curveEditor()->view();
