@@ -8,6 +8,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/graph.h"
+#include "io/export_report.h"
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
 #include "io/kinema_file.h"
@@ -60,20 +61,7 @@ nlohmann::json reportJson(const GltfExportReport& report)
             {"maxDeviationDegrees", report.maxDeviation(true)}};
 }
 
-void printReport(const GltfExportReport& report, const std::string& out)
-{
-    std::cout << "wrote " << out << "\n";
-    for (const TrackExport& t : report.tracks) {
-        std::cout << "  clip \"" << t.clip << "\" node " << t.node << " \"" << t.nodeName << "\" " << t.property << ": ";
-        if (t.skipped)
-            std::cout << "skipped";
-        else
-            std::cout << t.keys << " keys " << t.interpolation << ", deviation " << t.deviation << (t.unit == "deg" ? " deg" : "");
-        std::cout << "\n";
-        for (const auto& n : t.notes) std::cout << "    " << n << "\n";
-    }
-    for (const auto& w : report.warnings) std::cout << "warning: " << w << "\n";
-}
+void printReport(const GltfExportReport& report, const std::string& out) { std::cout << exportReportText(report, out); }
 
 // export --format three-json: the options that apply, then the shared report with each
 // track's three.js name added.

@@ -3,6 +3,12 @@ set(CMAKE_AUTOMOC ON)
 add_library(kinema_editor STATIC
   main_window.cpp main_window.h
   document_model.cpp document_model.h
+  main_window_files.cpp
+  recovery.cpp recovery.h
+  background_job.cpp background_job.h
+  export_job.cpp export_job.h
+  export_dialog.cpp export_dialog.h
+  shortcuts.cpp shortcuts.h
   view_transform.cpp view_transform.h
   channels.cpp channels.h
   selection.cpp selection.h
@@ -14,5 +20,7 @@ add_library(kinema_editor STATIC
   repair_actions.cpp repair_actions.h
   problems_panel.cpp problems_panel.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
+# Help > User Guide opens the guide of the tree the editor was built from.
+target_compile_definitions(kinema_editor PRIVATE KINEMA_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)

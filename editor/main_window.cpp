@@ -1,24 +1,24 @@
 #include "editor/main_window.h"
 
 #include <QAction>
+#include <QDesktopServices>
 #include <QDockWidget>
-#include <QFileDialog>
-#include <QFileInfo>
 #include <QHeaderView>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QSplitter>
+#include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QTreeWidget>
+#include <QUrl>
 
 #include "editor/curve_editor.h"
 #include "editor/document_model.h"
 #include "editor/problems_panel.h"
+#include "editor/recovery.h"
 #include "editor/repair_actions.h"
-#include "io/atomic_file.h"
-#include "io/kinema_file.h"
+#include "editor/shortcuts.h"
 #include "model/diagnose.h"
-#include "model/evaluate.h"
 #include "model/rotation.h"
 
 namespace kinema::editor {
@@ -38,22 +38,23 @@ QString trackLabel(const Track& track, const Scene& scene)
 }
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
+MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWindow(parent)
 {
+    setObjectName(QStringLiteral("mainWindow"));
+    setAcceptDrops(true);
     model_ = new DocumentModel(this);
+    recovery_ = new Recovery(recoveryFolder);
+    curves_ = new CurveEditor(*model_, this);
+    setCentralWidget(curves_);
+
     tree_ = new QTreeWidget(this);
+    tree_->setObjectName(QStringLiteral("clipTree"));
     tree_->setColumnCount(3);
     tree_->setHeaderLabels({tr("Clip / track"), tr("Keys"), tr("Duration")});
     tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     tree_->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
-    curves_ = new CurveEditor(*model_, this);
-    auto* splitter = new QSplitter(this);
-    splitter->addWidget(tree_);
-    splitter->addWidget(curves_);
-    splitter->setStretchFactor(1, 1);
-    splitter->setSizes({340, 1260});
-    setCentralWidget(splitter);
+    addDock(tree_, tr("Clips"), QStringLiteral("clipsDock"), Qt::LeftDockWidgetArea);
     connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
         if (!item) return;
         while (item->parent()) item = item->parent();
@@ -66,68 +67,80 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(model_, &DocumentModel::modifiedChanged, this, &MainWindow::updateTitle);
 
     problems_ = new ProblemsPanel(*model_, this);
-    problemsDock_ = new QDockWidget(tr("Problems"), this);
-    problemsDock_->setObjectName(QStringLiteral("problemsDock"));
-    problemsDock_->setWidget(problems_);
-    addDockWidget(Qt::BottomDockWidgetArea, problemsDock_);
+    problemsDock_ = addDock(problems_, tr("Problems"), QStringLiteral("problemsDock"), Qt::BottomDockWidgetArea);
     connect(problems_, &ProblemsPanel::findingSelected, this, &MainWindow::showFinding);
     connect(problems_, &ProblemsPanel::edited, this, &MainWindow::repaired);
     connect(problems_, &ProblemsPanel::reported, this, [this](const QString& report) { statusBar()->showMessage(report); });
 
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* openAction = file->addAction(tr("&Open…"), this, &MainWindow::open);
-    openAction->setShortcut(QKeySequence::Open);
-    QAction* saveAction = file->addAction(tr("&Save"), this, &MainWindow::save);
-    saveAction->setShortcut(QKeySequence::Save);
-    file->addSeparator();
-    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    undo_ = edit->addAction(tr("&Undo"), this, &MainWindow::undo);
-    undo_->setShortcut(QKeySequence::Undo);
-    redo_ = edit->addAction(tr("&Redo"), this, &MainWindow::redo);
-    redo_->setShortcut(QKeySequence::Redo);
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(problemsDock_->toggleViewAction());
-    QMenu* rotation = menuBar()->addMenu(tr("&Rotation"));
-    buildRotationMenu(rotation);
-    problems_->setTrackMenu(rotation);
+    buildMenus();
     resize(1400, 800);
+    defaultLayout_ = saveState();
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+
+    autosave_ = new QTimer(this);
+    connect(autosave_, &QTimer::timeout, this, &MainWindow::autosaveNow);
+    setAutosaveSeconds(settings.value(QStringLiteral("autosave/seconds"), 60.0).toDouble());
     refresh();
 }
 
-bool MainWindow::openFile(const QString& path)
+MainWindow::~MainWindow() { delete recovery_; }
+
+QDockWidget* MainWindow::addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area)
 {
-    try {
-        Document doc = loadKinema(path.toStdString());
-        model_->reset(std::move(doc), path);
-        statusBar()->showMessage(tr("Opened %1").arg(path));
-        return true;
-    } catch (const std::exception& e) {
-        QMessageBox::warning(this, tr("Cannot open"), QString::fromStdString(e.what()));
-        return false;
-    }
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(name);  // saveState/restoreState find docks by name
+    dock->setWidget(panel);
+    addDockWidget(area, dock);
+    if (viewMenu_) viewMenu_->insertAction(viewMenu_->actions().value(0), dock->toggleViewAction());
+    return dock;
 }
 
-void MainWindow::open()
+void MainWindow::buildMenus()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open document"), QString(), tr("Kinema documents (*.kinema)"));
-    if (!path.isEmpty()) openFile(path);
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newDocument);
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::open);
+    QMenu* recent = file->addMenu(tr("Open &Recent"));
+    recent->setObjectName(QStringLiteral("recentMenu"));
+    connect(recent, &QMenu::aboutToShow, this, [this, recent] { openRecent(recent); });
+    file->addAction(tr("&Import Clips Into…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), this, &MainWindow::importIntoDialog);
+    file->addSeparator();
+    file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+    file->addAction(tr("&Export…"), QKeySequence(Qt::CTRL | Qt::Key_E), this, &MainWindow::exportDocument)->setObjectName(QStringLiteral("exportAction"));
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    undo_ = edit->addAction(tr("&Undo"), QKeySequence::Undo, this, &MainWindow::undo);
+    redo_ = edit->addAction(tr("&Redo"), QKeySequence::Redo, this, &MainWindow::redo);
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu_->addAction(dock->toggleViewAction());
+    viewMenu_->addSeparator();
+    viewMenu_->addAction(tr("Reset &Layout"), this, &MainWindow::resetLayout);
+    QMenu* rotation = menuBar()->addMenu(tr("&Rotation"));
+    buildRotationMenu(rotation);
+    problems_->setTrackMenu(rotation);
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&User Guide"), this, [] {
+        QDesktopServices::openUrl(QUrl::fromLocalFile(QStringLiteral(KINEMA_DOCS_DIR "/USER-GUIDE.md")));
+    });
+    help->addAction(tr("&Keyboard Shortcuts"), this, [this] { showShortcuts(this); });
+    help->addAction(tr("&About Kinema"), this, [this] {
+        QMessageBox::about(this, tr("About Kinema"),
+                           tr("<b>Kinema</b><p>An animation editor for clips that must play in three.js exactly as they "
+                              "were authored: curves, rotation repair, blend graphs and glTF export checked against three.js.</p>"));
+    });
 }
 
-void MainWindow::save()
+void MainWindow::resetLayout()
 {
-    QString path = model_->path();
-    if (path.isEmpty()) path = QFileDialog::getSaveFileName(this, tr("Save document"), QString(), tr("Kinema documents (*.kinema)"));
-    if (path.isEmpty()) return;
-    try {
-        saveKinema(model_->document(), path.toStdString());
-        model_->markSaved(path);
-        statusBar()->showMessage(tr("Saved %1").arg(path));
-    } catch (const std::exception& e) {
-        QMessageBox::warning(this, tr("Cannot save"), QString::fromStdString(e.what()));
-    }
+    restoreState(defaultLayout_);
+    for (QDockWidget* dock : findChildren<QDockWidget*>()) dock->show();
 }
+
+void MainWindow::showError(const QString& title, const QString& message) { QMessageBox::warning(this, title, message); }
 
 const History& MainWindow::history() const { return model_->history(); }
 
@@ -243,7 +256,9 @@ void MainWindow::updateState()
 
 void MainWindow::updateTitle()
 {
-    setWindowTitle(QStringLiteral("%1%2 — Kinema").arg(model_->displayName(), model_->isModified() ? QStringLiteral("*") : QString()));
+    QString name = model_->displayName();
+    if (model_->path().isEmpty() && !origin_.isEmpty()) name = tr("%1 (imported)").arg(origin_);
+    setWindowTitle(QStringLiteral("%1%2 — Kinema").arg(name, model_->isModified() ? QStringLiteral("*") : QString()));
 }
 
 void MainWindow::refresh()

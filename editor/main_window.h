@@ -1,10 +1,11 @@
 #pragma once
-// The editor's main window: the document's clips and tracks beside the curve editor, which
-// shows the clip selected in the list. The document and its history are owned here and
-// passed down, never reached through a global.
+// The editor's main window: the curve editor in the middle and every other panel as a dock
+// (layout restored from QSettings). It owns the one observable document (DocumentModel) and
+// hands it to every panel, which follows it on its own. This file and main_window.cpp are
+// the window and its menus; main_window_files.cpp is New, Open, Import into, Save, Export,
+// the unsaved-changes prompt, autosave and recovery (docs/APPLICATION.md).
 #include <QMainWindow>
 
-#include <memory>
 #include <optional>
 #include <string>
 
@@ -13,6 +14,7 @@
 class QAction;
 class QDockWidget;
 class QMenu;
+class QTimer;
 class QTreeWidget;
 
 namespace kinema {
@@ -25,19 +27,43 @@ namespace kinema::editor {
 class CurveEditor;
 class DocumentModel;
 class ProblemsPanel;
+class Recovery;
+struct RecoveryFile;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget* parent = nullptr);
+    // `recoveryFolder` "" means the standard one (editor/recovery.h).
+    explicit MainWindow(QWidget* parent = nullptr, const QString& recoveryFolder = {});
+    ~MainWindow() override;
 
-    // Returns false (and shows why) when the file cannot be opened; the open document is kept.
+    // Opens a .kinema, .gltf or .glb as the document (asking first about unsaved changes);
+    // returns false (and shows why, naming the file and the object) when it cannot; the open
+    // document is kept then.
     bool openFile(const QString& path);
+    // Adds the clips of another file to this document (one undo step) and reports what was
+    // left out; false when it cannot be read.
+    bool importInto(const QString& path);
+    // Writes the document to `path` (.kinema); false (and says why) on failure.
+    bool saveTo(const QString& path);
+    // Save / Discard / Cancel when there are unsaved changes; true when the caller may go on.
+    bool maybeSave();
+    // The Export dialog, then the export off the GUI thread and its report window.
+    void exportDocument();
+    // Offers the recovery files of editors that did not quit cleanly: Restore or Discard.
+    // Returns true when one was restored.
+    bool offerRecovery();
+    // Writes the autosave now if there are unsaved changes (what the timer does), waiting
+    // for it to finish.
+    void autosaveNow();
+    void setAutosaveSeconds(double seconds);
+
     const History& history() const;
     DocumentModel& model() const { return *model_; }
     CurveEditor* curveEditor() const { return curves_; }
     ProblemsPanel* problemsPanel() const { return problems_; }
     QDockWidget* problemsDock() const { return problemsDock_; }
+    const Recovery& recovery() const { return *recovery_; }
     // The current clip's index, or -1.
     int currentClip() const;
     // What the Rotation menu acts on: the track selected in the curve editor's channel list,
@@ -51,10 +77,23 @@ public:
     bool selectClip(const QString& name);
     void undo();
     void redo();
+    void resetLayout();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
+    void buildMenus();
+    QDockWidget* addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area);
+    void newDocument();
     void open();
+    void openRecent(QMenu* menu);
+    void importIntoDialog();
     void save();
+    void saveAs();
+    void addRecent(const QString& path);
     void refresh();
     // After an edit: the key counts, Undo/Redo's state.
     void updateState();
@@ -63,14 +102,21 @@ private:
     // After the panel or the Rotation menu pushed an edit.
     void repaired(const QString& report);
     void buildRotationMenu(QMenu* menu);
+    void showError(const QString& title, const QString& message);
 
     DocumentModel* model_ = nullptr;
     QTreeWidget* tree_ = nullptr;
     CurveEditor* curves_ = nullptr;
     ProblemsPanel* problems_ = nullptr;
     QDockWidget* problemsDock_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
     QAction* undo_ = nullptr;
     QAction* redo_ = nullptr;
+    QByteArray defaultLayout_;
+    QString origin_;  // an imported file's name, for the title while it is untitled
+    Recovery* recovery_ = nullptr;
+    QTimer* autosave_ = nullptr;
+    bool autosaving_ = false;
 };
 
 }  // namespace kinema::editor

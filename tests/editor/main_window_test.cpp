@@ -20,7 +20,7 @@ private slots:
     {
         MainWindow window;
         QVERIFY(window.openFile(QStringLiteral(KINEMA_SOURCE_DIR "/resources/demo.kinema")));
-        auto* tree = window.findChild<QTreeWidget*>();
+        auto* tree = window.findChild<QTreeWidget*>(QStringLiteral("clipTree"));
         QVERIFY(tree);
         QCOMPARE(tree->topLevelItemCount(), 3);
         QCOMPARE(tree->topLevelItem(0)->text(0), QStringLiteral("nod"));
@@ -36,14 +36,22 @@ private slots:
         MainWindow window;
         QVERIFY(window.openFile(QStringLiteral(KINEMA_SOURCE_DIR "/resources/demo.kinema")));
         const kinema::Document before = window.history().current();
-        // The refusal is a modal message box: close it as soon as it shows.
-        QTimer::singleShot(0, [] {
+        // The refusal is a modal message box: close it as soon as it shows (the file is read
+        // off the GUI thread first, so keep looking until it does).
+        QTimer closer;
+        QString shown;
+        QObject::connect(&closer, &QTimer::timeout, [&] {
             for (QWidget* w : QApplication::topLevelWidgets())
-                if (auto* box = qobject_cast<QMessageBox*>(w)) box->accept();
+                if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) {
+                    shown = box->text();
+                    box->accept();
+                }
         });
+        closer.start(10);
         QVERIFY(!window.openFile(QStringLiteral("/nonexistent/lamp.kinema")));
+        QVERIFY2(shown.contains(QStringLiteral("/nonexistent/lamp.kinema")), qPrintable(shown));  // names the file
         QVERIFY(window.history().current() == before);
-        QCOMPARE(window.findChild<QTreeWidget*>()->topLevelItemCount(), 3);
+        QCOMPARE(window.findChild<QTreeWidget*>(QStringLiteral("clipTree"))->topLevelItemCount(), 3);
     }
 
     void selectingAClipShowsItsCurves()
@@ -53,7 +61,7 @@ private slots:
         kinema::editor::CurveView* view = window.curveEditor()->view();
         const kinema::Document& doc = window.history().current();
         QCOMPARE(view->clip(), doc.clips[0]->id);
-        auto* tree = window.findChild<QTreeWidget*>();
+        auto* tree = window.findChild<QTreeWidget*>(QStringLiteral("clipTree"));
         tree->setCurrentItem(tree->topLevelItem(2)->child(1));  // a track row of switch_on
         QCOMPARE(view->clip(), doc.clips[2]->id);
         QVERIFY(doc.clips[2]->id != doc.clips[0]->id);

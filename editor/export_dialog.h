@@ -1,0 +1,58 @@
+#pragma once
+// Export…: format (.glb, .gltf, three.js clip JSON, three.js recipe), mode (cubic, linear
+// at an fps, step), the Euler fit tolerance, which clips or which graph to bake, and the
+// file. The choices are remembered in QSettings ("export/..."), as the Settings' default
+// export options. The dialog only asks; editor/export_job.h does the export.
+#include <QDialog>
+
+#include "editor/export_job.h"
+
+class QComboBox;
+class QDialogButtonBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QRadioButton;
+
+namespace kinema::editor {
+
+class ExportDialog : public QDialog {
+    Q_OBJECT
+public:
+    // `suggested`: the file offered.
+    ExportDialog(const Document& doc, const QString& suggested, QWidget* parent = nullptr);
+
+    ExportRequest request() const;
+
+    // For tests and scripted use: the widgets by role.
+    QComboBox* formatBox() const { return format_; }
+    QComboBox* modeBox() const { return mode_; }
+    QDoubleSpinBox* fpsBox() const { return fps_; }
+    QDoubleSpinBox* toleranceBox() const { return tolerance_; }
+    QListWidget* clipList() const { return clips_; }
+    QRadioButton* bakeGraphButton() const { return bakeGraph_; }
+    QComboBox* graphBox() const { return graph_; }
+    QLineEdit* outputField() const { return output_; }
+
+    void accept() override;
+
+private:
+    void formatChanged();
+    void refresh();
+    void browse();
+
+    QComboBox* format_ = nullptr;
+    QComboBox* mode_ = nullptr;
+    QDoubleSpinBox* fps_ = nullptr;
+    QDoubleSpinBox* tolerance_ = nullptr;
+    QRadioButton* exportClips_ = nullptr;
+    QRadioButton* bakeGraph_ = nullptr;
+    QListWidget* clips_ = nullptr;
+    QComboBox* graph_ = nullptr;
+    QLineEdit* output_ = nullptr;
+    QLabel* why_ = nullptr;
+    QDialogButtonBox* buttons_ = nullptr;
+};
+
+}  // namespace kinema::editor
