@@ -12,7 +12,9 @@ add_library(kinema_editor STATIC
   curve_view.cpp curve_view.h
   curve_editor.cpp curve_editor.h
   repair_actions.cpp repair_actions.h
-  problems_panel.cpp problems_panel.h)
+  problems_panel.cpp problems_panel.h
+  transport.cpp transport.h
+  timeline_content.cpp timeline_content.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)
