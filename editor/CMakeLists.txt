@@ -14,7 +14,9 @@ add_library(kinema_editor STATIC
   repair_actions.cpp repair_actions.h
   problems_panel.cpp problems_panel.h
   transport.cpp transport.h
-  timeline_content.cpp timeline_content.h)
+  timeline_content.cpp timeline_content.h
+  timeline_bar.cpp timeline_bar.h
+  timeline.cpp timeline.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)
