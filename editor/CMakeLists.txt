@@ -16,7 +16,8 @@ add_library(kinema_editor STATIC
   transport.cpp transport.h
   timeline_content.cpp timeline_content.h
   timeline_bar.cpp timeline_bar.h
-  timeline.cpp timeline.h)
+  timeline.cpp timeline.h
+  history_panel.cpp history_panel.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)
