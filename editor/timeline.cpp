@@ -30,6 +30,7 @@ double parseNumber(const QString& text, bool* ok)
 
 Timeline::Timeline(DocumentModel& model, QWidget* parent) : QWidget(parent), model_(model)
 {
+    setFocusPolicy(Qt::ClickFocus);  // a click on the panel puts its shortcuts in reach
     auto action = [this](QStyle::StandardPixmap icon, const QString& text, QList<QKeySequence> keys) {
         auto* a = new QAction(style()->standardIcon(icon), text, this);
         a->setShortcuts(keys);
