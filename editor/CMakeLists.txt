@@ -18,7 +18,12 @@ add_library(kinema_editor STATIC
   curve_view.cpp curve_view.h
   curve_editor.cpp curve_editor.h
   repair_actions.cpp repair_actions.h
-  problems_panel.cpp problems_panel.h)
+  problems_panel.cpp problems_panel.h
+  transport.cpp transport.h
+  timeline_content.cpp timeline_content.h
+  timeline_bar.cpp timeline_bar.h
+  timeline.cpp timeline.h
+  history_panel.cpp history_panel.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
 # Help > User Guide opens the guide of the tree the editor was built from.
 target_compile_definitions(kinema_editor PRIVATE KINEMA_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
