@@ -30,7 +30,14 @@ int main(int argc, char** argv)
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Kinema animation editor"));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A .kinema document to open"));
+    parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A .kinema, .gltf or .glb file to open"));
+    const QCommandLineOption autosaveOption(QStringLiteral("autosave-seconds"),
+                                            QStringLiteral("Autosave interval in seconds (0: off); default: the setting, 60"),
+                                            QStringLiteral("S"));
+    parser.addOption(autosaveOption);
+    const QCommandLineOption noRecoveryOption(QStringLiteral("no-recovery"),
+                                              QStringLiteral("Do not offer the autosave of a previous run that did not quit cleanly"));
+    parser.addOption(noRecoveryOption);
     const QCommandLineOption clipOption(QStringLiteral("clip"), QStringLiteral("Show clip NAME in the curve editor"),
                                         QStringLiteral("NAME"));
     const QCommandLineOption selectOption(QStringLiteral("select-all"),
@@ -50,7 +57,9 @@ int main(int argc, char** argv)
     parser.process(app);
 
     kinema::editor::MainWindow window;
-    if (!parser.positionalArguments().isEmpty()) window.openFile(parser.positionalArguments().first());
+    if (parser.isSet(autosaveOption)) window.setAutosaveSeconds(parser.value(autosaveOption).toDouble());
+    const bool restored = !parser.isSet(noRecoveryOption) && window.offerRecovery();
+    if (!restored && !parser.positionalArguments().isEmpty()) window.openFile(parser.positionalArguments().first());
     if (parser.isSet(clipOption) && !window.selectClip(parser.value(clipOption)))
         qWarning("no clip named %s", qPrintable(parser.value(clipOption)));
     window.show();

@@ -14,10 +14,12 @@
 
 #include "editor/curve_editor.h"
 #include "editor/document_model.h"
+#include "editor/history_panel.h"
 #include "editor/problems_panel.h"
 #include "editor/recovery.h"
 #include "editor/repair_actions.h"
 #include "editor/shortcuts.h"
+#include "editor/timeline.h"
 #include "model/diagnose.h"
 #include "model/rotation.h"
 
@@ -72,6 +74,15 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     connect(problems_, &ProblemsPanel::edited, this, &MainWindow::repaired);
     connect(problems_, &ProblemsPanel::reported, this, [this](const QString& report) { statusBar()->showMessage(report); });
 
+    timeline_ = new Timeline(*model_, this);
+    addDock(timeline_, tr("Timeline"), QStringLiteral("timelineDock"), Qt::BottomDockWidgetArea);
+    // Space plays from anywhere in the window (a text field still types its space: line
+    // edits take printable keys before shortcuts); the arrows stay the panel's, since the
+    // trees and lists use them to move.
+    timeline_->playAction()->setShortcutContext(Qt::WindowShortcut);
+    history_ = new HistoryPanel(*model_, this);
+    addDock(history_, tr("History"), QStringLiteral("historyDock"), Qt::RightDockWidgetArea);
+
     buildMenus();
     resize(1400, 800);
     defaultLayout_ = saveState();
@@ -119,6 +130,10 @@ void MainWindow::buildMenus()
     for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu_->addAction(dock->toggleViewAction());
     viewMenu_->addSeparator();
     viewMenu_->addAction(tr("Reset &Layout"), this, &MainWindow::resetLayout);
+    QMenu* playback = menuBar()->addMenu(tr("&Playback"));
+    for (QAction* a : {timeline_->playAction(), timeline_->loopAction(), timeline_->goToStartAction(), timeline_->goToEndAction(),
+                       timeline_->stepBackAction(), timeline_->stepForwardAction()})
+        playback->addAction(a);
     QMenu* rotation = menuBar()->addMenu(tr("&Rotation"));
     buildRotationMenu(rotation);
     problems_->setTrackMenu(rotation);

@@ -26,7 +26,9 @@ namespace kinema::editor {
 
 class CurveEditor;
 class DocumentModel;
+class HistoryPanel;
 class ProblemsPanel;
+class Timeline;
 class Recovery;
 struct RecoveryFile;
 
@@ -63,6 +65,8 @@ public:
     CurveEditor* curveEditor() const { return curves_; }
     ProblemsPanel* problemsPanel() const { return problems_; }
     QDockWidget* problemsDock() const { return problemsDock_; }
+    Timeline* timeline() const { return timeline_; }
+    HistoryPanel* historyPanel() const { return history_; }
     const Recovery& recovery() const { return *recovery_; }
     // The current clip's index, or -1.
     int currentClip() const;
@@ -109,6 +113,8 @@ private:
     CurveEditor* curves_ = nullptr;
     ProblemsPanel* problems_ = nullptr;
     QDockWidget* problemsDock_ = nullptr;
+    Timeline* timeline_ = nullptr;
+    HistoryPanel* history_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QAction* undo_ = nullptr;
     QAction* redo_ = nullptr;
