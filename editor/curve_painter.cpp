@@ -190,17 +190,6 @@ void paintSelection(QPainter& p, const CurveScene& s, QRect area)
     fillSquares(p, keysSel, kSelected);
 }
 
-// Frames, with the seconds at whole seconds: "12f", "1s 24f". Without a frame rate, seconds.
-QString timeLabel(double t, double fps)
-{
-    if (!(fps > 0)) return QStringLiteral("%1s").arg(QString::number(t, 'g', 4));
-    const long long frame = std::llround(t * fps);
-    const double seconds = static_cast<double>(frame) / fps;
-    if (std::abs(seconds - std::round(seconds)) < 1e-9)
-        return QStringLiteral("%1s %2f").arg(std::llround(seconds)).arg(frame);
-    return QStringLiteral("%1f").arg(frame);
-}
-
 void paintRulers(QPainter& p, const CurveScene& s, QRect area, double tStep, double vStep)
 {
     const ViewTransform& v = s.view;
@@ -242,6 +231,19 @@ void paintRulers(QPainter& p, const CurveScene& s, QRect area, double tStep, dou
     }
 }
 
+}  // namespace
+
+// Frames, with the seconds at whole seconds: "12f", "1s 24f". Without a frame rate, seconds.
+QString timeLabel(double t, double fps)
+{
+    if (!(fps > 0)) return QStringLiteral("%1s").arg(QString::number(t, 'g', 4));
+    const long long frame = std::llround(t * fps);
+    const double seconds = static_cast<double>(frame) / fps;
+    if (std::abs(seconds - std::round(seconds)) < 1e-9)
+        return QStringLiteral("%1s %2f").arg(std::llround(seconds)).arg(frame);
+    return QStringLiteral("%1f").arg(frame);
+}
+
 // Below a second the grid steps in whole frames that divide the second when the frame
 // rate is whole (24 fps: 1, 2, 3, 4, 6, 8, 12), so every second gets its label.
 double frameStep(double minimumFrames, double fps)
@@ -252,8 +254,6 @@ double frameStep(double minimumFrames, double fps)
             if (d >= minimumFrames && std::fmod(whole, d) == 0) return d;
     return std::max(1.0, std::ceil(minimumFrames));
 }
-
-}  // namespace
 
 double niceStep(double minimum)
 {

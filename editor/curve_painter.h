@@ -5,6 +5,7 @@
 // own drawing.
 #include <QRect>
 #include <QRectF>
+#include <QString>
 
 #include <optional>
 #include <vector>
@@ -37,5 +38,12 @@ void paintCurves(QPainter& painter, QRect area, const CurveScene& scene);
 
 // A "nice" step (1, 2 or 5 times a power of ten) of at least `minimum`.
 double niceStep(double minimum);
+
+// A ruler label in frames, with the seconds at whole seconds ("12f", "1s 24f"); seconds
+// without a frame rate. Shared with the dope sheet's ruler.
+QString timeLabel(double t, double fps);
+// A grid step in whole frames of at least `minimumFrames`; below a second, one that
+// divides the second when the frame rate is whole.
+double frameStep(double minimumFrames, double fps);
 
 }  // namespace kinema::editor
