@@ -13,6 +13,8 @@ add_library(kinema_editor STATIC
   curve_editor.cpp curve_editor.h
   dope_rows.cpp dope_rows.h
   dope_edits.cpp dope_edits.h
+  dope_painter.cpp dope_painter.h
+  dope_sheet.cpp dope_sheet_commands.cpp dope_sheet.h
   repair_actions.cpp repair_actions.h
   problems_panel.cpp problems_panel.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
