@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "editor/curve_painter.h"
 
@@ -58,10 +59,16 @@ void paintMarks(QPainter& p, QRect area, const DopeScene& s)
         const bool node = row.kind == DopeRow::Kind::Node;
         const double y = top + kDopeRowHeight / 2.0;
         const double r = node ? 6 : 5;
-        for (double t : row.times) {
+        // markSelected for every time at once: one pass over the row's marks, not one per time.
+        std::map<double, bool> selected;
+        for (const KeyMark& m : row.marks) {
+            const auto it = selected.try_emplace(m.time, true).first;
+            if (!s.selection->count(m)) it->second = false;
+        }
+        for (const auto& [t, on] : selected) {
             const double x = s.view.x(t);
             if (x < kDopeLabelWidth - r || x > area.width() + r) continue;
-            diamond(p, {x, y}, r, markSelected(row, t, *s.selection) ? kSelected : node ? kNodeMark : kTrackMark);
+            diamond(p, {x, y}, r, on ? kSelected : node ? kNodeMark : kTrackMark);
         }
     }
 }

@@ -65,7 +65,17 @@ void DopeSheet::showClip(ClipId clip)
     emit selectionChanged();
 }
 
-void DopeSheet::rebuildRows() { rows_ = buildRows(doc(), clip_, collapsed_); }
+void DopeSheet::rebuildRows()
+{
+    rows_ = buildRows(doc(), clip_, collapsed_);
+    scrollBy(0);  // fewer rows (a collapse, a deleted track) may leave it past the end
+}
+
+void DopeSheet::scrollBy(double pixels)
+{
+    const double content = static_cast<double>(rows_.size()) * kDopeRowHeight;
+    scroll_ = std::clamp(scroll_ + pixels, 0.0, std::max(0.0, content - (height() - kDopeRulerHeight)));
+}
 
 void DopeSheet::documentChanged()
 {
@@ -255,8 +265,7 @@ void DopeSheet::mouseMoveEvent(QMouseEvent* event)
         autoFrame_ = false;
         const QPointF d = pos - lastPos_;
         view_.panBy(QPointF(d.x(), 0));
-        const double content = static_cast<double>(rows_.size()) * kDopeRowHeight;
-        scroll_ = std::clamp(scroll_ - d.y(), 0.0, std::max(0.0, content - (height() - kDopeRulerHeight)));
+        scrollBy(-d.y());
         update();
         break;
     }

@@ -98,6 +98,8 @@ private:
     void showClip(ClipId clip);
     void documentChanged();
     void rebuildRows();
+    // Scrolls the rows up by `pixels`, kept between the first row and the last.
+    void scrollBy(double pixels);
     Hit hitTest(QPointF pos) const;
     void select(const std::vector<KeyMark>& marks, Qt::KeyboardModifiers modifiers);
     void scrubTo(double x);
