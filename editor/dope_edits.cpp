@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <map>
 
 namespace kinema::editor {
@@ -37,7 +36,25 @@ std::vector<std::size_t> keysAt(const std::vector<K>& keys, const std::vector<do
     return out;
 }
 
-using TimeMap = std::function<double(double)>;
+// t -> pivot + factor (t - pivot) + shift. A retime is factor 1: then exactly t + shift,
+// the expression moveKeys uses, so the marks it returns match the keys' new times.
+struct TimeMap {
+    double pivot = 0, factor = 1, shift = 0;
+    double operator()(double t) const { return factor == 1 ? t + shift : pivot + factor * (t - pivot) + shift; }
+
+    // Slopes are per second: divided by the factor, a curve scaled as a whole is the same
+    // curve stretched in time (glTF Appendix C's Hermite depends only on slope x duration),
+    // as Blender's handles scale with their key. A negative factor reverses time, so the
+    // in and out sides trade places.
+    template <class S>
+    void slopes(S& in, S& out) const
+    {
+        if (factor == 1) return;
+        const S oldIn = in, oldOut = out;
+        in = (factor < 0 ? oldOut : oldIn) * (1 / factor);
+        out = (factor < 0 ? oldIn : oldOut) * (1 / factor);
+    }
+};
 
 // Keys `indices` go to time map(t): deleted, then inserted at their new times, where
 // insertKey replaces a key that did not move (the moved key wins, as moveKeys does).
@@ -47,6 +64,7 @@ Document remapCurve(Document doc, CurveRef ref, const std::vector<std::size_t>& 
     for (std::size_t i : indices) {
         Key k = curveAt(doc, ref).keys[i];
         k.time = map(k.time);
+        map.slopes(k.inSlope, k.outSlope);
         moved.push_back(k);
     }
     doc = deleteKeys(std::move(doc), ref, indices);
@@ -60,6 +78,7 @@ Document remapQuat(Document doc, TrackRef ref, const std::vector<std::size_t>& i
     for (std::size_t i : indices) {
         QuatKey k = trackAt(doc, ref).rotation->keys[i];
         k.time = map(k.time);
+        map.slopes(k.inTangent, k.outTangent);
         moved.push_back(k);
     }
     doc = deleteQuatKeys(std::move(doc), ref, indices);
@@ -67,9 +86,9 @@ Document remapQuat(Document doc, TrackRef ref, const std::vector<std::size_t>& i
     return doc;
 }
 
-// Moves every key of `marks` to map(t); `shift` (when set) is the uniform offset map adds,
-// which scalar curves take through moveKeys.
-MarkEdit remapMarks(Document doc, ClipId clip, const MarkSet& marks, const TimeMap& map, std::optional<double> shift)
+// Moves every key of `marks` to map(t). A pure shift (factor 1) goes through moveKeys on
+// scalar curves.
+MarkEdit remapMarks(Document doc, ClipId clip, const MarkSet& marks, const TimeMap& map)
 {
     const std::size_t ci = clipIndex(doc, clip);
     MarkEdit out;
@@ -89,8 +108,8 @@ MarkEdit remapMarks(Document doc, ClipId clip, const MarkSet& marks, const TimeM
                 const auto indices = keysAt(curveAt(doc, ref).keys, times);
                 if (indices.empty()) continue;
                 for (std::size_t i : indices) found.push_back(curveAt(doc, ref).keys[i].time);
-                doc = shift ? moveKeys(std::move(doc), ref, indices, *shift, 0).doc
-                            : remapCurve(std::move(doc), ref, indices, map);
+                doc = map.factor == 1 ? moveKeys(std::move(doc), ref, indices, map.shift, 0).doc
+                                      : remapCurve(std::move(doc), ref, indices, map);
             }
         }
         // `track` may dangle from here on: the edits replaced the clip's storage.
@@ -110,8 +129,7 @@ void requireFinite(double v, const char* what)
 MarkEdit retimeMarks(const Document& doc, ClipId clip, const MarkSet& marks, double dt)
 {
     requireFinite(dt, "time offset");
-    // The same expression moveKeys uses (time += dt), so the marks match the keys exactly.
-    return remapMarks(doc, clip, marks, [dt](double t) { return t + dt; }, dt);
+    return remapMarks(doc, clip, marks, TimeMap{0, 1, dt});
 }
 
 MarkEdit scaleMarks(const Document& doc, ClipId clip, const MarkSet& marks, double pivot, double factor)
@@ -119,7 +137,7 @@ MarkEdit scaleMarks(const Document& doc, ClipId clip, const MarkSet& marks, doub
     requireFinite(pivot, "pivot");
     requireFinite(factor, "scale factor");
     if (factor == 0) throw EditError("a scale factor of 0 would put every key on one time");
-    return remapMarks(doc, clip, marks, [pivot, factor](double t) { return pivot + factor * (t - pivot); }, std::nullopt);
+    return remapMarks(doc, clip, marks, TimeMap{pivot, factor, 0});
 }
 
 Document deleteMarks(const Document& doc, ClipId clip, const MarkSet& marks)

@@ -27,9 +27,12 @@ struct MarkEdit {
 // their new times, which gives the same result: insertQuatKey replaces a key already there.
 MarkEdit retimeMarks(const Document& doc, ClipId clip, const MarkSet& marks, double dt);
 
-// Every key of every mark goes from time t to pivot + factor * (t - pivot). Keys keep their
-// values and slopes (derived tangent modes recompute). A factor of 0 would pile them all on
-// the pivot and is refused; a negative factor mirrors them about the pivot.
+// Every key of every mark goes from time t to pivot + factor * (t - pivot), keeping its
+// value. Slopes (per second) are divided by the factor, so scaling every key of a curve
+// stretches it exactly in time; a negative factor mirrors the keys about the pivot and
+// swaps their in and out slopes (a segment's interpolation stays with its start key, so a
+// mirrored curve with mixed interpolations is not an exact mirror). A factor of 0 would
+// pile them all on the pivot and is refused.
 MarkEdit scaleMarks(const Document& doc, ClipId clip, const MarkSet& marks, double pivot, double factor);
 
 Document deleteMarks(const Document& doc, ClipId clip, const MarkSet& marks);

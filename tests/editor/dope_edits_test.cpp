@@ -3,6 +3,7 @@
 // written out by hand.
 #include <QtTest>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -22,6 +23,9 @@ Key key(double t, double v)
     k.tangentMode = TangentMode::Free;  // slopes stay as set, so hand-written keys compare
     return k;
 }
+
+// A quaternion key with zero tangents (Quat{} is the identity, not zero).
+QuatKey qkey(double t, Quat value = {}) { return QuatKey{t, value, {0, 0, 0, 0}, {0, 0, 0, 0}}; }
 
 constexpr ClipId kClip = 7, kOther = 8;
 constexpr TrackId kMove = 3, kTurn = 4;
@@ -47,7 +51,7 @@ Document makeDocument()
     move.curves[1] = Curve{{key(1.5, 30)}};
     Track turn = makeTrack(1, TrackKind::QuatRotation);
     turn.id = kTurn;
-    turn.rotation = QuatCurve{Interpolation::Linear, {QuatKey{0.5, {}, {}, {}}, QuatKey{1, {0, 1, 0, 0}, {}, {}}}};
+    turn.rotation = QuatCurve{Interpolation::Linear, {qkey(0.5), qkey(1, {0, 1, 0, 0})}};
     clip.tracks = {move, turn};
     doc = addClip(doc, clip);
     Clip other;
@@ -86,11 +90,11 @@ private slots:
         const MarkEdit r = retimeMarks(original, kClip, {{kTurn, 0.5}}, 1);
         const auto& q = trackAt(r.doc, kQuat).rotation->keys;
         QCOMPARE(q.size(), std::size_t(2));
-        QCOMPARE(q[0], (QuatKey{1, {0, 1, 0, 0}, {}, {}}));
-        QCOMPARE(q[1], (QuatKey{1.5, {}, {}, {}}));
+        QCOMPARE(q[0], (qkey(1, {0, 1, 0, 0})));
+        QCOMPARE(q[1], (qkey(1.5)));
         // Onto the key at 1: the moved key replaces it.
         const MarkEdit onto = retimeMarks(original, kClip, {{kTurn, 0.5}}, 0.5);
-        QCOMPARE(trackAt(onto.doc, kQuat).rotation->keys, (std::vector<QuatKey>{QuatKey{1, {}, {}, {}}}));
+        QCOMPARE(trackAt(onto.doc, kQuat).rotation->keys, (std::vector<QuatKey>{qkey(1)}));
     }
 
     void invalidRetimesThrowAndChangeNothing()
@@ -123,6 +127,38 @@ private slots:
         QCOMPARE(keys(r.doc, kY), (std::vector<Key>{key(0.5, 30)}));
     }
 
+    void scalingAWholeCurveStretchesItInTime()
+    {
+        // Cubic Free and Broken keys with slopes: scaled by 2 about 0.5, the new curve at
+        // 0.5 + 2 (t - 0.5) must be the old one at t (the model's evaluate on both).
+        Document doc = original;
+        Curve c;
+        for (auto [t, v, in, out] : {std::array{0.5, 10.0, 1.0, 1.0}, std::array{1.0, 12.0, -3.0, 2.0},
+                                     std::array{1.5, 20.0, 4.0, 4.0}}) {
+            Key k = key(t, v);
+            k.inSlope = in;
+            k.outSlope = out;
+            k.tangentMode = in == out ? TangentMode::Free : TangentMode::Broken;
+            c.keys.push_back(k);
+        }
+        doc.clips[0].edit().tracks[0].edit().curves[2] = c;  // z
+        const Document scaled = scaleMarks(doc, kClip, {{kMove, 0.5}, {kMove, 1}, {kMove, 1.5}}, 0.5, 2).doc;
+        const CurveRef z{0, 0, 2};
+        double worst = 0;
+        for (int i = 0; i <= 100; ++i) {
+            const double t = 0.5 + i / 100.0;
+            worst = std::max(worst, std::abs(evaluate(curveAt(scaled, z), 0.5 + 2 * (t - 0.5)) - evaluate(c, t)));
+        }
+        QVERIFY2(worst < 1e-12, qPrintable(QString::number(worst)));
+        QCOMPARE(curveAt(scaled, z).keys[1].inSlope, -1.5);
+        QCOMPARE(curveAt(scaled, z).keys[1].outSlope, 1.0);
+        // Mirrored (-1 about 1), the key from 1 stays at 1 with its sides swapped and negated.
+        const Key& m = curveAt(scaleMarks(doc, kClip, {{kMove, 1}}, 1, -1).doc, z).keys[1];
+        QCOMPARE(m.time, 1.0);
+        QCOMPARE(m.inSlope, -2.0);
+        QCOMPARE(m.outSlope, 3.0);
+    }
+
     void invalidScalesThrow()
     {
         QVERIFY_THROWS_EXCEPTION(EditError, scaleMarks(original, kClip, {{kMove, 0.5}}, 1, 0));
@@ -138,7 +174,7 @@ private slots:
         const Document d = deleteMarks(original, kClip, {{kMove, 1.5}, {kTurn, 0.5}});
         QCOMPARE(keys(d, kX), (std::vector<Key>{key(0.5, 10)}));
         QVERIFY(keys(d, kY).empty());
-        QCOMPARE(trackAt(d, kQuat).rotation->keys, (std::vector<QuatKey>{QuatKey{1, {0, 1, 0, 0}, {}, {}}}));
+        QCOMPARE(trackAt(d, kQuat).rotation->keys, (std::vector<QuatKey>{qkey(1, {0, 1, 0, 0})}));
         QVERIFY(deleteMarks(original, kClip, {{kMove, 0.75}}) == original);
         QVERIFY_THROWS_EXCEPTION(EditError, deleteMarks(original, 99, {{kMove, 0.5}}));
     }
@@ -149,7 +185,7 @@ private slots:
         const MarkEdit r = pasteMarks(original, kClip, copied, 3);
         // Earliest (0.5) at 3: 1.5 -> 4, the quaternion key at 1 -> 3.5.
         Document expected = insertKey(insertKey(insertKey(original, kX, key(3, 10)), kX, key(4, 20)), kY, key(4, 30));
-        expected = insertQuatKey(expected, kQuat, QuatKey{3.5, {0, 1, 0, 0}, {}, {}});
+        expected = insertQuatKey(expected, kQuat, qkey(3.5, {0, 1, 0, 0}));
         QVERIFY(r.doc == expected);
         QCOMPARE(r.marks, (MarkSet{{kMove, 3}, {kMove, 4}, {kTurn, 3.5}}));
     }

@@ -34,7 +34,7 @@ Key key(double t, double v, TangentMode mode = TangentMode::Free)
 
 QuatKey quatKey(double t, double angle)
 {
-    return QuatKey{t, Quat{std::sin(angle / 2), 0, 0, std::cos(angle / 2)}, {}, {}};
+    return QuatKey{t, Quat{std::sin(angle / 2), 0, 0, std::cos(angle / 2)}, {0, 0, 0, 0}, {0, 0, 0, 0}};
 }
 
 // Track ids, deliberately not their indices (0..3 in the clip).
@@ -292,11 +292,16 @@ private slots:
         QTest::mouseClick(sheet, Qt::LeftButton, Qt::NoModifier, at(trackRow(kMove), 0.5));
         QTest::mouseClick(sheet, Qt::LeftButton, Qt::ShiftModifier, at(trackRow(kMove), 1.5));
         sheet->scaleSelection(2);
-        // t -> 1 + 2 (t - 1): 0.5 -> 0, 1.5 -> 2. On x the key from 0.5 replaces the key at 0.
+        // t -> 1 + 2 (t - 1): 0.5 -> 0, 1.5 -> 2, slopes (0.5 per second) halved. On x the key
+        // from 0.5 replaces the key at 0; the key at 1 was not selected.
+        const auto halved = [](Key k) {
+            k.inSlope = k.outSlope = 0.25;
+            return k;
+        };
         Document expected = original;
         Track& move = expected.clips[0].edit().tracks[0].edit();
-        move.curves[0] = Curve{{key(0, 1), key(1, 2)}};
-        move.curves[1] = Curve{{key(0, 3), key(2, 4)}};
+        move.curves[0] = Curve{{halved(key(0, 1)), key(1, 2)}};
+        move.curves[1] = Curve{{halved(key(0, 3)), halved(key(2, 4))}};
         QVERIFY(model->document() == expected);
         QCOMPARE(sheet->selection(), (MarkSet{{kMove, 0}, {kMove, 2}}));
         QCOMPARE(model->history().size(), std::size_t(2));
@@ -331,9 +336,10 @@ private slots:
         QContextMenuEvent event(QContextMenuEvent::Mouse, p, sheet->mapToGlobal(p));
         QApplication::sendEvent(sheet, &event);
         QVERIFY(picked);
-        // 1 + 0.5 (0.25 - 1) = 0.625.
+        // 1 + 0.5 (0.25 - 1) = 0.625; the slopes (0.5 per second) double.
         Document expected = original;
         keyOf(expected, kSizeX, 0).time = 0.625;
+        keyOf(expected, kSizeX, 0).inSlope = keyOf(expected, kSizeX, 0).outSlope = 1;
         QVERIFY(model->document() == expected);
         QCOMPARE(model->history().size(), std::size_t(2));
     }
