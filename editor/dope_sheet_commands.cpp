@@ -7,6 +7,8 @@
 #include <QKeyEvent>
 #include <QMenu>
 
+#include <algorithm>
+
 #include "editor/document_model.h"
 
 namespace kinema::editor {
@@ -98,6 +100,14 @@ void DopeSheet::keyPressEvent(QKeyEvent* event)
 
 void DopeSheet::contextMenuEvent(QContextMenuEvent* event)
 {
+    // A right click on a mark that is not selected selects it first (Blender, Maya), so the
+    // menu acts on what is under the mouse.
+    const Hit hit = event->reason() == QContextMenuEvent::Mouse ? hitTest(event->pos()) : Hit{};
+    if (hit.time) {
+        const auto marks = marksAt(rows_[static_cast<std::size_t>(hit.row)], *hit.time);
+        if (!std::all_of(marks.begin(), marks.end(), [&](const KeyMark& m) { return selection_.count(m) > 0; }))
+            select(marks, Qt::NoModifier);
+    }
     QMenu menu(this);
     const bool any = !selection_.empty();
     menu.addAction(tr("Scale about playhead…"), QKeySequence(Qt::Key_S), this, &DopeSheet::promptScale)->setEnabled(any);

@@ -344,6 +344,28 @@ private slots:
         QCOMPARE(model->history().size(), std::size_t(2));
     }
 
+    void rightClickOnAMarkSelectsItForTheMenu()
+    {
+        sheet->setSelection({{kMove, 0}});
+        bool picked = false;
+        QTimer::singleShot(0, [&picked] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu) return;
+            for (QAction* a : menu->actions())
+                if (a->text() == QStringLiteral("Delete keys") && a->isEnabled()) {
+                    a->trigger();
+                    picked = true;
+                }
+            menu->close();
+        });
+        const QPoint p = at(trackRow(kHeadScale), 1);
+        QContextMenuEvent event(QContextMenuEvent::Mouse, p, sheet->mapToGlobal(p));
+        QApplication::sendEvent(sheet, &event);
+        QVERIFY(picked);
+        // The key under the mouse went, not the one selected before.
+        QVERIFY(model->document() == deleteKeys(original, kSizeX, {1}));
+    }
+
     void deleteRemovesOnlyTheSelectedKeys()
     {
         QTest::mouseClick(sheet, Qt::LeftButton, Qt::NoModifier, at(trackRow(kHeadScale), 1));
