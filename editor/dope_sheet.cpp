@@ -335,10 +335,16 @@ void DopeSheet::mouseReleaseEvent(QMouseEvent* event)
 
 void DopeSheet::wheelEvent(QWheelEvent* event)
 {
+    event->accept();
+    if (event->position().x() < kDopeLabelWidth) {
+        // Over the labels the wheel scrolls the rows: three rows a notch, as list views do.
+        scrollBy(-event->angleDelta().y() / 120.0 * 3 * kDopeRowHeight);
+        update();
+        return;
+    }
     autoFrame_ = false;
     view_.zoomAt(event->position(), std::pow(kWheelStep, event->angleDelta().y()), 1);
     update();
-    event->accept();
 }
 
 void DopeSheet::resizeEvent(QResizeEvent*)

@@ -8,8 +8,8 @@
 // Gestures: click a mark to select it (shift adds, ctrl toggles), drag in empty space to
 // box-select, drag selected marks to retime them (snapped to the clip's frames unless Alt
 // is held or snapping is off; one undo step per drag), click a node row's triangle to
-// collapse it, click or drag in the ruler to set the time, wheel to zoom time, middle-drag
-// to pan. Keys: Delete, Ctrl+C, Ctrl+V (at the playhead), Ctrl+D, S (scale about the
+// collapse it, click or drag in the ruler to set the time, wheel to zoom time (over the
+// labels: scroll the rows), middle-drag to pan. Keys: Delete, Ctrl+C, Ctrl+V (at the playhead), Ctrl+D, S (scale about the
 // playhead), A / Alt+A (select all / none), Home (frame the clip). The same commands are on
 // the context menu and public, for the main window's menus.
 #include <QWidget>

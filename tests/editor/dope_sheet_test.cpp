@@ -428,6 +428,23 @@ private slots:
         QCOMPARE(model->history().size(), std::size_t(1));
     }
 
+    void wheelOverTheLabelsScrollsTheRows()
+    {
+        sheet->resize(900, 120);  // 6 rows of 20 px below a 24 px ruler: 24 px hidden
+        QCOMPARE(sheet->height(), 120);
+        const ViewTransform before = sheet->viewTransform();
+        const QPoint p(kDopeLabelWidth / 2, 60);
+        QWheelEvent down(QPointF(p), QPointF(sheet->mapToGlobal(p)), QPoint(), QPoint(0, -120), Qt::NoButton,
+                         Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(sheet, &down);
+        // Three rows (60 px) asked for, 24 px possible.
+        QCOMPARE(sheet->yOfRow(0), kDopeRulerHeight + kDopeRowHeight / 2.0 - 24);
+        QCOMPARE(sheet->viewTransform().sx, before.sx);
+        // The marks follow: a click on the last row's mark, now in view, selects it.
+        QTest::mouseClick(sheet, Qt::LeftButton, Qt::NoModifier, at(trackRow(kHeadScale), 1));
+        QCOMPARE(sheet->selection(), (MarkSet{{kHeadScale, 1}}));
+    }
+
     void homeFramesTheClip()
     {
         QTest::keyClick(sheet, Qt::Key_Home);
