@@ -260,6 +260,17 @@ private slots:
         QCOMPARE(model->history().size(), std::size_t(1));  // selecting is not an edit
     }
 
+    void clickingALabelSelectsItsRow()
+    {
+        QTest::mouseClick(sheet, Qt::LeftButton, Qt::NoModifier, QPoint(100, at(trackRow(kTurn), 0).y()));
+        QCOMPARE(sheet->selection(), (MarkSet{{kTurn, 0.5}, {kTurn, 1}, {kTurn, 1.5}}));
+        // Past the triangle a node label selects the node's keys and does not collapse it.
+        QTest::mouseClick(sheet, Qt::LeftButton, Qt::ShiftModifier, QPoint(100, at(nodeRow(2), 0).y()));
+        QVERIFY(!sheet->isCollapsed(2));
+        QCOMPARE(sheet->selection(), (MarkSet{{kTurn, 0.5}, {kTurn, 1}, {kTurn, 1.5}, {kHeadRot, 0}, {kHeadRot, 0.5},
+                                              {kHeadRot, 1.5}, {kHeadScale, 0.25}, {kHeadScale, 1}}));
+    }
+
     void selectedMarksDrawHighlighted()
     {
         sheet->setSelection({{kMove, 1}});
