@@ -17,6 +17,10 @@ add_library(kinema_editor STATIC
   curve_painter.cpp curve_painter.h
   curve_view.cpp curve_view.h
   curve_editor.cpp curve_editor.h
+  dope_rows.cpp dope_rows.h
+  dope_edits.cpp dope_edits.h
+  dope_painter.cpp dope_painter.h
+  dope_sheet.cpp dope_sheet_commands.cpp dope_sheet.h
   repair_actions.cpp repair_actions.h
   problems_panel.cpp problems_panel.h
   transport.cpp transport.h
