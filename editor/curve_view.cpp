@@ -1,5 +1,6 @@
 #include "editor/curve_view.h"
 
+#include <QAction>
 #include <QContextMenuEvent>
 #include <QKeyEvent>
 #include <QMenu>
@@ -30,6 +31,7 @@ CurveView::CurveView(DocumentModel& model, QWidget* parent) : QWidget(parent), m
     setMouseTracking(false);
     setMinimumSize(320, 200);
     setAttribute(Qt::WA_OpaquePaintEvent);
+    buildActions();
     connect(&model_, &DocumentModel::documentReset, this, [this] {
         channels_.clear();  // nothing of the previous document's view carries over
         clip_ = 0;
@@ -418,43 +420,16 @@ void CurveView::wheelEvent(QWheelEvent* event)
     event->accept();
 }
 
+// Keys reach the view's actions here rather than through QShortcut, so they work wherever
+// the key event is sent (the view need not hold the focus) and never fire twice.
 void CurveView::keyPressEvent(QKeyEvent* event)
 {
-    const auto mods = event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier | Qt::AltModifier);
-    const int key = event->key();
-    if (mods == Qt::NoModifier) {
-        switch (key) {
-        case Qt::Key_Home: return frameAll();
-        case Qt::Key_F: return frameSelection();
-        case Qt::Key_Delete:
-        case Qt::Key_Backspace: return deleteSelection();
-        case Qt::Key_A: return selectAll();
-        case Qt::Key_1: return setTangentMode(TangentMode::Auto);
-        case Qt::Key_2: return setTangentMode(TangentMode::AutoClamped);
-        case Qt::Key_3: return setTangentMode(TangentMode::Flat);
-        case Qt::Key_4: return setTangentMode(TangentMode::Linear);
-        case Qt::Key_5: return setTangentMode(TangentMode::Free);
-        case Qt::Key_6: return setTangentMode(TangentMode::Broken);
-        default: break;
+    const QKeySequence pressed(event->keyCombination());
+    for (QAction* a : actions_.all)
+        if (a->isEnabled() && a->shortcuts().contains(pressed)) {
+            a->trigger();
+            return;
         }
-    } else if (mods == Qt::AltModifier) {
-        switch (key) {
-        case Qt::Key_A: return selectNone();
-        case Qt::Key_1: return setInterpolation(Interpolation::Constant);
-        case Qt::Key_2: return setInterpolation(Interpolation::Linear);
-        case Qt::Key_3: return setInterpolation(Interpolation::Cubic);
-        default: break;
-        }
-    } else if (mods == Qt::ControlModifier) {
-        switch (key) {
-        case Qt::Key_A: return selectAll();
-        case Qt::Key_C: return copySelection();
-        case Qt::Key_V: return paste();
-        default: break;
-        }
-    } else if (mods == (Qt::ControlModifier | Qt::ShiftModifier) && key == Qt::Key_A) {
-        return selectNone();
-    }
     QWidget::keyPressEvent(event);
 }
 
@@ -463,34 +438,57 @@ void CurveView::resizeEvent(QResizeEvent*)
     if (autoFrame_) frameAll();
 }
 
+void CurveView::buildActions()
+{
+    auto add = [this](const QString& text, std::initializer_list<QKeySequence> keys, auto slot) {
+        auto* a = new QAction(text, this);
+        a->setShortcuts(QList<QKeySequence>(keys));
+        a->setShortcutContext(Qt::WidgetShortcut);  // never a window shortcut: the digits are the view's
+        connect(a, &QAction::triggered, this, slot);
+        actions_.all.push_back(a);
+        return a;
+    };
+    using K = QKeySequence;
+    actions_.interpolation = {add(tr("Constant"), {K(Qt::ALT | Qt::Key_1)}, [this] { setInterpolation(Interpolation::Constant); }),
+                              add(tr("Linear"), {K(Qt::ALT | Qt::Key_2)}, [this] { setInterpolation(Interpolation::Linear); }),
+                              add(tr("Cubic"), {K(Qt::ALT | Qt::Key_3)}, [this] { setInterpolation(Interpolation::Cubic); })};
+    actions_.tangents = {add(tr("Auto"), {K(Qt::Key_1)}, [this] { setTangentMode(TangentMode::Auto); }),
+                         add(tr("Auto clamped"), {K(Qt::Key_2)}, [this] { setTangentMode(TangentMode::AutoClamped); }),
+                         add(tr("Flat"), {K(Qt::Key_3)}, [this] { setTangentMode(TangentMode::Flat); }),
+                         add(tr("Linear"), {K(Qt::Key_4)}, [this] { setTangentMode(TangentMode::Linear); }),
+                         add(tr("Free"), {K(Qt::Key_5)}, [this] { setTangentMode(TangentMode::Free); }),
+                         add(tr("Broken"), {K(Qt::Key_6)}, [this] { setTangentMode(TangentMode::Broken); })};
+    actions_.copy = add(tr("Copy keys"), {K(Qt::CTRL | Qt::Key_C)}, [this] { copySelection(); });
+    actions_.paste = add(tr("Paste keys at playhead"), {K(Qt::CTRL | Qt::Key_V)}, [this] { paste(); });
+    actions_.remove = add(tr("Delete keys"), {K(Qt::Key_Delete), K(Qt::Key_Backspace)}, [this] { deleteSelection(); });
+    actions_.selectAll = add(tr("Select all"), {K(Qt::Key_A), K(Qt::CTRL | Qt::Key_A)}, [this] { selectAll(); });
+    actions_.selectNone = add(tr("Select none"), {K(Qt::ALT | Qt::Key_A), K(Qt::CTRL | Qt::SHIFT | Qt::Key_A)}, [this] { selectNone(); });
+    actions_.frameAll = add(tr("Frame all"), {K(Qt::Key_Home)}, [this] { frameAll(); });
+    actions_.frameSelection = add(tr("Frame selection"), {K(Qt::Key_F)}, [this] { frameSelection(); });
+}
+
 void CurveView::contextMenuEvent(QContextMenuEvent* event)
 {
     QMenu menu(this);
-    QMenu* interp = menu.addMenu(tr("Interpolation"));
-    interp->addAction(tr("Constant"), QKeySequence(Qt::ALT | Qt::Key_1), this, [this] { setInterpolation(Interpolation::Constant); });
-    interp->addAction(tr("Linear"), QKeySequence(Qt::ALT | Qt::Key_2), this, [this] { setInterpolation(Interpolation::Linear); });
-    interp->addAction(tr("Cubic"), QKeySequence(Qt::ALT | Qt::Key_3), this, [this] { setInterpolation(Interpolation::Cubic); });
-    QMenu* tangents = menu.addMenu(tr("Tangent mode"));
-    tangents->addAction(tr("Auto"), QKeySequence(Qt::Key_1), this, [this] { setTangentMode(TangentMode::Auto); });
-    tangents->addAction(tr("Auto clamped"), QKeySequence(Qt::Key_2), this, [this] { setTangentMode(TangentMode::AutoClamped); });
-    tangents->addAction(tr("Flat"), QKeySequence(Qt::Key_3), this, [this] { setTangentMode(TangentMode::Flat); });
-    tangents->addAction(tr("Linear"), QKeySequence(Qt::Key_4), this, [this] { setTangentMode(TangentMode::Linear); });
-    tangents->addAction(tr("Free"), QKeySequence(Qt::Key_5), this, [this] { setTangentMode(TangentMode::Free); });
-    tangents->addAction(tr("Broken"), QKeySequence(Qt::Key_6), this, [this] { setTangentMode(TangentMode::Broken); });
     const bool any = !selection_.empty();
+    QMenu* interp = menu.addMenu(tr("Interpolation"));
+    for (QAction* a : actions_.interpolation) interp->addAction(a);
+    QMenu* tangents = menu.addMenu(tr("Tangent mode"));
+    for (QAction* a : actions_.tangents) tangents->addAction(a);
     interp->setEnabled(any);
     tangents->setEnabled(any);
     menu.addSeparator();
-    menu.addAction(tr("Copy keys"), QKeySequence(Qt::CTRL | Qt::Key_C), this, &CurveView::copySelection)->setEnabled(any);
-    menu.addAction(tr("Paste keys at playhead"), QKeySequence(Qt::CTRL | Qt::Key_V), this, &CurveView::paste)
-        ->setEnabled(!clipboard_.keys.empty());
-    menu.addAction(tr("Delete keys"), QKeySequence(Qt::Key_Delete), this, &CurveView::deleteSelection)->setEnabled(any);
+    menu.addAction(actions_.copy);
+    menu.addAction(actions_.paste);
+    menu.addAction(actions_.remove);
+    actions_.copy->setEnabled(any);
+    actions_.remove->setEnabled(any);
+    actions_.paste->setEnabled(!clipboard_.keys.empty());
     menu.addSeparator();
-    menu.addAction(tr("Select all"), QKeySequence(Qt::Key_A), this, &CurveView::selectAll);
-    menu.addAction(tr("Select none"), QKeySequence(Qt::ALT | Qt::Key_A), this, &CurveView::selectNone);
-    menu.addAction(tr("Frame all"), QKeySequence(Qt::Key_Home), this, &CurveView::frameAll);
-    menu.addAction(tr("Frame selection"), QKeySequence(Qt::Key_F), this, &CurveView::frameSelection);
+    for (QAction* a : {actions_.selectAll, actions_.selectNone, actions_.frameAll, actions_.frameSelection}) menu.addAction(a);
     menu.exec(event->globalPos());
+    // Enabled again for the keys: each slot checks what it needs itself.
+    for (QAction* a : {actions_.copy, actions_.remove, actions_.paste}) a->setEnabled(true);
 }
 
 }  // namespace kinema::editor

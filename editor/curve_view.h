@@ -14,6 +14,7 @@
 #include "editor/selection.h"
 #include "editor/view_transform.h"
 
+class QAction;
 class QMenu;
 
 namespace kinema::editor {
@@ -80,6 +81,14 @@ protected:
 
 private:
     enum class Gesture { None, Pan, Scrub, Box, Keys, Handle };
+    // The view's actions, each declared once with its shortcut; the context menu and the
+    // key handling both use them.
+    struct Actions {
+        std::vector<QAction*> all, interpolation, tangents;
+        QAction *copy = nullptr, *paste = nullptr, *remove = nullptr, *selectAll = nullptr, *selectNone = nullptr,
+                *frameAll = nullptr, *frameSelection = nullptr;
+    };
+    void buildActions();
     const Document& doc() const;
     const Clip* currentClip() const;
     // The document's current clip became `clip`: shows it and frames all its keys.
@@ -92,6 +101,7 @@ private:
     void scrubTo(double x);
 
     DocumentModel& model_;
+    Actions actions_;
     ClipId clip_ = 0;
     int clipIndex_ = -1;  // clip_'s index in the current document value
     std::vector<Channel> channels_;
