@@ -14,6 +14,7 @@
 
 #include "editor/curve_editor.h"
 #include "editor/document_model.h"
+#include "editor/dope_sheet.h"
 #include "editor/history_panel.h"
 #include "editor/problems_panel.h"
 #include "editor/recovery.h"
@@ -75,16 +76,27 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     connect(problems_, &ProblemsPanel::reported, this, [this](const QString& report) { statusBar()->showMessage(report); });
 
     timeline_ = new Timeline(*model_, this);
-    addDock(timeline_, tr("Timeline"), QStringLiteral("timelineDock"), Qt::BottomDockWidgetArea);
+    QDockWidget* timelineDock = addDock(timeline_, tr("Timeline"), QStringLiteral("timelineDock"), Qt::BottomDockWidgetArea);
     // Space plays from anywhere in the window (a text field still types its space: line
     // edits take printable keys before shortcuts); the arrows stay the panel's, since the
     // trees and lists use them to move.
     timeline_->playAction()->setShortcutContext(Qt::WindowShortcut);
+    dopeSheet_ = new DopeSheet(*model_, this);
+    QDockWidget* dopeDock = addDock(dopeSheet_, tr("Dope Sheet"), QStringLiteral("dopeSheetDock"), Qt::BottomDockWidgetArea);
     history_ = new HistoryPanel(*model_, this);
     addDock(history_, tr("History"), QStringLiteral("historyDock"), Qt::RightDockWidgetArea);
 
+    // The default layout: the bottom area spans the window, with the dope sheet and the
+    // Problems list as tabs above the timeline.
+    setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+    splitDockWidget(problemsDock_, timelineDock, Qt::Vertical);
+    tabifyDockWidget(problemsDock_, dopeDock);
+    dopeDock->raise();
+    resizeDocks({dopeDock, timelineDock}, {260, 90}, Qt::Vertical);
+
     buildMenus();
-    resize(1400, 800);
+    resize(1500, 950);
     defaultLayout_ = saveState();
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());

@@ -26,6 +26,7 @@ namespace kinema::editor {
 
 class CurveEditor;
 class DocumentModel;
+class DopeSheet;
 class HistoryPanel;
 class ProblemsPanel;
 class Timeline;
@@ -67,6 +68,7 @@ public:
     QDockWidget* problemsDock() const { return problemsDock_; }
     Timeline* timeline() const { return timeline_; }
     HistoryPanel* historyPanel() const { return history_; }
+    DopeSheet* dopeSheet() const { return dopeSheet_; }
     const Recovery& recovery() const { return *recovery_; }
     // The current clip's index, or -1.
     int currentClip() const;
@@ -115,6 +117,7 @@ private:
     QDockWidget* problemsDock_ = nullptr;
     Timeline* timeline_ = nullptr;
     HistoryPanel* history_ = nullptr;
+    DopeSheet* dopeSheet_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QAction* undo_ = nullptr;
     QAction* redo_ = nullptr;
