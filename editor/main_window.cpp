@@ -22,6 +22,7 @@
 #include "editor/shortcuts.h"
 #include "editor/timeline.h"
 #include "model/diagnose.h"
+#include "model/repair_plan.h"
 #include "model/rotation.h"
 
 namespace kinema::editor {
@@ -223,6 +224,8 @@ bool MainWindow::applyToTrack(const std::string& operation, const std::string& o
     }
 }
 
+// The entries come from model/repair_plan.h's operation table: one list of repairs for the
+// plan, the CLI and this menu.
 void MainWindow::buildRotationMenu(QMenu* menu)
 {
     menu->setToolTipsVisible(true);
@@ -231,26 +234,20 @@ void MainWindow::buildRotationMenu(QMenu* menu)
         a->setObjectName(QString::fromStdString(op + (order.empty() ? std::string() : "-" + order)));
         return a;
     };
-    add(menu, tr("Convert Euler → &quaternion"), "to-quaternion", "", "Convert to quaternion")
-        ->setToolTip(tr("The selected Euler track becomes a CUBICSPLINE quaternion track (within 0.01°)"));
-    struct Sub {
-        QString title;
-        std::string op, label;
-    };
-    for (const Sub& sub : {Sub{tr("Convert quaternion → &Euler"), "to-euler", "Convert to Euler"},
-                           Sub{tr("&Change Euler order (keep motion)"), "change-order", "Change Euler order"},
-                           Sub{tr("&Reinterpret Euler order (keep numbers)"), "reinterpret-order", "Reinterpret Euler order"}}) {
-        QMenu* orders = menu->addMenu(sub.title);
+    for (const RepairOperation& op : repairOperationTable()) {
+        if (!op.inRotationMenu) continue;
+        const QString text = QString::fromStdString(op.label);
+        if (!op.needsOrder) {
+            add(menu, text, op.name, "", op.label)->setToolTip(QString::fromStdString(op.help));
+            continue;
+        }
+        QMenu* orders = menu->addMenu(text);
+        orders->setToolTipsVisible(true);
         for (EulerOrder order : kAllEulerOrders) {
             const std::string name(toString(order));
-            add(orders, QString::fromStdString(name), sub.op, name, sub.label + " " + name);
+            add(orders, QString::fromStdString(name), op.name, name, op.label + " " + name)->setToolTip(QString::fromStdString(op.help));
         }
     }
-    menu->addSeparator();
-    add(menu, tr("&Degrees → radians"), "degrees-to-radians", "", "Degrees to radians")
-        ->setToolTip(tr("Values and slopes of the selected Euler track times π/180"));
-    add(menu, tr("Euler &filter"), "euler-filter", "", "Euler filter")
-        ->setToolTip(tr("Each key brought to the equivalent angles nearest the previous key"));
 }
 
 void MainWindow::undo() { model_->undo(); }

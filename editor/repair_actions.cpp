@@ -55,22 +55,7 @@ AppliedRepair applyOperation(DocumentModel& model, const std::string& op, TrackR
 {
     RepairOptions o;
     o.tracks = {track};
-    const bool needsOrder = op == "to-euler" || op == "change-order" || op == "reinterpret-order";
-    if (needsOrder && !order) throw EditError(op + " needs an Euler order");
-    Document doc = model.document();
-    RepairResult r;
-    if (op == "reinterpret-order") r = reinterpretEulerOrder(std::move(doc), *order, o);
-    else if (op == "change-order") r = changeEulerOrder(std::move(doc), *order, o);
-    else if (op == "to-euler") r = quaternionToEuler(std::move(doc), *order, o);
-    else if (op == "to-quaternion") r = eulerToQuaternion(std::move(doc), o);
-    else if (op == "degrees-to-radians") r = degreesToRadians(std::move(doc), o);
-    else if (op == "euler-filter") r = eulerFilter(std::move(doc), o);
-    else if (op == "normalize") r = normalizeQuaternions(std::move(doc), o);
-    else if (op == "hemisphere") r = hemisphereContinuity(std::move(doc), o);
-    else if (op == "flatten-constant") r = flattenConstantChannels(std::move(doc), o);
-    else if (op == "zero-end-tangents") r = zeroEndTangents(std::move(doc), o);
-    else if (op == "densify") r = densifyRotations(std::move(doc), o);
-    else throw EditError("unknown repair \"" + op + "\"");
+    RepairResult r = runRepairOperation(op, model.document(), o, order);
     return push(model, std::move(r), label);
 }
 

@@ -6,25 +6,7 @@
 namespace kinema {
 
 namespace {
-// Operations no finding suggests: they run on every track they apply to (or the chosen).
-const std::set<std::string> kExplicit = {"reinterpret-order", "euler-filter", "change-order", "to-quaternion", "to-euler"};
-
 bool named(const std::vector<std::string>& list, const std::string& s) { return std::find(list.begin(), list.end(), s) != list.end(); }
-
-RepairResult run(const std::string& op, Document doc, const RepairOptions& o, const std::optional<EulerOrder>& order)
-{
-    if (op == "reinterpret-order") return reinterpretEulerOrder(std::move(doc), *order, o);
-    if (op == "degrees-to-radians") return degreesToRadians(std::move(doc), o);
-    if (op == "euler-filter") return eulerFilter(std::move(doc), o);
-    if (op == "change-order") return changeEulerOrder(std::move(doc), *order, o);
-    if (op == "normalize") return normalizeQuaternions(std::move(doc), o);
-    if (op == "hemisphere") return hemisphereContinuity(std::move(doc), o);
-    if (op == "flatten-constant") return flattenConstantChannels(std::move(doc), o);
-    if (op == "zero-end-tangents") return zeroEndTangents(std::move(doc), o);
-    if (op == "densify") return densifyRotations(std::move(doc), o);
-    if (op == "to-quaternion") return eulerToQuaternion(std::move(doc), o);
-    return quaternionToEuler(std::move(doc), *order, o);  // to-euler
-}
 
 bool applies(const std::string& op, const Track& t)
 {
@@ -32,14 +14,72 @@ bool applies(const std::string& op, const Track& t)
     if (op == "to-euler") return quat;
     return euler;  // the other explicit operations work on Euler tracks
 }
+
+template <RepairResult (*F)(Document, const RepairOptions&)>
+RepairResult plain(Document doc, const RepairOptions& o, std::optional<EulerOrder>)
+{
+    return F(std::move(doc), o);
+}
+
+template <RepairResult (*F)(Document, EulerOrder, const RepairOptions&)>
+RepairResult ordered(Document doc, const RepairOptions& o, std::optional<EulerOrder> order)
+{
+    return F(std::move(doc), *order, o);
+}
 }  // namespace
+
+const std::vector<RepairOperation>& repairOperationTable()
+{
+    // name, label, help, needs order, explicit only, in the Rotation menu, run
+    static const std::vector<RepairOperation> table = {
+        {"reinterpret-order", "Reinterpret Euler order (keep numbers)", "The same angles read in another order: for a file exported with the wrong order",
+         true, true, true, ordered<reinterpretEulerOrder>},
+        {"degrees-to-radians", "Degrees → radians", "Values and slopes of the selected Euler track times π/180", false, false, true,
+         plain<degreesToRadians>},
+        {"euler-filter", "Euler filter", "Each key brought to the equivalent angles nearest the previous key", false, true, true,
+         plain<eulerFilter>},
+        {"change-order", "Change Euler order (keep motion)", "Other angles in another order that give the same rotations", true, true, true,
+         ordered<changeEulerOrder>},
+        {"normalize", "Normalise quaternions", "Every quaternion key scaled to unit length", false, false, false, plain<normalizeQuaternions>},
+        {"hemisphere", "Hemisphere continuity", "Keys negated where they flip to the other hemisphere", false, false, false,
+         plain<hemisphereContinuity>},
+        {"flatten-constant", "Flatten constant channels", "Channels that hold one value get zero slopes, so they stop rocking", false, false, false,
+         plain<flattenConstantChannels>},
+        {"zero-end-tangents", "Zero end tangents", "The first in-tangent and the last out-tangent set to zero (never played)", false, false, false,
+         plain<zeroEndTangents>},
+        {"densify", "Densify rotations", "Keys inserted wherever consecutive rotations are more than 90° apart", false, false, false,
+         plain<densifyRotations>},
+        {"to-quaternion", "Convert Euler → quaternion", "The selected Euler track becomes a CUBICSPLINE quaternion track (within 0.01°)",
+         false, true, true, plain<eulerToQuaternion>},
+        {"to-euler", "Convert quaternion → Euler", "The selected quaternion track becomes Euler angles in the chosen order", true, true, true,
+         ordered<quaternionToEuler>},
+    };
+    return table;
+}
+
+const RepairOperation* findRepairOperation(const std::string& name)
+{
+    for (const RepairOperation& op : repairOperationTable())
+        if (op.name == name) return &op;
+    return nullptr;
+}
 
 const std::vector<std::string>& repairOperations()
 {
-    static const std::vector<std::string> ops = {"reinterpret-order", "degrees-to-radians", "euler-filter", "change-order",
-                                                 "normalize",         "hemisphere",         "flatten-constant", "zero-end-tangents",
-                                                 "densify",           "to-quaternion",      "to-euler"};
-    return ops;
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (const RepairOperation& op : repairOperationTable()) out.push_back(op.name);
+        return out;
+    }();
+    return names;
+}
+
+RepairResult runRepairOperation(const std::string& name, Document doc, const RepairOptions& options, std::optional<EulerOrder> order)
+{
+    const RepairOperation* op = findRepairOperation(name);
+    if (!op) throw EditError("unknown repair \"" + name + "\"");
+    if (op->needsOrder && !order) throw EditError(name + " needs an Euler order");
+    return op->run(std::move(doc), options, order);
 }
 
 RepairPlanResult repairDocument(Document doc, const RepairPlanOptions& options)
@@ -67,14 +107,13 @@ RepairPlanResult repairDocument(Document doc, const RepairPlanOptions& options)
         }
     }
     const bool suggested = options.only.empty();
-    for (const std::string& op : repairOperations())
-        if ((op == "to-euler" || op == "change-order" || op == "reinterpret-order") && wanted.count(op) && !options.order)
-            throw EditError(op + " needs an Euler order");
+    for (const RepairOperation& op : repairOperationTable())
+        if (op.needsOrder && wanted.count(op.name) && !options.order) throw EditError(op.name + " needs an Euler order");
 
     using Refs = std::set<std::pair<std::size_t, std::size_t>>;
     auto key = [](const TrackRef& r) { return std::make_pair(r.clip, r.track); };
     for (const std::string& op : repairOperations()) {
-        const bool isExplicit = kExplicit.count(op) > 0;
+        const bool isExplicit = findRepairOperation(op)->explicitOnly;
         if (suggested ? isExplicit : !wanted.count(op)) continue;
         // Findings now (an earlier repair may have fixed some); tracks with numbers no
         // repair can trust are left alone.
@@ -101,7 +140,7 @@ RepairPlanResult repairDocument(Document doc, const RepairPlanOptions& options)
             }
         }
         if (o.tracks.empty()) continue;
-        RepairResult step = run(op, std::move(doc), o, options.order);
+        RepairResult step = runRepairOperation(op, std::move(doc), o, options.order);
         doc = std::move(step.doc);
         for (RepairChange& c : step.changes) result.changes.push_back(std::move(c));
     }
