@@ -9,6 +9,8 @@ add_library(kinema_editor STATIC
   export_job.cpp export_job.h
   export_dialog.cpp export_dialog.h
   shortcuts.cpp shortcuts.h
+  settings.cpp settings.h
+  settings_dialog.cpp settings_dialog.h
   view_transform.cpp view_transform.h
   channels.cpp channels.h
   selection.cpp selection.h

@@ -20,7 +20,8 @@ namespace {
 constexpr double kHitRadius = 6;
 constexpr double kFrameMargin = 40;  // pixels around framed keys, room for their handles
 constexpr double kDragThreshold = 3;  // pixels before a press becomes a drag
-constexpr double kWheelStep = 1.0015;  // zoom per wheel unit (120 units per notch: x1.2)
+constexpr double kWheelStep = 1.0015;
+constexpr double kDragZoom = 1.01;  // per pixel of a zoom drag  // zoom per wheel unit (120 units per notch: x1.2)
 const char* const kKeyDragMerge = "curve-view.drag-keys";
 const char* const kHandleDragMerge = "curve-view.drag-handle";
 }  // namespace
@@ -64,10 +65,20 @@ void CurveView::showClip(ClipId clip)
     emit selectionChanged();
 }
 
+void CurveView::setEulerInDegrees(bool on)
+{
+    if (on == degrees_) return;
+    degrees_ = on;
+    rebuildChannels();
+    frameAll();
+}
+
 void CurveView::rebuildChannels()
 {
     std::vector<Channel> fresh;
     if (currentClip()) fresh = buildChannels(doc(), static_cast<std::size_t>(clipIndex_));
+    if (!degrees_)
+        for (Channel& ch : fresh) ch.unit = 1;  // Euler channels show their stored radians
     keepToggles(fresh, channels_);
     channels_ = std::move(fresh);
     normalise(channels_, doc(), normalised_);
@@ -255,8 +266,16 @@ void CurveView::mousePressEvent(QMouseEvent* event)
     pressModifiers_ = event->modifiers();
     dragStarted_ = false;
     gesture_ = Gesture::None;
-    if (event->button() == Qt::MiddleButton ||
-        (event->button() == Qt::LeftButton && (event->modifiers() & Qt::AltModifier))) {
+    const bool alt = event->modifiers() & Qt::AltModifier;
+    const bool blender = navigation_ == Navigation::Blender;
+    const bool zoom = blender ? event->button() == Qt::MiddleButton && (event->modifiers() & Qt::ControlModifier)
+                              : event->button() == Qt::RightButton && alt;
+    if (zoom) {
+        gesture_ = Gesture::Zoom;
+        zoomStart_ = view_;
+        return;
+    }
+    if (event->button() == Qt::MiddleButton || (blender && event->button() == Qt::LeftButton && alt)) {
         gesture_ = Gesture::Pan;
         return;
     }
@@ -331,6 +350,12 @@ void CurveView::mouseMoveEvent(QMouseEvent* event)
     case Gesture::Pan:
         autoFrame_ = false;
         view_.panBy(pos - lastPos_);
+        update();
+        break;
+    case Gesture::Zoom:
+        autoFrame_ = false;
+        view_ = zoomStart_;
+        view_.zoomAt(pressPos_, std::pow(kDragZoom, total.x()), std::pow(kDragZoom, -total.y()));
         update();
         break;
     case Gesture::Scrub: scrubTo(pos.x()); break;
@@ -469,6 +494,7 @@ void CurveView::buildActions()
 
 void CurveView::contextMenuEvent(QContextMenuEvent* event)
 {
+    if (navigation_ == Navigation::Maya && (event->modifiers() & Qt::AltModifier)) return;  // Alt+right drag zooms
     QMenu menu(this);
     const bool any = !selection_.empty();
     QMenu* interp = menu.addMenu(tr("Interpolation"));

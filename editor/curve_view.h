@@ -21,6 +21,12 @@ namespace kinema::editor {
 
 class DocumentModel;
 
+// Mouse navigation, as in the tool the user knows (Settings). Both: wheel zooms about the
+// cursor, middle drag pans. Blender adds Ctrl+middle drag to zoom and Alt+left drag to pan
+// (its emulated three-button mouse); Maya adds Alt+middle drag to pan and Alt+right drag to
+// zoom. A zoom drag scales time by 1.01 per pixel to the right and values by 1.01 per pixel up.
+enum class Navigation : unsigned char { Blender, Maya };
+
 class CurveView : public QWidget {
     Q_OBJECT
 public:
@@ -46,6 +52,11 @@ public:
     SnapOptions& snap() { return snap_; }
     bool normalised() const { return normalised_; }
     void setNormalised(bool on);
+    Navigation navigation() const { return navigation_; }
+    void setNavigation(Navigation navigation) { navigation_ = navigation; }
+    // Euler rotations in degrees (the default) or in radians, their stored unit.
+    bool eulerInDegrees() const { return degrees_; }
+    void setEulerInDegrees(bool on);
 
     // Where Home and F put the framed keys: the view inside the rulers, less a margin.
     QRectF plotArea() const;
@@ -80,7 +91,7 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
-    enum class Gesture { None, Pan, Scrub, Box, Keys, Handle };
+    enum class Gesture { None, Pan, Zoom, Scrub, Box, Keys, Handle };
     // The view's actions, each declared once with its shortcut; the context menu and the
     // key handling both use them.
     struct Actions {
@@ -111,6 +122,9 @@ private:
     double playhead_ = 0;
     SnapOptions snap_;
     bool normalised_ = false;
+    bool degrees_ = true;
+    Navigation navigation_ = Navigation::Blender;
+    ViewTransform zoomStart_;
     bool autoFrame_ = false;  // framed by setClip and not navigated since: a resize frames again
     CopiedKeys clipboard_;
 

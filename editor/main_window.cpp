@@ -13,12 +13,14 @@
 #include <QUrl>
 
 #include "editor/curve_editor.h"
+#include "editor/curve_view.h"
 #include "editor/document_model.h"
 #include "editor/dope_sheet.h"
 #include "editor/history_panel.h"
 #include "editor/problems_panel.h"
 #include "editor/recovery.h"
 #include "editor/repair_actions.h"
+#include "editor/settings_dialog.h"
 #include "editor/shortcuts.h"
 #include "editor/timeline.h"
 #include "model/diagnose.h"
@@ -105,7 +107,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
 
     autosave_ = new QTimer(this);
     connect(autosave_, &QTimer::timeout, this, &MainWindow::autosaveNow);
-    setAutosaveSeconds(settings.value(QStringLiteral("autosave/seconds"), 60.0).toDouble());
+    applySettings(EditorSettings::load());
     refresh();
 }
 
@@ -139,6 +141,8 @@ void MainWindow::buildMenus()
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     undo_ = edit->addAction(tr("&Undo"), QKeySequence::Undo, this, &MainWindow::undo);
     redo_ = edit->addAction(tr("&Redo"), QKeySequence::Redo, this, &MainWindow::redo);
+    edit->addSeparator();
+    edit->addAction(tr("&Settings…"), QKeySequence::Preferences, this, &MainWindow::editSettings)->setObjectName(QStringLiteral("settingsAction"));
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu_->addAction(dock->toggleViewAction());
     viewMenu_->addSeparator();
@@ -160,6 +164,22 @@ void MainWindow::buildMenus()
                            tr("<b>Kinema</b><p>An animation editor for clips that must play in three.js exactly as they "
                               "were authored: curves, rotation repair, blend graphs and glTF export checked against three.js.</p>"));
     });
+}
+
+void MainWindow::editSettings()
+{
+    SettingsDialog dialog(EditorSettings::load(), this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    const EditorSettings s = dialog.settings();
+    s.save();
+    applySettings(s);
+}
+
+void MainWindow::applySettings(const EditorSettings& s)
+{
+    setAutosaveSeconds(s.autosaveSeconds);
+    curves_->view()->setEulerInDegrees(s.eulerInDegrees);
+    curves_->view()->setNavigation(s.mayaNavigation ? Navigation::Maya : Navigation::Blender);
 }
 
 void MainWindow::resetLayout()

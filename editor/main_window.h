@@ -32,6 +32,7 @@ class ProblemsPanel;
 class Timeline;
 class Recovery;
 struct RecoveryFile;
+struct EditorSettings;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -84,6 +85,8 @@ public:
     void undo();
     void redo();
     void resetLayout();
+    // Settings that take effect at once: autosave, Euler units, curve navigation.
+    void applySettings(const EditorSettings& settings);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -92,6 +95,7 @@ protected:
 
 private:
     void buildMenus();
+    void editSettings();
     QDockWidget* addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area);
     void newDocument();
     void open();

@@ -2,6 +2,7 @@
 // autosave and recovery after a SIGKILL, opening a glTF, Import Clips Into, and Export
 // through its dialog. Dialogs are answered by clicking their buttons, as a user would.
 #include <QApplication>
+#include <QAction>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QSettings>
@@ -26,6 +27,7 @@
 #include "editor/export_dialog.h"
 #include "editor/main_window.h"
 #include "editor/recovery.h"
+#include "editor/settings_dialog.h"
 #include "io/gltf_import.h"
 #include "io/kinema_file.h"
 #include "model/edits.h"
@@ -280,6 +282,29 @@ private slots:
         const Track& first = *back.clips[0]->tracks[0];
         const std::size_t keys = first.kind == TrackKind::QuatRotation ? first.rotation->keys.size() : first.curves[0]->keys.size();
         QCOMPARE(keys, static_cast<std::size_t>(std::lround(window.model().document().clips[0]->duration * 60)) + 1);
+    }
+
+    void settingsTakeEffectAndAreKept()
+    {
+        MainWindow window(nullptr, dir.filePath(QStringLiteral("rec-settings")));
+        QVERIFY(window.openFile(kDemo));
+        QVERIFY(window.curveEditor()->view()->eulerInDegrees());
+        Answer<SettingsDialog> set([](SettingsDialog* d) {
+            d->rotationUnitBox()->setCurrentIndex(1);  // radians
+            d->navigationBox()->setCurrentIndex(1);    // Maya
+            d->autosaveBox()->setValue(5);
+            QTest::mouseClick(d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok), Qt::LeftButton);
+        });
+        window.findChild<QAction*>(QStringLiteral("settingsAction"))->trigger();
+        QVERIFY(set.answered());
+        QVERIFY(!window.curveEditor()->view()->eulerInDegrees());
+        QVERIFY(window.curveEditor()->view()->navigation() == Navigation::Maya);
+        const EditorSettings kept = EditorSettings::load();
+        QCOMPARE(kept.autosaveSeconds, 5.0);
+        QVERIFY(!kept.eulerInDegrees && kept.mayaNavigation);
+        // A new window starts with them.
+        MainWindow next(nullptr, dir.filePath(QStringLiteral("rec-settings2")));
+        QVERIFY(!next.curveEditor()->view()->eulerInDegrees());
     }
 
     void aFailedExportSaysWhyAndWritesNothing()

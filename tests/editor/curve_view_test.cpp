@@ -403,6 +403,45 @@ private slots:
         QCOMPARE(model->history().size(), std::size_t(1));
     }
 
+    void zoomDragFollowsTheChosenNavigation()
+    {
+        // Blender: Ctrl+middle drag zooms about the press point, 1.01 per pixel (hand formula).
+        const ViewTransform v0 = view->viewTransform();
+        const QPoint from(400, 250);
+        drag(view, from, from + QPoint(50, -20), Qt::ControlModifier, Qt::MiddleButton);
+        QVERIFY(std::abs(view->viewTransform().sx - v0.sx * std::pow(1.01, 50)) < 1e-9);
+        QVERIFY(std::abs(view->viewTransform().sy - v0.sy * std::pow(1.01, 20)) < 1e-9);
+        QVERIFY(std::abs(view->viewTransform().timeAt(from.x()) - v0.timeAt(from.x())) < 1e-9);  // the press point stays
+        // Maya: Alt+right drag zooms, Alt+middle pans; Blender's Alt+left no longer pans.
+        view->setNavigation(Navigation::Maya);
+        view->setViewTransform(v0);
+        drag(view, from, from + QPoint(-30, 0), Qt::AltModifier, Qt::RightButton);
+        QVERIFY(std::abs(view->viewTransform().sx - v0.sx * std::pow(1.01, -30)) < 1e-9);
+        QCOMPARE(view->viewTransform().sy, v0.sy);
+        view->setViewTransform(v0);
+        drag(view, from, from + QPoint(60, 0), Qt::AltModifier, Qt::MiddleButton);
+        QVERIFY(std::abs(view->viewTransform().timeAt(from.x() + 60) - v0.timeAt(from.x())) < 1e-9);
+        QCOMPARE(model->history().size(), std::size_t(1));  // navigation is never an edit
+    }
+
+    void radiansShowEulerRotationsInTheirStoredUnit()
+    {
+        const auto unitOf = [&] {
+            for (const Channel& ch : view->channels())
+                if (ch.ref.track == kRotX.track && ch.ref.curve == kRotX.curve) return ch.unit;
+            return 0.0;
+        };
+        QCOMPARE(unitOf(), 180 / std::numbers::pi);
+        view->setEulerInDegrees(false);
+        QCOMPARE(unitOf(), 1.0);
+        // A drag of 30 px up at 100 px/unit now adds 0.3 rad, not 0.3 degrees.
+        const ViewTransform v = testTransform();
+        view->setViewTransform(v);
+        const double before = curveAt(model->document(), kRotX).keys[0].value;
+        drag(view, px(v, 0, before), px(v, 0, before) + QPoint(0, -30), Qt::ShiftModifier);
+        QVERIFY(std::abs(curveAt(model->document(), kRotX).keys[0].value - (before + 0.3)) < 1e-12);
+    }
+
     void homeAndFFrame()
     {
         // Only the translation x channel, so the extremes are known: t in [0, 3], v in [-0.5, 0.5].
