@@ -10,6 +10,7 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include "editor/background_job.h"
 #include "editor/document_model.h"
 #include "editor/repair_actions.h"
 
@@ -177,7 +178,17 @@ bool ProblemsPanel::fixAll() { return run(RepairPlanOptions{}, "Fix all"); }
 bool ProblemsPanel::run(const RepairPlanOptions& options, const std::string& label)
 {
     try {
-        const AppliedRepair r = applyRepair(model_, options, label);
+        // Fix all on a large document takes a while: off the GUI thread, cancellable, and
+        // pushed only when it finished.
+        const Document doc = model_.document();
+        auto plan = runInBackground<RepairPlanResult>(this, tr("Repairing…"),
+                                                      [doc, options](const std::atomic<bool>&) { return repairDocument(doc, options); });
+        if (!plan) {
+            showReport(tr("%1 cancelled: the document is unchanged").arg(QString::fromStdString(label)));
+            emit reported(report_->toolTip());
+            return false;
+        }
+        const AppliedRepair r = pushRepair(model_, RepairResult{std::move(plan->doc), std::move(plan->changes)}, label);
         showReport(r.report);
         if (r.changed) emit edited(r.report);
         else emit reported(r.report);

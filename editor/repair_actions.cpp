@@ -31,8 +31,7 @@ QString describeChanges(const Document& doc, const std::vector<RepairChange>& ch
     return lines.join(QLatin1Char('\n'));
 }
 
-namespace {
-AppliedRepair push(DocumentModel& model, RepairResult result, const std::string& label)
+AppliedRepair pushRepair(DocumentModel& model, RepairResult result, const std::string& label)
 {
     AppliedRepair applied;
     applied.changed = !(result.doc == model.document());
@@ -42,13 +41,6 @@ AppliedRepair push(DocumentModel& model, RepairResult result, const std::string&
     if (applied.changed) model.push(std::move(result.doc), label);
     return applied;
 }
-}  // namespace
-
-AppliedRepair applyRepair(DocumentModel& model, const RepairPlanOptions& options, const std::string& label)
-{
-    RepairPlanResult plan = repairDocument(model.document(), options);
-    return push(model, RepairResult{std::move(plan.doc), std::move(plan.changes)}, label);
-}
 
 AppliedRepair applyOperation(DocumentModel& model, const std::string& op, TrackRef track, std::optional<EulerOrder> order,
                              const std::string& label)
@@ -56,7 +48,7 @@ AppliedRepair applyOperation(DocumentModel& model, const std::string& op, TrackR
     RepairOptions o;
     o.tracks = {track};
     RepairResult r = runRepairOperation(op, model.document(), o, order);
-    return push(model, std::move(r), label);
+    return pushRepair(model, std::move(r), label);
 }
 
 RepairPlanOptions fixOptions(const Finding& f)

@@ -20,9 +20,8 @@ struct AppliedRepair {
     QString report;         // one line per change, or why nothing changed
 };
 
-// Runs repairDocument(model.document(), options) and, when the document changed, pushes
-// it with `label`. Throws EditError (unknown operation, missing order), pushing nothing.
-AppliedRepair applyRepair(DocumentModel& model, const RepairPlanOptions& options, const std::string& label);
+// Pushes a repair's result with `label` when it changed the document, and says what changed.
+AppliedRepair pushRepair(DocumentModel& model, RepairResult result, const std::string& label);
 // Runs one repair (model/repair.h, by its repairOperations() name) on exactly `track`, the
 // way naming a track does (degrees-to-radians converts it whether flagged or not), and
 // pushes it as above. Throws EditError when the operation does not apply to the track.
