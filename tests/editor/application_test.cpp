@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QSettings>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QDir>
 #include <QFile>
 #include <QLineEdit>
@@ -305,6 +306,28 @@ private slots:
         // A new window starts with them.
         MainWindow next(nullptr, dir.filePath(QStringLiteral("rec-settings2")));
         QVERIFY(!next.curveEditor()->view()->eulerInDegrees());
+    }
+
+    void layoutIsRestoredAndResetLayoutBringsBackTheDefault()
+    {
+        {
+            MainWindow window(nullptr, dir.filePath(QStringLiteral("rec-layout")));
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            QDockWidget* history = window.findChild<QDockWidget*>(QStringLiteral("historyDock"));
+            QVERIFY(history && history->isVisible());
+            history->toggleViewAction()->trigger();  // View > History
+            QVERIFY(!history->isVisible());
+            QVERIFY(window.close());
+        }
+        MainWindow window(nullptr, dir.filePath(QStringLiteral("rec-layout2")));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QDockWidget* history = window.findChild<QDockWidget*>(QStringLiteral("historyDock"));
+        QVERIFY(!history->isVisible());  // as it was left
+        window.resetLayout();
+        QVERIFY(history->isVisible());
+        for (QDockWidget* dock : window.findChildren<QDockWidget*>()) QVERIFY2(!dock->isHidden(), qPrintable(dock->objectName()));
     }
 
     void aFailedExportSaysWhyAndWritesNothing()
