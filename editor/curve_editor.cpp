@@ -11,6 +11,7 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 #include "editor/curve_view.h"
@@ -21,6 +22,7 @@ namespace kinema::editor {
 namespace {
 enum Column { kName, kVisible, kLocked, kSolo };
 constexpr int kChannelRole = Qt::UserRole + 1;  // channel index on component rows
+constexpr int kNodeRole = Qt::UserRole + 2;     // node id on node rows
 }  // namespace
 
 CurveEditor::CurveEditor(DocumentModel& model, QWidget* parent) : QWidget(parent), model_(model)
@@ -95,7 +97,21 @@ CurveEditor::CurveEditor(DocumentModel& model, QWidget* parent) : QWidget(parent
     connect(normalised, &QCheckBox::toggled, view_, &CurveView::setNormalised);
     connect(filter_, &QLineEdit::textChanged, this, &CurveEditor::applyFilter);
     connect(selectedNodeOnly_, &QCheckBox::toggled, this, &CurveEditor::applyFilter);
-    connect(list_, &QTreeWidget::currentItemChanged, this, [this] {
+    // A row selects its node in every panel (the document's node selection), and a node
+    // selected elsewhere becomes the list's current node; "Selected node only" reads it.
+    connect(list_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+        if (!item) return;
+        while (item->parent()) item = item->parent();
+        const auto node = static_cast<NodeId>(item->data(kName, kNodeRole).toUInt());
+        if (node != kNoNode && model_.activeNode() != node) model_.setSelectedNodes({node});
+    });
+    connect(&model_, &DocumentModel::nodeSelectionChanged, this, [this] {
+        const NodeId active = model_.activeNode();
+        QTreeWidgetItem* current = list_->currentItem();
+        while (current && current->parent()) current = current->parent();
+        if (active != kNoNode && (!current || current->data(kName, kNodeRole).toUInt() != active))
+            for (int n = 0; n < list_->topLevelItemCount(); ++n)
+                if (list_->topLevelItem(n)->data(kName, kNodeRole).toUInt() == active) list_->setCurrentItem(list_->topLevelItem(n));
         if (selectedNodeOnly_->isChecked()) applyFilter();
     });
     connect(list_, &QTreeWidget::itemChanged, this, &CurveEditor::listItemChanged);
@@ -169,6 +185,7 @@ void CurveEditor::rebuildList()
         const Channel& ch = channels[i];
         if (!node || node->text(kName) != ch.nodeName) {
             node = new QTreeWidgetItem(list_, {ch.nodeName});
+            node->setData(kName, kNodeRole, ch.node);
             node->setExpanded(true);
             track = nullptr;
         }
@@ -210,13 +227,9 @@ void CurveEditor::applyFilter()
 {
     auto& channels = view_->channels();
     const QString text = filter_->text().trimmed();
-    // "Selected node only": the node of the current row of the list.
-    QString node;
-    if (selectedNodeOnly_->isChecked() && list_->currentItem()) {
-        QTreeWidgetItem* top = list_->currentItem();
-        while (top->parent()) top = top->parent();
-        node = top->text(kName);
-    }
+    // "Selected node only": the document's selected nodes (all channels when none is).
+    const std::vector<NodeId>& selected = model_.selectedNodes();
+    const bool onlySelected = selectedNodeOnly_->isChecked() && !selected.empty();
     for (int n = 0; n < list_->topLevelItemCount(); ++n) {
         QTreeWidgetItem* nodeItem = list_->topLevelItem(n);
         for (int t = 0; t < nodeItem->childCount(); ++t) {
@@ -225,7 +238,7 @@ void CurveEditor::applyFilter()
                 QTreeWidgetItem* row = trackItem->child(c);
                 Channel& ch = channels[row->data(kName, kChannelRole).toULongLong()];
                 const bool nameOk = text.isEmpty() || ch.label().contains(text, Qt::CaseInsensitive);
-                const bool nodeOk = node.isEmpty() || ch.nodeName == node;
+                const bool nodeOk = !onlySelected || std::find(selected.begin(), selected.end(), ch.node) != selected.end();
                 ch.filtered = !(nameOk && nodeOk);
             }
         }

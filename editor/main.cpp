@@ -1,5 +1,6 @@
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 
 #include <cstdio>
 #include <cstring>
@@ -54,6 +55,10 @@ int main(int argc, char** argv)
     const QCommandLineOption fixOption(QStringLiteral("fix-finding"),
                                        QStringLiteral("Fix finding N as its Fix button does (for screenshots)"), QStringLiteral("N"));
     parser.addOption(fixOption);
+    const QCommandLineOption raiseOption(QStringLiteral("raise"),
+                                         QStringLiteral("Show and raise the dock NAME, e.g. problemsDock (for screenshots)"),
+                                         QStringLiteral("NAME"));
+    parser.addOption(raiseOption);
     parser.process(app);
 
     kinema::editor::MainWindow window;
@@ -63,6 +68,14 @@ int main(int argc, char** argv)
     if (parser.isSet(clipOption) && !window.selectClip(parser.value(clipOption)))
         qWarning("no clip named %s", qPrintable(parser.value(clipOption)));
     window.show();
+    if (parser.isSet(raiseOption)) {
+        if (auto* dock = window.findChild<QDockWidget*>(parser.value(raiseOption))) {
+            dock->show();
+            dock->raise();
+        } else {
+            qWarning("no dock named %s", qPrintable(parser.value(raiseOption)));
+        }
+    }
     if (parser.isSet(normalisedOption)) window.curveEditor()->setNormalised(true);
     if (parser.isSet(selectOption)) window.curveEditor()->view()->selectAll();
     if (parser.isSet(findingOption)) window.problemsPanel()->selectFinding(parser.value(findingOption).toULongLong());

@@ -93,6 +93,26 @@ private slots:
         QVERIFY(labels[0].startsWith(QStringLiteral("lower_arm")));
     }
 
+    void aNodeSelectedElsewhereIsTheListsNodeAndItsRowSelectsIt()
+    {
+        const Scene& scene = *model->document().scene;
+        NodeId head = kNoNode, lowerArm = kNoNode;
+        for (const Node& n : scene.nodes) {
+            if (n.name == "head") head = n.id;
+            if (n.name == "lower_arm") lowerArm = n.id;
+        }
+        QVERIFY(head != kNoNode && lowerArm != kNoNode);
+        // Another panel (the Outliner) selects the head: the list follows, and the filter too.
+        editor->findChild<QCheckBox*>(QStringLiteral("selectedNodeOnly"))->setChecked(true);
+        model->setSelectedNodes({head});
+        QCOMPARE(editor->channelList()->currentItem()->text(0), QStringLiteral("head"));
+        for (const QString& l : shownLabels(*editor->view())) QVERIFY(l.startsWith(QStringLiteral("head")));
+        // A row of the list selects its node for every panel.
+        QTreeWidget* list = editor->channelList();
+        list->setCurrentItem(list->topLevelItem(0)->child(0));  // lower_arm's euler row
+        QCOMPARE(model->selectedNodes(), std::vector<NodeId>{lowerArm});
+    }
+
     void visibilityAndSoloToggles()
     {
         QTreeWidget* list = editor->channelList();
