@@ -105,6 +105,8 @@ ExportDialog::ExportDialog(const Document& doc, const QString& suggested, QWidge
     connect(buttons_, &QDialogButtonBox::accepted, this, &ExportDialog::accept);
     connect(buttons_, &QDialogButtonBox::rejected, this, &ExportDialog::reject);
     formatChanged();
+    output_->setFocus();  // the file is what changes most often
+    output_->selectAll();
 }
 
 void ExportDialog::formatChanged()

@@ -565,7 +565,11 @@ TEST(Edits, AddRemoveRenameTracks)
     Track w = makeTrack(3, TrackKind::Weights, 2);
     Document doc = addTrack(makeDoc(), 1, w);
     ASSERT_EQ(clipAt(doc, 1).tracks.size(), 2u);
-    EXPECT_EQ(trackAt(doc, {1, 1}), w);
+    // The track as given, with an id of its own (model/ids.h).
+    Track expected = w;
+    expected.id = trackAt(doc, {1, 1}).id;
+    EXPECT_NE(expected.id, 0u);
+    EXPECT_EQ(trackAt(doc, {1, 1}), expected);
     doc = renameTrack(doc, {1, 1}, "blink");
     EXPECT_EQ(trackAt(doc, {1, 1}).name, "blink");
     doc = removeTrack(doc, {1, 0});
@@ -589,7 +593,12 @@ TEST(Edits, AddRemoveRenameClips)
     jump.tracks.emplace_back(makeTrack(1, TrackKind::Translation));
     Document doc = addClip(makeDoc(), jump);
     ASSERT_EQ(doc.clips.size(), 3u);
-    EXPECT_EQ(clipAt(doc, 2), jump);
+    // The clip as given, with ids of its own for it and its track (model/ids.h).
+    Clip expected = jump;
+    expected.id = clipAt(doc, 2).id;
+    expected.tracks[0].edit().id = 1;
+    EXPECT_NE(expected.id, 0u);
+    EXPECT_EQ(clipAt(doc, 2), expected);
     doc = renameClip(doc, 2, "leap");
     EXPECT_EQ(clipAt(doc, 2).name, "leap");
     EXPECT_EQ(doc.clipIndex("leap"), 2);

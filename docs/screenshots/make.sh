@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Remakes the application screenshots of docs/APPLICATION.md and docs/USER-GUIDE.md from
+# the build in build/ (or $KINEMA_BUILD), in a virtual display. Needs xvfb-run, import
+# (imagemagick) and, for the export dialog and report, xdotool.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+bin=${KINEMA_BUILD:-build}/bin/kinema
+shots=docs/screenshots
+cube=../shared/assets/blender-io-roundtrip/03_animated_cube/03_animated_cube.gltf
+out=$(mktemp -d)
+export XDG_CONFIG_HOME=$out/config XDG_DATA_HOME=$out/data  # default layout and settings, no recovery files
+
+shot() {  # shot NAME ARGS... : start the editor, wait, grab the screen
+    local name=$1; shift
+    xvfb-run -a -s "-screen 0 1600x1000x24" bash -c "$bin --no-recovery $* & sleep 4; import -window root $shots/$name.png; kill \$!"
+}
+
+shot main-window resources/demo.kinema
+shot guide-import "$cube" --raise problemsDock --select-finding 0
+shot guide-fix "$cube" --raise problemsDock --select-finding 0 --fix-finding 0
+shot guide-dope-sheet resources/demo.kinema --clip look_around --raise dopeSheetDock
+if command -v xdotool >/dev/null; then
+    xvfb-run -a -s "-screen 0 1600x1000x24" bash -c "
+        $bin --no-recovery resources/demo.kinema & sleep 4
+        xdotool key ctrl+e; sleep 1
+        xdotool key ctrl+a; xdotool type --delay 5 '$out/lamp.glb'; sleep 0.5
+        import -window root $shots/guide-export-dialog.png
+        xdotool key Return; sleep 3
+        import -window root $shots/guide-export.png
+        kill \$!"
+fi
+rm -rf "$out"
