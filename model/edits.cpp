@@ -454,4 +454,42 @@ Document setClipDuration(Document doc, std::size_t clip, double duration)
     return doc;
 }
 
+Document setClipFps(Document doc, std::size_t clip, double fps)
+{
+    requireFinite(fps, "clip fps");
+    if (fps <= 0) throw EditError("clip fps is not positive");
+    editClip(doc, clip).fps = fps;
+    return doc;
+}
+
+namespace {
+Node& editNode(Document& doc, NodeId node)
+{
+    const int index = doc.scene->indexOf(node);
+    if (index < 0) throw EditError("no node with id " + std::to_string(node));
+    return doc.scene.edit().nodes[static_cast<std::size_t>(index)];
+}
+}  // namespace
+
+Document setNodeName(Document doc, NodeId node, std::string name)
+{
+    editNode(doc, node).name = std::move(name);
+    return doc;
+}
+
+Document setNodeRest(Document doc, NodeId node, glm::dvec3 translation, Quat rotation, glm::dvec3 scale)
+{
+    for (int i = 0; i < 3; ++i) {
+        requireFinite(translation[i], "rest translation");
+        requireFinite(scale[i], "rest scale");
+    }
+    requireFinite(rotation, "rest rotation");
+    if (std::abs(norm(rotation) - 1) > 1e-3) throw EditError("rest rotation is not a unit quaternion");
+    Node& n = editNode(doc, node);
+    n.translation = translation;
+    n.rotation = rotation;
+    n.scale = scale;
+    return doc;
+}
+
 }  // namespace kinema

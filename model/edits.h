@@ -92,5 +92,13 @@ Document removeClip(Document doc, std::size_t clip);
 // Clip names are unique within a document.
 Document renameClip(Document doc, std::size_t clip, std::string name);
 Document setClipDuration(Document doc, std::size_t clip, double duration);
+// fps is finite and > 0 (validate()'s rule for clips).
+Document setClipFps(Document doc, std::size_t clip, double fps);
+
+// --- scene nodes (by id; node names need not be unique, as in glTF) ---
+Document setNodeName(Document doc, NodeId node, std::string name);
+// The rest TRS: every number finite, the rotation of unit length (within validate()'s
+// 1e-3 for quaternion keys; stored as given, so an unchanged rotation keeps its bits).
+Document setNodeRest(Document doc, NodeId node, glm::dvec3 translation, Quat rotation, glm::dvec3 scale);
 
 }  // namespace kinema

@@ -888,3 +888,61 @@ TEST(InsertKeyOnCurveRest, AnEmptyCurveStartsFromTheNodesRestValue)
 
 }  // namespace
 }  // namespace kinema
+
+namespace kinema {
+namespace {
+
+// Clip fps and scene node edits: the effect, the refusals (input unchanged) and sharing.
+TEST(NodeAndFpsEdits, SetClipFps)
+{
+    const Document before = makeDoc();
+    const Document after = setClipFps(before, 1, 24);
+    EXPECT_EQ(clipAt(after, 1).fps, 24);
+    EXPECT_EQ(clipAt(after, 0).fps, clipAt(before, 0).fps);
+    EXPECT_TRUE(after.clips[0].sharesWith(before.clips[0]));
+    EXPECT_THROW(setClipFps(before, 1, 0), EditError);
+    EXPECT_THROW(setClipFps(before, 1, -30), EditError);
+    EXPECT_THROW(setClipFps(before, 1, kNaN), EditError);
+    EXPECT_THROW(setClipFps(before, 2, 24), EditError);
+    EXPECT_EQ(before, makeDoc());
+}
+
+TEST(NodeAndFpsEdits, SetNodeNameChangesOnlyThatNode)
+{
+    const Document before = makeDoc();
+    const Document after = setNodeName(before, 2, "forearm");
+    ASSERT_EQ(after.scene->nodes.size(), 3u);
+    EXPECT_EQ(after.scene->nodes[1].name, "forearm");
+    EXPECT_EQ(after.scene->nodes[0].name, "root");
+    EXPECT_EQ(after.scene->nodes[2].name, "hand");
+    EXPECT_EQ(after.scene->nodes[1].parent, before.scene->nodes[1].parent);
+    EXPECT_TRUE(after.clips[0].sharesWith(before.clips[0]));
+    EXPECT_THROW(setNodeName(before, 9, "x"), EditError);
+    EXPECT_THROW(setNodeName(before, kNoNode, "x"), EditError);
+    EXPECT_EQ(before, makeDoc());
+}
+
+TEST(NodeAndFpsEdits, SetNodeRestStoresTheGivenTrs)
+{
+    const Document before = makeDoc();
+    const Quat r = aboutZ(0.75);
+    const Document after = setNodeRest(before, 3, {1, -2, 0.5}, r, {2, 2, 3});
+    const Node& hand = after.scene->nodes[2];
+    EXPECT_EQ(hand.translation, glm::dvec3(1, -2, 0.5));
+    EXPECT_EQ(hand.rotation, r);  // stored as given, not renormalised
+    EXPECT_EQ(hand.scale, glm::dvec3(2, 2, 3));
+    EXPECT_EQ(after.scene->nodes[0], before.scene->nodes[0]);
+    EXPECT_EQ(after.scene->nodes[1], before.scene->nodes[1]);
+    EXPECT_EQ(hand.name, "hand");
+
+    EXPECT_THROW(setNodeRest(before, 9, {}, {}, {1, 1, 1}), EditError);
+    EXPECT_THROW(setNodeRest(before, 3, {kNaN, 0, 0}, {}, {1, 1, 1}), EditError);
+    EXPECT_THROW(setNodeRest(before, 3, {}, {}, {1, kInf, 1}), EditError);
+    EXPECT_THROW(setNodeRest(before, 3, {}, {0, 0, 0, 0}, {1, 1, 1}), EditError);
+    EXPECT_THROW(setNodeRest(before, 3, {}, {0, 0, 0.5, 0.5}, {1, 1, 1}), EditError);
+    EXPECT_THROW(setNodeRest(before, 3, {}, {0, 0, kNaN, 1}, {1, 1, 1}), EditError);
+    EXPECT_EQ(before, makeDoc());
+}
+
+}  // namespace
+}  // namespace kinema
