@@ -12,7 +12,10 @@ add_library(kinema_editor STATIC
   curve_view.cpp curve_view.h
   curve_editor.cpp curve_editor.h
   repair_actions.cpp repair_actions.h
-  problems_panel.cpp problems_panel.h)
-target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
+  problems_panel.cpp problems_panel.h
+  outliner_edits.cpp outliner_edits.h
+  scene_marks.cpp scene_marks.h
+  outliner.cpp outliner_actions.cpp outliner.h)
+target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)
