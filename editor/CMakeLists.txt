@@ -15,7 +15,10 @@ add_library(kinema_editor STATIC
   problems_panel.cpp problems_panel.h
   outliner_edits.cpp outliner_edits.h
   scene_marks.cpp scene_marks.h
-  outliner.cpp outliner_actions.cpp outliner.h)
+  outliner.cpp outliner_actions.cpp outliner.h
+  keying_edits.cpp keying_edits.h
+  add_track_dialog.cpp add_track_dialog.h
+  keying.cpp keying.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)
