@@ -18,7 +18,9 @@ add_library(kinema_editor STATIC
   outliner.cpp outliner_actions.cpp outliner.h
   keying_edits.cpp keying_edits.h
   add_track_dialog.cpp add_track_dialog.h
-  keying.cpp keying.h)
+  keying.cpp keying.h
+  number_field.cpp number_field.h
+  properties_panel.cpp properties_panel.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)

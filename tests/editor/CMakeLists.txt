@@ -13,6 +13,6 @@ function(kinema_editor_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
-foreach(unit main_window view_transform channels curve_geometry curve_edits curve_view curve_editor problems_panel outliner keying)
+foreach(unit main_window view_transform channels curve_geometry curve_edits curve_view curve_editor problems_panel outliner keying properties_panel)
   kinema_editor_test(${unit}_test)
 endforeach()

@@ -1,0 +1,198 @@
+// The properties panel on the demo document, edited by typing into its fields (QTest,
+// offscreen). Each expectation is the model's own edit applied to the original document
+// with the typed number, so a panel that rounds, converts wrongly or edits something else
+// fails; the degrees of the key section are converted by hand.
+#include <QComboBox>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QtTest>
+
+#include <cmath>
+#include <numbers>
+
+#include "editor/curve_view.h"
+#include "editor/document_model.h"
+#include "editor/number_field.h"
+#include "editor/properties_panel.h"
+#include "io/kinema_file.h"
+#include "model/edits.h"
+#include "model/ids.h"
+
+using namespace kinema;
+using namespace kinema::editor;
+
+namespace {
+
+Document demo()
+{
+    Document doc = loadKinema(KINEMA_SOURCE_DIR "/resources/demo.kinema");
+    assignMissingIds(doc);
+    return doc;
+}
+
+void type(QLineEdit* field, const QString& text)
+{
+    field->setFocus();
+    field->selectAll();
+    QTest::keyClicks(field, text);
+    QTest::keyClick(field, Qt::Key_Return);
+}
+
+}  // namespace
+
+class PropertiesPanelTest : public QObject {
+    Q_OBJECT
+
+    DocumentModel* model = nullptr;
+    PropertiesPanel* panel = nullptr;
+    Document original;
+
+private slots:
+    void init()
+    {
+        original = demo();
+        model = new DocumentModel;
+        model->reset(original);  // "nod" is current
+        panel = new PropertiesPanel(*model);
+        panel->resize(400, 800);
+        panel->show();
+        QVERIFY(QTest::qWaitForWindowActive(panel));
+    }
+
+    void cleanup()
+    {
+        delete panel;
+        delete model;
+    }
+
+    void showsTheCurrentClip()
+    {
+        QCOMPARE(panel->clipName()->text(), QStringLiteral("nod"));
+        QCOMPARE(panel->duration()->text(), QStringLiteral("2"));
+        QCOMPARE(panel->fps()->text(), QStringLiteral("24"));  // the demo's "nod" is 24 fps
+        QVERIFY(!panel->nodeGroup()->isEnabled());  // no node selected
+    }
+
+    void editingTheDurationIsOneUndoStep()
+    {
+        type(panel->duration(), QStringLiteral("2.375"));
+        QCOMPARE(model->document(), setClipDuration(original, 0, 2.375));
+        QCOMPARE(model->document().clips[0]->duration, 2.375);
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(model->history().label(1), std::string("Set clip duration"));
+        // Committing the same text again (Return, focus out) is no edit.
+        QTest::keyClick(panel->duration(), Qt::Key_Return);
+        panel->fps()->setFocus();
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QVERIFY(model->undo());
+        QCOMPARE(model->document(), original);
+        QCOMPARE(panel->duration()->text(), QStringLiteral("2"));
+    }
+
+    void aRefusedDurationChangesNothing()
+    {
+        type(panel->duration(), QStringLiteral("-1"));
+        QCOMPARE(model->document(), original);
+        QCOMPARE(model->history().size(), std::size_t(1));
+        QVERIFY(panel->status()->text().contains(QStringLiteral("negative")));
+        QCOMPARE(panel->duration()->text(), QStringLiteral("2"));
+        type(panel->duration(), QStringLiteral("soon"));  // not a number: put back
+        QCOMPARE(model->document(), original);
+        QCOMPARE(panel->duration()->text(), QStringLiteral("2"));
+    }
+
+    void clipNameAndFps()
+    {
+        type(panel->fps(), QStringLiteral("30"));
+        QCOMPARE(model->document(), setClipFps(original, 0, 30));
+        type(panel->clipName(), QStringLiteral("switch_on"));  // taken
+        QCOMPARE(model->document(), setClipFps(original, 0, 30));
+        QVERIFY(panel->status()->text().contains(QStringLiteral("exists already")));
+        QCOMPARE(panel->clipName()->text(), QStringLiteral("nod"));
+    }
+
+    void editingANodesRestTranslation()
+    {
+        // shade (node 5) rests at (0, 0, 0.08).
+        model->setSelectedNodes({5});
+        QVERIFY(panel->nodeGroup()->isEnabled());
+        QCOMPARE(panel->nodeName()->text(), QStringLiteral("shade"));
+        QCOMPARE(panel->translation(2)->text(), QStringLiteral("0.08"));
+        type(panel->translation(1), QStringLiteral("0.25"));
+        const Node& rest = original.scene->nodes[4];
+        QCOMPARE(model->document(), setNodeRest(original, 5, {0, 0.25, 0.08}, rest.rotation, rest.scale));
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(model->history().label(1), std::string("Set node translation"));
+    }
+
+    void editingANodesRotationInDegrees()
+    {
+        // lower_arm (node 2) rests at -0.149438132474 about X: 2 asin(0.1494...) = -17.19 degrees.
+        model->setSelectedNodes({2});
+        const double x = panel->rotation(0)->value();
+        QVERIFY(std::abs(x - 2 * std::asin(-0.149438132474) * 180 / std::numbers::pi) < 1e-9);
+        type(panel->rotation(0), QStringLiteral("90"));
+        const Quat q = model->document().scene->nodes[1].rotation;
+        // 90 degrees about X: (sin 45°, 0, 0, cos 45°).
+        QVERIFY(std::abs(q.x - std::sqrt(0.5)) < 1e-12);
+        QVERIFY(std::abs(q.y) < 1e-12 && std::abs(q.z) < 1e-12);
+        QVERIFY(std::abs(q.w - std::sqrt(0.5)) < 1e-12);
+        QCOMPARE(model->document().scene->nodes[1].translation, original.scene->nodes[1].translation);
+    }
+
+    void editingTheSelectedKeysValue()
+    {
+        CurveView view(*model);
+        panel->setKeySource(&view);
+        QVERIFY(!panel->keyGroup()->isEnabled());
+        // nod, track 0 (lower_arm Euler XYZ), curve x, key 1: (0.5 s, -0.05 rad), Auto.
+        Selection selection;
+        selection.add({0, 1, KeyPart::Key});
+        view.setSelection(selection);
+        QVERIFY(panel->keyGroup()->isEnabled());
+        QCOMPARE(panel->keyTime()->text(), QStringLiteral("0.5"));
+        QVERIFY(std::abs(panel->keyValue()->value() - (-0.05 * 180 / std::numbers::pi)) < 1e-12);  // degrees
+        type(panel->keyValue(), QStringLiteral("10"));
+        const CurveRef ref{0, 0, 0};
+        const double stored = curveAt(model->document(), ref).keys[1].value;
+        QVERIFY(std::abs(stored - 10 * std::numbers::pi / 180) < 1e-15);
+        QCOMPARE(model->document(), setKeyValue(original, ref, 1, stored));
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(model->history().label(1), std::string("Set key value"));
+
+        // Interpolation, chosen by the user: Cubic -> Linear is one step up.
+        QCOMPARE(panel->interpolation()->currentIndex(), int(Interpolation::Cubic));
+        panel->interpolation()->setFocus();
+        QTest::keyClick(panel->interpolation(), Qt::Key_Up);
+        QCOMPARE(model->document(), setInterpolation(setKeyValue(original, ref, 1, stored), ref, 1, Interpolation::Linear));
+        QCOMPARE(model->history().size(), std::size_t(3));
+
+        // The key's time, past its neighbour at 1.0: the key moves and stays selected.
+        type(panel->keyTime(), QStringLiteral("1.25"));
+        const auto& keys = curveAt(model->document(), ref).keys;
+        QCOMPARE(keys[2].time, 1.25);
+        QCOMPARE(keys[1].time, 1.0);
+        QVERIFY(view.selection().contains({0, 2, KeyPart::Key}));
+        QCOMPARE(panel->keyTime()->text(), QStringLiteral("1.25"));
+        panel->setKeySource(nullptr);
+    }
+
+    void slopesAreInDisplayUnitsPerSecond()
+    {
+        CurveView view(*model);
+        panel->setKeySource(&view);
+        Selection selection;
+        selection.add({0, 1, KeyPart::Key});
+        view.setSelection(selection);
+        type(panel->keyOutSlope(), QStringLiteral("45"));  // degrees per second
+        const Key& k = curveAt(model->document(), {0, 0, 0}).keys[1];
+        QVERIFY(std::abs(k.outSlope - std::numbers::pi / 4) < 1e-15);
+        QCOMPARE(k.inSlope, curveAt(original, {0, 0, 0}).keys[1].inSlope);
+        QVERIFY(k.tangentMode == TangentMode::Broken);
+        panel->setKeySource(nullptr);
+    }
+};
+
+QTEST_MAIN(PropertiesPanelTest)
+#include "properties_panel_test.moc"
