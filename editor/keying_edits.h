@@ -13,10 +13,11 @@ namespace kinema::editor {
 // Inserts a key at t on every curve of every track of `node` in clip `clip` (an index).
 // Scalar curves use insertKeyOnCurve (exact de Casteljau split of a cubic segment).
 // Quaternion curves take the evaluated rotation; on a linear (slerp) or constant curve
-// that keeps the shape, on a cubic one the key takes the Hermite's direction and angular
-// velocity at t (tangent = h'(t) / |h(t)|), so the curve keeps its value at t and its
-// motion through it, and changes elsewhere only by what renormalising a componentwise
-// Hermite does. Throws EditError when the node has no track in the clip.
+// that keeps the shape; on a cubic one the key takes the Hermite's direction and angular
+// velocity at t (tangent = h'(t) / |h(t)|, the rotation's derivative there), so the curve
+// keeps its value at t and its motion through it to first order, but is not exactly the
+// old curve elsewhere: the old segment's Hermite was not of unit length at t, and a key
+// value must be. Throws EditError when the node has no track in the clip.
 Document insertKeysAt(Document doc, std::size_t clip, NodeId node, double t);
 
 // The quaternion part of insertKeysAt, for one QuatRotation track; `rest` is what an

@@ -178,8 +178,10 @@ void Outliner::syncScene()
     std::set<NodeId> collapsed;
     for (const auto& [id, item] : nodeItems_)
         if (item->childCount() > 0 && !item->isExpanded()) collapsed.insert(id);
-    qDeleteAll(sections_[0]->takeChildren());
+    // Emptied first: while the old items leave, the selected nodes have no item, and
+    // treeSelectionChanged keeps a node it does not show.
     nodeItems_.clear();
+    qDeleteAll(sections_[0]->takeChildren());
     sceneShape_ = shape;
     // Items are filled in before they join the tree, so building reports no itemChanged.
     for (const Node& n : scene.nodes) {
@@ -273,10 +275,11 @@ void Outliner::treeSelectionChanged()
         for (QTreeWidgetItem* item : tree_->selectedItems())
             if (kindOf(item) == NodeItem) picked.insert(idOf(item));
         // Selection order: the nodes kept in the order they were chosen, then the new
-        // ones, the current item last (it becomes the active node).
+        // ones, the current item last (it becomes the active node). A selected node the
+        // tree has no item for is not the tree's to drop.
         std::vector<NodeId> order;
         for (NodeId n : model_.selectedNodes())
-            if (picked.erase(n)) order.push_back(n);
+            if (picked.erase(n) || !itemFor(NodeItem, n)) order.push_back(n);
         const NodeId active = kind == NodeItem && current->isSelected() ? idOf(current) : kNoNode;
         for (NodeId n : picked)
             if (n != active) order.push_back(n);

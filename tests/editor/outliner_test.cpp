@@ -293,6 +293,27 @@ private slots:
         QCOMPARE(model->selectedNodes(), std::vector<NodeId>{2});
     }
 
+    void aNewNodeRebuildsTheSceneAndKeepsTheSelection()
+    {
+        click(outliner->tree(), node(3));
+        click(outliner->tree(), node(5), Qt::ControlModifier);
+        Document grown = original;
+        Node lamp;
+        lamp.id = 7;
+        lamp.name = "glow";
+        lamp.parent = 6;
+        grown.scene.edit().nodes.push_back(lamp);
+        model->push(grown, "add a node");
+        QVERIFY(node(7));
+        QCOMPARE(node(7)->parent(), node(6));
+        QCOMPARE(model->selectedNodes(), (std::vector<NodeId>{3, 5}));
+        QVERIFY(node(3)->isSelected() && node(5)->isSelected());
+        QVERIFY(model->undo());
+        QVERIFY(!node(7));
+        QCOMPARE(model->selectedNodes(), (std::vector<NodeId>{3, 5}));
+        QVERIFY(node(3)->isSelected() && node(5)->isSelected());
+    }
+
     void gltfMarksShowMeshesAndSkins()
     {
         // rigged_figure.glb: node 1 "Proxy" has mesh 0 and skin 0; no other node has either.
