@@ -3,8 +3,12 @@
 // and the glTF nodes' mesh / skin as the files declare them, written out by hand here) or
 // from the model's own edits applied directly to the original document.
 #include <QAction>
+#include <QApplication>
+#include <QContextMenuEvent>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
+#include <QTimer>
 #include <QTreeWidget>
 #include <QtTest>
 
@@ -245,6 +249,46 @@ private slots:
         QCOMPARE(model->document(), original);
         QCOMPARE(model->document().clips[1]->tracks.size(), std::size_t(3));
         QCOMPARE(outliner->section(Outliner::ClipItem)->child(1)->text(0), QStringLiteral("look_around"));
+    }
+
+    void theContextMenuActsOnTheItemUnderTheMouse()
+    {
+        QTreeWidget* tree = outliner->tree();
+        QStringList texts;
+        QList<bool> enabled;
+        // Picks `choice` from the menu that opens, after noting what it offers.
+        const auto pick = [&](const QString& choice) {
+            QTimer::singleShot(0, [&texts, &enabled, choice] {
+                auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+                if (!menu) return;
+                texts.clear();
+                enabled.clear();
+                for (QAction* a : menu->actions()) {
+                    texts << a->text();
+                    enabled << a->isEnabled();
+                }
+                for (QAction* a : menu->actions())
+                    if (a->text() == choice && a->isEnabled()) a->trigger();
+                menu->close();
+            });
+        };
+        const auto rightClick = [&](QTreeWidgetItem* item) {
+            const QPoint at = centre(tree, item);
+            QContextMenuEvent event(QContextMenuEvent::Mouse, at, tree->viewport()->mapToGlobal(at));
+            QApplication::sendEvent(tree->viewport(), &event);
+        };
+        pick(QStringLiteral("Delete"));
+        rightClick(clip("switch_on"));  // not the current clip: the menu makes it current first
+        QCOMPARE(texts, (QStringList{QStringLiteral("New clip"), QStringLiteral("New graph"), QString(),
+                                     QStringLiteral("Rename"), QStringLiteral("Duplicate"), QStringLiteral("Delete")}));
+        QCOMPARE(enabled, (QList<bool>{true, true, true, true, true, true}));
+        QCOMPARE(model->document(), removeClip(original, 2));
+        QCOMPARE(model->currentClip(), clipId(original, "look_around"));  // the last went: the previous
+        pick(QStringLiteral("Delete"));
+        rightClick(node(2));  // nothing to rename, duplicate or delete on a node
+        QCOMPARE(enabled, (QList<bool>{true, true, true, false, false, false}));
+        QCOMPARE(model->selectedNodes(), std::vector<NodeId>{2});
+        QCOMPARE(model->document(), removeClip(original, 2));
     }
 
     void graphsAreCreatedDuplicatedAndDeleted()
