@@ -13,6 +13,7 @@
 #include "editor/add_track_dialog.h"
 #include "editor/document_model.h"
 #include "editor/keying.h"
+#include "io/gltf_import.h"
 #include "io/kinema_file.h"
 #include "model/edits.h"
 #include "model/evaluate.h"
@@ -235,6 +236,36 @@ private slots:
         QVERIFY(keying->addTrack({TrackKind::Scale, EulerOrder::XYZ}));
         const Track& scale = *model->document().clips[nod]->tracks.back();
         for (std::size_t c = 0; c < 3; ++c) QCOMPARE(scale.curves[c]->keys[0].value, 1.0);
+    }
+
+    void morphWeightsAreKeyedAndAddedPerTarget()
+    {
+        // AnimatedMorphCube.glb: node 0 with a mesh of 2 morph targets, mesh.weights [0, 0],
+        // and one animation of its weights.
+        Document cube = importGltf("/work/shared/assets/khronos-samples/AnimatedMorphCube.glb").doc;
+        model->reset(cube);
+        cube = model->document();
+        QCOMPARE(cube.scene->nodes[0].weights, (std::vector<double>{0, 0}));
+        model->setSelectedNodes({1});
+        model->setTime(0.37);
+        const Track& before = *cube.clips[0]->tracks[0];
+        QVERIFY(before.kind == TrackKind::Weights);
+        QVERIFY(keying->insertKey());
+        const Track& keyed = *model->document().clips[0]->tracks[0];
+        for (std::size_t c = 0; c < 2; ++c)
+            for (double u : {0.0, 0.2, 0.37, 0.5, 1.0})
+                QVERIFY(std::abs(evaluate(*keyed.curves[c], u) - evaluate(*before.curves[c], u)) < 1e-12);
+        QVERIFY(!keying->addTrack({TrackKind::Weights, EulerOrder::XYZ}));  // it has one
+        // A clip of its own: the new weights track starts on the rest weights, one curve each.
+        Clip other;
+        other.name = "still";
+        other.duration = 1;
+        model->push(addClip(model->document(), other), "add a clip");
+        model->setCurrentClip(model->document().clips.back()->id);
+        QVERIFY(keying->addTrack({TrackKind::Weights, EulerOrder::XYZ}));
+        const Track& added = *model->document().clips.back()->tracks.back();
+        QCOMPARE(added.curves.size(), std::size_t(2));
+        for (const auto& curve : added.curves) QCOMPARE(evaluate(*curve, 0.37), 0.0);
     }
 
     void theDialogAddsTheChosenKind()
