@@ -316,6 +316,25 @@ private slots:
         QCOMPARE(model->document(), original);
     }
 
+    void doubleClickRenamesAGraph()
+    {
+        QTreeWidget* tree = outliner->tree();
+        QTreeWidgetItem* recipe = outliner->section(Outliner::GraphItem)->child(1);
+        // A double-click's first click, then the double-click (QTest 6.4's mouseDClick
+        // alone sends no press before it, and an item view edits only the pressed item).
+        QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier, centre(tree, recipe));
+        QTest::mouseDClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier, centre(tree, recipe));
+        auto* editor = tree->findChild<QLineEdit*>();
+        QVERIFY(editor);
+        editor->selectAll();
+        QTest::keyClicks(editor, QStringLiteral("recipe"));
+        QTest::keyClick(editor, Qt::Key_Return);
+        QCoreApplication::processEvents();
+        QCOMPARE(model->document(), renameGraph(original, 1, "recipe"));
+        QCOMPARE(model->history().label(1), std::string("Rename graph \"nod_look_recipe\" to \"recipe\""));
+        QCOMPARE(model->currentGraph(), original.graphs[1]->id);  // the first click picked it
+    }
+
     void renamingAGraphRefusesATakenName()
     {
         QTreeWidgetItem* first = outliner->section(Outliner::GraphItem)->child(0);
