@@ -40,6 +40,16 @@ QWidget* row3(QWidget* parent, NumberField* (&fields)[3])
     return row;
 }
 
+bool stillThere(const Document& doc, const Channel& channel)
+{
+    const CurveRef& r = channel.ref;
+    if (r.clip >= doc.clips.size() || doc.clips[r.clip]->id != channel.clip) return false;
+    const Clip& clip = *doc.clips[r.clip];
+    if (r.track >= clip.tracks.size() || clip.tracks[r.track]->id != channel.track) return false;
+    const Track& track = *clip.tracks[r.track];
+    return channel.quat ? track.kind == TrackKind::QuatRotation && r.curve < 4 : r.curve < track.curves.size();
+}
+
 const Node* findNode(const Document& doc, NodeId id)
 {
     const int i = doc.scene->indexOf(id);
@@ -214,7 +224,10 @@ void PropertiesPanel::refreshKey()
     if (keySource_) {
         const auto& items = keySource_->selection().items();
         const auto& channels = keySource_->channels();
-        if (!items.empty() && items.front().channel < channels.size()) {
+        // The view may not have caught up with this document yet: its channel must still
+        // name the same clip and track (by id) before anything is read through it.
+        if (!items.empty() && items.front().channel < channels.size() &&
+            stillThere(doc, channels[items.front().channel])) {
             const Channel& channel = channels[items.front().channel];
             const ChannelKeys keys(doc, channel);
             if (items.front().key < keys.size())
@@ -270,7 +283,9 @@ void PropertiesPanel::editKey(int field, double value)
 {
     if (!key_ || key_->quat) return;
     const ShownKey k = *key_;
-    const Key old = curveAt(model_.document(), k.ref).keys.at(k.index);
+    const auto& before = curveAt(model_.document(), k.ref).keys;  // not used past the push
+    if (k.index >= before.size()) return;
+    const Key old = before[k.index];
     const double stored = value / k.unit;  // display units to stored (degrees -> radians)
     switch (field) {
     case kTime: {

@@ -42,6 +42,7 @@ public:
     QLineEdit* clipName() const { return clipName_; }
     NumberField* duration() const { return duration_; }
     NumberField* fps() const { return fps_; }
+    QLabel* keyChannel() const { return keyChannel_; }  // which channel's key is shown
     NumberField* keyTime() const { return keyTime_; }
     NumberField* keyValue() const { return keyValue_; }
     NumberField* keyInSlope() const { return keyIn_; }

@@ -178,6 +178,23 @@ private slots:
         panel->setKeySource(nullptr);
     }
 
+    void aKeyWhoseTrackWentIsNoLongerShown()
+    {
+        // The panel hears of the change before the view (connected first), so for a moment
+        // the view's channels name a track the document no longer has.
+        CurveView view(*model);
+        panel->setKeySource(&view);
+        Selection selection;
+        selection.add({6, 0, KeyPart::Key});  // head's quaternion x, track 2 of "nod"
+        view.setSelection(selection);
+        QVERIFY(panel->keyChannel()->text().contains(QStringLiteral("head")));
+        QVERIFY(!panel->keyGroup()->isEnabled());  // quaternion components are shown, not edited
+        model->push(removeTrack(model->document(), {0, 2}), "remove head's rotation");
+        QCOMPARE(panel->keyChannel()->text(), QStringLiteral("No key selected"));
+        QVERIFY(model->undo());
+        panel->setKeySource(nullptr);
+    }
+
     void slopesAreInDisplayUnitsPerSecond()
     {
         CurveView view(*model);
