@@ -399,6 +399,10 @@ private slots:
         QCOMPARE(node(4)->text(Outliner::kMarks), QStringLiteral("mesh"));
         QCOMPARE(node(1)->text(Outliner::kMarks), QString());
         QCOMPARE(node(2)->text(Outliner::kMarks), QString());
+        // SimpleSkin (a .gltf with embedded buffers): node 0 has skin 0 and mesh 0.
+        model->reset(importGltf("/work/shared/assets/gltf-tutorials/SimpleSkin_tutorial019.gltf").doc);
+        QCOMPARE(node(1)->text(Outliner::kMarks), QStringLiteral("mesh, skin"));
+        QCOMPARE(node(3)->text(Outliner::kMarks), QString());
     }
 };
 
