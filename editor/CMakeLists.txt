@@ -29,8 +29,16 @@ add_library(kinema_editor STATIC
   timeline_content.cpp timeline_content.h
   timeline_bar.cpp timeline_bar.h
   timeline.cpp timeline.h
-  history_panel.cpp history_panel.h)
-target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE kinema_warnings)
+  history_panel.cpp history_panel.h
+  outliner_edits.cpp outliner_edits.h
+  scene_marks.cpp scene_marks.h
+  outliner.cpp outliner_actions.cpp outliner.h
+  keying_edits.cpp keying_edits.h
+  add_track_dialog.cpp add_track_dialog.h
+  keying.cpp keying.h
+  number_field.cpp number_field.h
+  properties_panel.cpp properties_panel.h)
+target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
 # Help > User Guide opens the guide of the tree the editor was built from.
 target_compile_definitions(kinema_editor PRIVATE KINEMA_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_executable(kinema main.cpp)
