@@ -3,13 +3,11 @@
 #include <QAction>
 #include <QDesktopServices>
 #include <QDockWidget>
-#include <QHeaderView>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
-#include <QTreeWidget>
 #include <QUrl>
 
 #include "editor/curve_editor.h"
@@ -17,6 +15,9 @@
 #include "editor/document_model.h"
 #include "editor/dope_sheet.h"
 #include "editor/history_panel.h"
+#include "editor/keying.h"
+#include "editor/outliner.h"
+#include "editor/properties_panel.h"
 #include "editor/problems_panel.h"
 #include "editor/recovery.h"
 #include "editor/repair_actions.h"
@@ -29,20 +30,6 @@
 
 namespace kinema::editor {
 
-namespace {
-QString trackLabel(const Track& track, const Scene& scene)
-{
-    const int index = scene.indexOf(track.node);
-    const QString node = index >= 0 ? QString::fromStdString(scene.nodes[static_cast<std::size_t>(index)].name)
-                                    : QStringLiteral("(missing node)");
-    QString what = track.kind == TrackKind::Property ? QString::fromStdString(track.property)
-                                                     : QString::fromUtf8(toString(track.kind).data(),
-                                                                         static_cast<qsizetype>(toString(track.kind).size()));
-    if (track.kind == TrackKind::EulerRotation)
-        what += QStringLiteral(" (%1)").arg(QString::fromUtf8(toString(track.order).data(), 3));
-    return node + QStringLiteral(" · ") + what;
-}
-}  // namespace
 
 MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWindow(parent)
 {
@@ -53,23 +40,9 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     curves_ = new CurveEditor(*model_, this);
     setCentralWidget(curves_);
 
-    tree_ = new QTreeWidget(this);
-    tree_->setObjectName(QStringLiteral("clipTree"));
-    tree_->setColumnCount(3);
-    tree_->setHeaderLabels({tr("Clip / track"), tr("Keys"), tr("Duration")});
-    tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
-    tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
-    tree_->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
-    addDock(tree_, tr("Clips"), QStringLiteral("clipsDock"), Qt::LeftDockWidgetArea);
-    connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
-        if (!item) return;
-        while (item->parent()) item = item->parent();
-        const int c = tree_->indexOfTopLevelItem(item);
-        const Document& doc = model_->document();
-        if (c >= 0 && static_cast<std::size_t>(c) < doc.clips.size()) model_->setCurrentClip(doc.clips[static_cast<std::size_t>(c)]->id);
-    });
-    connect(model_, &DocumentModel::documentReset, this, &MainWindow::refresh);
-    connect(model_, &DocumentModel::documentChanged, this, &MainWindow::updateState);
+    outliner_ = new Outliner(*model_, this);
+    QDockWidget* outlinerDock = addDock(outliner_, tr("Outliner"), QStringLiteral("outlinerDock"), Qt::LeftDockWidgetArea);
+    connect(model_, &DocumentModel::historyChanged, this, &MainWindow::updateState);
     connect(model_, &DocumentModel::modifiedChanged, this, &MainWindow::updateTitle);
 
     problems_ = new ProblemsPanel(*model_, this);
@@ -86,8 +59,17 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     timeline_->playAction()->setShortcutContext(Qt::WindowShortcut);
     dopeSheet_ = new DopeSheet(*model_, this);
     QDockWidget* dopeDock = addDock(dopeSheet_, tr("Dope Sheet"), QStringLiteral("dopeSheetDock"), Qt::BottomDockWidgetArea);
+    properties_ = new PropertiesPanel(*model_, this);
+    properties_->setKeySource(curves_->view());
+    QDockWidget* propertiesDock = addDock(properties_, tr("Properties"), QStringLiteral("propertiesDock"), Qt::RightDockWidgetArea);
     history_ = new HistoryPanel(*model_, this);
-    addDock(history_, tr("History"), QStringLiteral("historyDock"), Qt::RightDockWidgetArea);
+    QDockWidget* historyDock = addDock(history_, tr("History"), QStringLiteral("historyDock"), Qt::RightDockWidgetArea);
+    keying_ = new Keying(*model_, this);
+    const auto say = [this](const QString& message) { statusBar()->showMessage(message); };
+    connect(outliner_, &Outliner::edited, this, say);
+    connect(properties_, &PropertiesPanel::edited, this, say);
+    connect(keying_, &Keying::edited, this, say);
+    connect(keying_, &Keying::reported, this, say);
 
     // The default layout: the bottom area spans the window, with the dope sheet and the
     // Problems list as tabs above the timeline.
@@ -97,6 +79,8 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     tabifyDockWidget(problemsDock_, dopeDock);
     dopeDock->raise();
     resizeDocks({dopeDock, timelineDock}, {260, 90}, Qt::Vertical);
+    splitDockWidget(propertiesDock, historyDock, Qt::Vertical);
+    resizeDocks({outlinerDock, propertiesDock}, {240, 320}, Qt::Horizontal);
 
     buildMenus();
     resize(1500, 950);
@@ -108,7 +92,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     autosave_ = new QTimer(this);
     connect(autosave_, &QTimer::timeout, this, &MainWindow::autosaveNow);
     applySettings(EditorSettings::load());
-    refresh();
+    updateState();
 }
 
 MainWindow::~MainWindow() { delete recovery_; }
@@ -147,6 +131,13 @@ void MainWindow::buildMenus()
     for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu_->addAction(dock->toggleViewAction());
     viewMenu_->addSeparator();
     viewMenu_->addAction(tr("Reset &Layout"), this, &MainWindow::resetLayout);
+    QMenu* animation = menuBar()->addMenu(tr("&Animation"));
+    for (QAction* a : {outliner_->newClipAction(), outliner_->newGraphAction(), outliner_->duplicateAction(), outliner_->renameAction(),
+                       outliner_->deleteAction()})
+        animation->addAction(a);
+    animation->addSeparator();
+    animation->addAction(keying_->insertKeyAction());
+    animation->addAction(keying_->addTrackAction());
     QMenu* playback = menuBar()->addMenu(tr("&Playback"));
     for (QAction* a : {timeline_->playAction(), timeline_->loopAction(), timeline_->goToStartAction(), timeline_->goToEndAction(),
                        timeline_->stepBackAction(), timeline_->stepForwardAction()})
@@ -197,17 +188,16 @@ int MainWindow::currentClip() const { return model_->currentClipIndex(); }
 bool MainWindow::selectClip(const QString& name)
 {
     const int index = model_->document().clipIndex(name.toStdString());
-    if (index < 0 || index >= tree_->topLevelItemCount()) return false;
-    tree_->setCurrentItem(tree_->topLevelItem(index));
+    if (index < 0) return false;
+    model_->setCurrentClip(model_->document().clips[static_cast<std::size_t>(index)]->id);
     return true;
 }
 
 void MainWindow::showFinding(const Finding& finding)
 {
-    if (finding.track.clip >= static_cast<std::size_t>(tree_->topLevelItemCount())) return;
-    QTreeWidgetItem* clipItem = tree_->topLevelItem(static_cast<int>(finding.track.clip));
-    const auto track = static_cast<int>(finding.track.track);
-    tree_->setCurrentItem(track < clipItem->childCount() ? clipItem->child(track) : clipItem);  // shows the clip
+    const Document& doc = model_->document();
+    if (finding.track.clip >= doc.clips.size()) return;
+    model_->setCurrentClip(doc.clips[finding.track.clip]->id);  // shows the clip
     curves_->showTrack(finding.track.track, finding.times);
 }
 
@@ -274,23 +264,10 @@ void MainWindow::undo() { model_->undo(); }
 
 void MainWindow::redo() { model_->redo(); }
 
+// Undo and Redo say what they would undo or redo.
 void MainWindow::updateState()
 {
-    const Document& doc = model_->document();
     const History& history = model_->history();
-    for (int c = 0; c < tree_->topLevelItemCount() && static_cast<std::size_t>(c) < doc.clips.size(); ++c) {
-        QTreeWidgetItem* clipItem = tree_->topLevelItem(c);
-        const Clip& clip = *doc.clips[static_cast<std::size_t>(c)];
-        std::size_t keys = 0;
-        for (int t = 0; t < clipItem->childCount() && static_cast<std::size_t>(t) < clip.tracks.size(); ++t) {
-            const Track& track = *clip.tracks[static_cast<std::size_t>(t)];
-            const std::size_t n = track.keyCount();
-            clipItem->child(t)->setText(0, trackLabel(track, *doc.scene));  // a conversion changes the kind
-            clipItem->child(t)->setText(1, QString::number(n));
-            keys += n;
-        }
-        clipItem->setText(1, QString::number(keys));
-    }
     undo_->setEnabled(history.canUndo());
     redo_->setEnabled(history.canRedo());
     undo_->setText(history.canUndo() ? tr("&Undo %1").arg(QString::fromStdString(history.undoLabel())) : tr("&Undo"));
@@ -303,30 +280,6 @@ void MainWindow::updateTitle()
     QString name = model_->displayName();
     if (model_->path().isEmpty() && !origin_.isEmpty()) name = tr("%1 (imported)").arg(origin_);
     setWindowTitle(QStringLiteral("%1%2 — Kinema").arg(name, model_->isModified() ? QStringLiteral("*") : QString()));
-}
-
-void MainWindow::refresh()
-{
-    tree_->clear();
-    const Document& doc = model_->document();
-    const Scene& scene = *doc.scene;
-    for (const auto& clip : doc.clips) {
-        auto* clipItem = new QTreeWidgetItem(tree_);
-        clipItem->setText(0, QString::fromStdString(clip->name));
-        std::size_t keys = 0;
-        for (const auto& track : clip->tracks) {
-            auto* trackItem = new QTreeWidgetItem(clipItem);
-            trackItem->setText(0, trackLabel(*track, scene));
-            trackItem->setText(1, QString::number(track->keyCount()));
-            keys += track->keyCount();
-        }
-        clipItem->setText(1, QString::number(keys));
-        clipItem->setText(2, tr("%1 s").arg(clip->duration));
-        clipItem->setExpanded(true);
-    }
-    if (const int c = model_->currentClipIndex(); c >= 0 && c < tree_->topLevelItemCount())
-        tree_->setCurrentItem(tree_->topLevelItem(c));
-    updateState();
 }
 
 }  // namespace kinema::editor

@@ -15,7 +15,6 @@ class QAction;
 class QDockWidget;
 class QMenu;
 class QTimer;
-class QTreeWidget;
 
 namespace kinema {
 class History;
@@ -28,6 +27,9 @@ class CurveEditor;
 class DocumentModel;
 class DopeSheet;
 class HistoryPanel;
+class Keying;
+class Outliner;
+class PropertiesPanel;
 class ProblemsPanel;
 class Timeline;
 class Recovery;
@@ -70,6 +72,9 @@ public:
     Timeline* timeline() const { return timeline_; }
     HistoryPanel* historyPanel() const { return history_; }
     DopeSheet* dopeSheet() const { return dopeSheet_; }
+    Outliner* outliner() const { return outliner_; }
+    PropertiesPanel* propertiesPanel() const { return properties_; }
+    Keying* keying() const { return keying_; }
     const Recovery& recovery() const { return *recovery_; }
     // The current clip's index, or -1.
     int currentClip() const;
@@ -104,8 +109,7 @@ private:
     void save();
     void saveAs();
     void addRecent(const QString& path);
-    void refresh();
-    // After an edit: the key counts, Undo/Redo's state.
+    // Undo/Redo's texts and the title.
     void updateState();
     void updateTitle();
     void showFinding(const Finding& finding);
@@ -115,7 +119,9 @@ private:
     void showError(const QString& title, const QString& message);
 
     DocumentModel* model_ = nullptr;
-    QTreeWidget* tree_ = nullptr;
+    Outliner* outliner_ = nullptr;
+    PropertiesPanel* properties_ = nullptr;
+    Keying* keying_ = nullptr;
     CurveEditor* curves_ = nullptr;
     ProblemsPanel* problems_ = nullptr;
     QDockWidget* problemsDock_ = nullptr;

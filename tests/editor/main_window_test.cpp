@@ -8,26 +8,27 @@
 #include "editor/curve_editor.h"
 #include "editor/curve_view.h"
 #include "editor/main_window.h"
+#include "editor/outliner.h"
 #include "model/history.h"
 #include "model/edits.h"
 
 using kinema::editor::MainWindow;
+using kinema::editor::Outliner;
 
 class MainWindowTest : public QObject {
     Q_OBJECT
 private slots:
-    void listsTheDemoClipsAndTracks()
+    void theOutlinerListsTheDemoClipsGraphsAndNodes()
     {
         MainWindow window;
         QVERIFY(window.openFile(QStringLiteral(KINEMA_SOURCE_DIR "/resources/demo.kinema")));
-        auto* tree = window.findChild<QTreeWidget*>(QStringLiteral("clipTree"));
-        QVERIFY(tree);
-        QCOMPARE(tree->topLevelItemCount(), 3);
-        QCOMPARE(tree->topLevelItem(0)->text(0), QStringLiteral("nod"));
-        QCOMPARE(tree->topLevelItem(0)->childCount(), 3);
-        QCOMPARE(tree->topLevelItem(0)->child(0)->text(0), QStringLiteral("lower_arm · euler (XYZ)"));
-        QCOMPARE(tree->topLevelItem(0)->child(0)->text(1), QStringLiteral("9"));
-        QCOMPARE(tree->topLevelItem(2)->child(2)->text(0), QStringLiteral("bulb · .material.emissiveIntensity"));
+        Outliner* outliner = window.outliner();
+        QTreeWidgetItem* clips = outliner->section(Outliner::ClipItem);
+        QCOMPARE(clips->childCount(), 3);  // resources/demo.kinema's clips, in file order
+        QCOMPARE(clips->child(0)->text(0), QStringLiteral("nod"));
+        QCOMPARE(clips->child(1)->text(0), QStringLiteral("look_around"));
+        QCOMPARE(clips->child(2)->text(0), QStringLiteral("switch_on"));
+        QCOMPARE(outliner->section(Outliner::GraphItem)->childCount(), 2);
         QVERIFY(window.windowTitle().startsWith(QStringLiteral("demo.kinema")));
     }
 
@@ -51,7 +52,7 @@ private slots:
         QVERIFY(!window.openFile(QStringLiteral("/nonexistent/lamp.kinema")));
         QVERIFY2(shown.contains(QStringLiteral("/nonexistent/lamp.kinema")), qPrintable(shown));  // names the file
         QVERIFY(window.history().current() == before);
-        QCOMPARE(window.findChild<QTreeWidget*>(QStringLiteral("clipTree"))->topLevelItemCount(), 3);
+        QCOMPARE(window.outliner()->section(Outliner::ClipItem)->childCount(), 3);
     }
 
     void selectingAClipShowsItsCurves()
@@ -61,8 +62,8 @@ private slots:
         kinema::editor::CurveView* view = window.curveEditor()->view();
         const kinema::Document& doc = window.history().current();
         QCOMPARE(view->clip(), doc.clips[0]->id);
-        auto* tree = window.findChild<QTreeWidget*>(QStringLiteral("clipTree"));
-        tree->setCurrentItem(tree->topLevelItem(2)->child(1));  // a track row of switch_on
+        QTreeWidget* tree = window.outliner()->tree();
+        tree->setCurrentItem(window.outliner()->section(Outliner::ClipItem)->child(2));  // switch_on
         QCOMPARE(view->clip(), doc.clips[2]->id);
         QVERIFY(doc.clips[2]->id != doc.clips[0]->id);
         QCOMPARE(view->channels().size(), std::size_t(10));  // translation 3, scale 3, property 1, translation 3

@@ -313,8 +313,8 @@ private slots:
         reinterpret->trigger();
         QVERIFY(window.history().current().clips[0]->tracks[0]->order == EulerOrder::ZYX);
         QVERIFY(*window.history().current().clips[0]->tracks[0]->curves[0] == *original.clips[0]->tracks[0]->curves[0]);
-        // The main tree's track label follows the order.
-        QVERIFY(window.findChild<QTreeWidget*>()->topLevelItem(0)->child(0)->text(0).endsWith(QStringLiteral("(ZYX)")));
+        // The channel list's track label follows the order.
+        QCOMPARE(list->topLevelItem(0)->child(0)->text(0), QStringLiteral("euler (ZYX)"));
         window.undo();
         QVERIFY(window.history().current() == original);
         // A quaternion operation on an Euler track is refused with the model's reason.
