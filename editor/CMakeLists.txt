@@ -12,6 +12,7 @@ add_library(kinema_editor STATIC
   settings.cpp settings.h
   settings_dialog.cpp settings_dialog.h
   view_transform.cpp view_transform.h
+  view_actions.cpp view_actions.h
   channels.cpp channels.h
   selection.cpp selection.h
   curve_geometry.cpp curve_geometry.h

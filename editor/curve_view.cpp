@@ -445,17 +445,9 @@ void CurveView::wheelEvent(QWheelEvent* event)
     event->accept();
 }
 
-// Keys reach the view's actions here rather than through QShortcut, so they work wherever
-// the key event is sent (the view need not hold the focus) and never fire twice.
 void CurveView::keyPressEvent(QKeyEvent* event)
 {
-    const QKeySequence pressed(event->keyCombination());
-    for (QAction* a : actions_.all)
-        if (a->isEnabled() && a->shortcuts().contains(pressed)) {
-            a->trigger();
-            return;
-        }
-    QWidget::keyPressEvent(event);
+    if (!actions_.keys.triggerShortcut(event)) QWidget::keyPressEvent(event);
 }
 
 void CurveView::resizeEvent(QResizeEvent*)
@@ -466,12 +458,7 @@ void CurveView::resizeEvent(QResizeEvent*)
 void CurveView::buildActions()
 {
     auto add = [this](const QString& text, std::initializer_list<QKeySequence> keys, auto slot) {
-        auto* a = new QAction(text, this);
-        a->setShortcuts(QList<QKeySequence>(keys));
-        a->setShortcutContext(Qt::WidgetShortcut);  // never a window shortcut: the digits are the view's
-        connect(a, &QAction::triggered, this, slot);
-        actions_.all.push_back(a);
-        return a;
+        return actions_.keys.add(text, keys, std::move(slot));
     };
     using K = QKeySequence;
     actions_.interpolation = {add(tr("Constant"), {K(Qt::ALT | Qt::Key_1)}, [this] { setInterpolation(Interpolation::Constant); }),

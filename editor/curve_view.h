@@ -12,6 +12,7 @@
 #include "editor/channels.h"
 #include "editor/curve_edits.h"
 #include "editor/selection.h"
+#include "editor/view_actions.h"
 #include "editor/view_transform.h"
 
 class QAction;
@@ -95,7 +96,9 @@ private:
     // The view's actions, each declared once with its shortcut; the context menu and the
     // key handling both use them.
     struct Actions {
-        std::vector<QAction*> all, interpolation, tangents;
+        explicit Actions(QWidget* owner) : keys(owner) {}
+        ViewActions keys;
+        std::vector<QAction*> interpolation, tangents;
         QAction *copy = nullptr, *paste = nullptr, *remove = nullptr, *selectAll = nullptr, *selectNone = nullptr,
                 *frameAll = nullptr, *frameSelection = nullptr;
     };
@@ -112,7 +115,7 @@ private:
     void scrubTo(double x);
 
     DocumentModel& model_;
-    Actions actions_;
+    Actions actions_{this};
     ClipId clip_ = 0;
     int clipIndex_ = -1;  // clip_'s index in the current document value
     std::vector<Channel> channels_;

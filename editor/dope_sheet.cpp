@@ -26,6 +26,7 @@ DopeSheet::DopeSheet(DocumentModel& model, QWidget* parent) : QWidget(parent), m
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(360, 120);
     setAttribute(Qt::WA_OpaquePaintEvent);
+    buildActions();
     connect(&model_, &DocumentModel::documentReset, this, [this] {
         // Nothing of the previous document carries over; currentClipChanged follows.
         collapsed_.clear();

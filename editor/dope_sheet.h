@@ -20,6 +20,7 @@
 
 #include "editor/dope_edits.h"
 #include "editor/dope_rows.h"
+#include "editor/view_actions.h"
 #include "editor/view_transform.h"
 
 namespace kinema::editor {
@@ -87,6 +88,7 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
+    void buildActions();  // dope_sheet_commands.cpp
     enum class Gesture { None, Pan, Scrub, Box, Marks };
     struct Hit {
         int row = -1;
@@ -116,6 +118,10 @@ private:
     bool snap_ = true;
     bool autoFrame_ = false;  // framed by showClip and not navigated since: a resize frames again
     CopiedMarks clipboard_;
+    // Each command declared once with its shortcut: the context menu and the keys use these.
+    ViewActions actions_{this};
+    QAction *scale_ = nullptr, *copy_ = nullptr, *paste_ = nullptr, *duplicate_ = nullptr, *remove_ = nullptr,
+            *selectAll_ = nullptr, *selectNone_ = nullptr, *frame_ = nullptr;
 
     // The gesture in progress.
     Gesture gesture_ = Gesture::None;

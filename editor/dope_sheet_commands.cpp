@@ -72,30 +72,22 @@ void DopeSheet::duplicateSelection()
     applyEdit(duplicateMarks(doc(), clip_, selection_, 1 / fps()), tr("Duplicate keys"));
 }
 
+void DopeSheet::buildActions()
+{
+    using K = QKeySequence;
+    scale_ = actions_.add(tr("Scale about playhead…"), {K(Qt::Key_S)}, [this] { promptScale(); });
+    copy_ = actions_.add(tr("Copy keys"), {K(Qt::CTRL | Qt::Key_C)}, [this] { copySelection(); });
+    paste_ = actions_.add(tr("Paste keys at playhead"), {K(Qt::CTRL | Qt::Key_V)}, [this] { paste(); });
+    duplicate_ = actions_.add(tr("Duplicate keys"), {K(Qt::CTRL | Qt::Key_D)}, [this] { duplicateSelection(); });
+    remove_ = actions_.add(tr("Delete keys"), {K(Qt::Key_Delete), K(Qt::Key_Backspace)}, [this] { deleteSelection(); });
+    selectAll_ = actions_.add(tr("Select all"), {K(Qt::Key_A)}, [this] { selectAll(); });
+    selectNone_ = actions_.add(tr("Select none"), {K(Qt::ALT | Qt::Key_A)}, [this] { selectNone(); });
+    frame_ = actions_.add(tr("Frame clip"), {K(Qt::Key_Home)}, [this] { frameClip(); });
+}
+
 void DopeSheet::keyPressEvent(QKeyEvent* event)
 {
-    const auto mods = event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier | Qt::AltModifier);
-    const int key = event->key();
-    if (mods == Qt::NoModifier) {
-        switch (key) {
-        case Qt::Key_Home: return frameClip();
-        case Qt::Key_Delete:
-        case Qt::Key_Backspace: return deleteSelection();
-        case Qt::Key_A: return selectAll();
-        case Qt::Key_S: return promptScale();
-        default: break;
-        }
-    } else if (mods == Qt::AltModifier && key == Qt::Key_A) {
-        return selectNone();
-    } else if (mods == Qt::ControlModifier) {
-        switch (key) {
-        case Qt::Key_C: return copySelection();
-        case Qt::Key_V: return paste();
-        case Qt::Key_D: return duplicateSelection();
-        default: break;
-        }
-    }
-    QWidget::keyPressEvent(event);
+    if (!actions_.triggerShortcut(event)) QWidget::keyPressEvent(event);
 }
 
 void DopeSheet::contextMenuEvent(QContextMenuEvent* event)
@@ -110,19 +102,16 @@ void DopeSheet::contextMenuEvent(QContextMenuEvent* event)
     }
     QMenu menu(this);
     const bool any = !selection_.empty();
-    menu.addAction(tr("Scale about playhead…"), QKeySequence(Qt::Key_S), this, &DopeSheet::promptScale)->setEnabled(any);
+    menu.addAction(scale_);
     menu.addSeparator();
-    menu.addAction(tr("Copy keys"), QKeySequence(Qt::CTRL | Qt::Key_C), this, &DopeSheet::copySelection)->setEnabled(any);
-    menu.addAction(tr("Paste keys at playhead"), QKeySequence(Qt::CTRL | Qt::Key_V), this, &DopeSheet::paste)
-        ->setEnabled(!clipboard_.empty());
-    menu.addAction(tr("Duplicate keys"), QKeySequence(Qt::CTRL | Qt::Key_D), this, &DopeSheet::duplicateSelection)
-        ->setEnabled(any);
-    menu.addAction(tr("Delete keys"), QKeySequence(Qt::Key_Delete), this, &DopeSheet::deleteSelection)->setEnabled(any);
+    for (QAction* a : {copy_, paste_, duplicate_, remove_}) menu.addAction(a);
     menu.addSeparator();
-    menu.addAction(tr("Select all"), QKeySequence(Qt::Key_A), this, &DopeSheet::selectAll);
-    menu.addAction(tr("Select none"), QKeySequence(Qt::ALT | Qt::Key_A), this, &DopeSheet::selectNone);
-    menu.addAction(tr("Frame clip"), QKeySequence(Qt::Key_Home), this, &DopeSheet::frameClip);
+    for (QAction* a : {selectAll_, selectNone_, frame_}) menu.addAction(a);
+    for (QAction* a : {scale_, copy_, duplicate_, remove_}) a->setEnabled(any);
+    paste_->setEnabled(!clipboard_.empty());
     menu.exec(event->globalPos());
+    // Enabled again for the keys: each command checks what it needs itself.
+    for (QAction* a : {scale_, copy_, paste_, duplicate_, remove_}) a->setEnabled(true);
 }
 
 }  // namespace kinema::editor
