@@ -16,6 +16,7 @@
 #include "editor/document_model.h"
 #include "editor/number_field.h"
 #include "editor/outliner_edits.h"
+#include "model/repair_plan.h"
 #include "model/rotation.h"
 
 namespace kinema::editor {
@@ -62,12 +63,14 @@ PropertiesPanel::PropertiesPanel(DocumentModel& model, QWidget* parent) : QWidge
 {
     buildNodeGroup();
     buildClipGroup();
+    buildTrackGroup();
     buildKeyGroup();
     status_ = new QLabel(this);
     status_->setWordWrap(true);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(nodeGroup_);
     layout->addWidget(clipGroup_);
+    layout->addWidget(trackGroup_);
     layout->addWidget(keyGroup_);
     layout->addWidget(status_);
     layout->addStretch();
@@ -131,6 +134,61 @@ void PropertiesPanel::buildClipGroup()
         if (clip < 0) return;
         apply(tr("Set clip fps"), [&](Document d) { return setClipFps(std::move(d), static_cast<std::size_t>(clip), v); });
     });
+}
+
+void PropertiesPanel::buildTrackGroup()
+{
+    trackGroup_ = new QGroupBox(tr("Track"), this);
+    auto* form = new QFormLayout(trackGroup_);
+    trackKind_ = new QLabel(trackGroup_);
+    trackNode_ = new QLabel(trackGroup_);
+    trackName_ = new QLineEdit(trackGroup_);
+    trackName_->setPlaceholderText(tr("node · property"));
+    order_ = new QComboBox(trackGroup_);
+    for (EulerOrder o : kAllEulerOrders) order_->addItem(qs(std::string(toString(o))));
+    order_->setToolTip(tr("Another order with the same rotations (Rotation > Change Euler order); the report is in the status bar"));
+    form->addRow(tr("Kind"), trackKind_);
+    form->addRow(tr("Node"), trackNode_);
+    form->addRow(tr("Name"), trackName_);
+    form->addRow(tr("Euler order"), order_);
+    connect(trackName_, &QLineEdit::editingFinished, this, [this] {
+        if (!key_ || !trackName_->isModified()) return;
+        trackName_->setModified(false);
+        const TrackRef ref{key_->ref.clip, key_->ref.track};
+        const std::string name = trackName_->text().trimmed().toStdString();
+        if (trackAt(model_.document(), ref).name == name) return;
+        apply(tr("Rename track"), [&](Document d) { return renameTrack(std::move(d), ref, name); });
+    });
+    connect(order_, &QComboBox::activated, this, [this](int i) {
+        if (!key_) return;
+        const TrackRef ref{key_->ref.clip, key_->ref.track};
+        const EulerOrder order = kAllEulerOrders[static_cast<std::size_t>(i)];
+        if (trackAt(model_.document(), ref).order == order) return;
+        RepairOptions o;
+        o.tracks = {ref};
+        const std::string label = "Change Euler order " + std::string(toString(order));
+        apply(qs(label), [&](Document d) { return runRepairOperation("change-order", std::move(d), o, order).doc; });
+    });
+}
+
+void PropertiesPanel::refreshTrack()
+{
+    const Document& doc = model_.document();
+    const Track* track = key_ ? &trackAt(doc, {key_->ref.clip, key_->ref.track}) : nullptr;
+    trackGroup_->setEnabled(track != nullptr);
+    order_->setEnabled(track && track->kind == TrackKind::EulerRotation);
+    if (!track) {
+        trackKind_->clear();
+        trackNode_->clear();
+        trackName_->clear();
+        return;
+    }
+    trackKind_->setText(qs(std::string(toString(track->kind))));
+    const int node = doc.scene->indexOf(track->node);
+    trackNode_->setText(node >= 0 ? qs(doc.scene->nodes[static_cast<std::size_t>(node)].name) : tr("(missing node)"));
+    if (!trackName_->isModified()) trackName_->setText(qs(track->name));
+    const auto& orders = kAllEulerOrders;
+    order_->setCurrentIndex(static_cast<int>(std::find(orders.begin(), orders.end(), track->order) - orders.begin()));
 }
 
 void PropertiesPanel::buildKeyGroup()
@@ -235,6 +293,7 @@ void PropertiesPanel::refreshKey()
         }
     }
     keyGroup_->setEnabled(key_ && !key_->quat);
+    refreshTrack();
     if (!key_) {
         keyChannel_->setText(tr("No key selected"));
         for (NumberField* f : {keyTime_, keyValue_, keyIn_, keyOut_}) f->setValue(0);

@@ -1,7 +1,9 @@
 #pragma once
 // The properties panel: what is selected, editable. The active scene node (name, rest
 // translation, rotation as Euler XYZ degrees, scale), the current clip (name, duration,
-// fps) and the curve editor's selected key (time, value and slopes in the channel's
+// fps), the track of the selected key (kind and node shown; name, and the Euler order,
+// which changes with the motion kept as Rotation > Change Euler order does) and the curve
+// editor's selected key (time, value and slopes in the channel's
 // display units, interpolation, tangent mode). Every committed change is one undo step
 // through the model's edits; fields follow the document, never the other way round.
 #include <QPointer>
@@ -35,6 +37,11 @@ public:
     QGroupBox* nodeGroup() const { return nodeGroup_; }
     QGroupBox* clipGroup() const { return clipGroup_; }
     QGroupBox* keyGroup() const { return keyGroup_; }
+    QGroupBox* trackGroup() const { return trackGroup_; }
+    QLabel* trackKind() const { return trackKind_; }
+    QLabel* trackNode() const { return trackNode_; }
+    QLineEdit* trackName() const { return trackName_; }
+    QComboBox* eulerOrder() const { return order_; }
     QLineEdit* nodeName() const { return nodeName_; }
     NumberField* translation(int axis) const { return translation_[axis]; }
     NumberField* rotation(int axis) const { return rotation_[axis]; }  // degrees about X, Y, Z
@@ -68,6 +75,8 @@ private:
     void buildNodeGroup();
     void buildClipGroup();
     void buildKeyGroup();
+    void buildTrackGroup();
+    void refreshTrack();
     void refresh();
     void refreshNode();
     void refreshClip();
@@ -84,6 +93,11 @@ private:
     QGroupBox* nodeGroup_ = nullptr;
     QGroupBox* clipGroup_ = nullptr;
     QGroupBox* keyGroup_ = nullptr;
+    QGroupBox* trackGroup_ = nullptr;
+    QLabel* trackKind_ = nullptr;
+    QLabel* trackNode_ = nullptr;
+    QLineEdit* trackName_ = nullptr;
+    QComboBox* order_ = nullptr;
     QLineEdit* nodeName_ = nullptr;
     NumberField* translation_[3] = {};
     NumberField* rotation_[3] = {};

@@ -15,6 +15,7 @@
 #include "editor/document_model.h"
 #include "editor/number_field.h"
 #include "editor/properties_panel.h"
+#include "model/repair_plan.h"
 #include "io/kinema_file.h"
 #include "model/edits.h"
 #include "model/ids.h"
@@ -175,6 +176,33 @@ private slots:
         QCOMPARE(keys[1].time, 1.0);
         QVERIFY(view.selection().contains({0, 2, KeyPart::Key}));
         QCOMPARE(panel->keyTime()->text(), QStringLiteral("1.25"));
+        panel->setKeySource(nullptr);
+    }
+
+    void theSelectedKeysTrackShowsItsKindNodeAndOrder()
+    {
+        CurveView view(*model);
+        panel->setKeySource(&view);
+        QVERIFY(!panel->trackGroup()->isEnabled());
+        Selection selection;
+        selection.add({0, 1, KeyPart::Key});  // nod, track 0: lower_arm, Euler XYZ
+        view.setSelection(selection);
+        QVERIFY(panel->trackGroup()->isEnabled());
+        QCOMPARE(panel->trackKind()->text(), QStringLiteral("euler"));
+        QCOMPARE(panel->trackNode()->text(), QStringLiteral("lower_arm"));
+        QCOMPARE(panel->eulerOrder()->currentText(), QStringLiteral("XYZ"));
+        // Renaming the track is one undo step, as renameTrack on the original.
+        type(panel->trackName(), QStringLiteral("elbow"));
+        QCOMPARE(model->document(), renameTrack(original, {0, 0}, "elbow"));
+        // Choosing another order keeps the motion: exactly Change Euler order on that track.
+        panel->eulerOrder()->setFocus();
+        QTest::keyClick(panel->eulerOrder(), Qt::Key_Down);  // XYZ -> YZX
+        RepairOptions only;
+        only.tracks = {{0, 0}};
+        const Document expected = runRepairOperation("change-order", renameTrack(original, {0, 0}, "elbow"), only, EulerOrder::YZX).doc;
+        QCOMPARE(model->document(), expected);
+        QCOMPARE(model->history().label(2), std::string("Change Euler order YZX"));
+        QCOMPARE(model->history().size(), std::size_t(3));
         panel->setKeySource(nullptr);
     }
 
