@@ -5,6 +5,7 @@
 #include <QDockWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -61,7 +62,12 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     QDockWidget* dopeDock = addDock(dopeSheet_, tr("Dope Sheet"), QStringLiteral("dopeSheetDock"), Qt::BottomDockWidgetArea);
     properties_ = new PropertiesPanel(*model_, this);
     properties_->setKeySource(curves_->view());
-    QDockWidget* propertiesDock = addDock(properties_, tr("Properties"), QStringLiteral("propertiesDock"), Qt::RightDockWidgetArea);
+    // In a scroll area: its groups never force the window taller than the screen.
+    auto* propertiesScroll = new QScrollArea(this);
+    propertiesScroll->setWidget(properties_);
+    propertiesScroll->setWidgetResizable(true);
+    propertiesScroll->setFrameShape(QFrame::NoFrame);
+    QDockWidget* propertiesDock = addDock(propertiesScroll, tr("Properties"), QStringLiteral("propertiesDock"), Qt::RightDockWidgetArea);
     history_ = new HistoryPanel(*model_, this);
     QDockWidget* historyDock = addDock(history_, tr("History"), QStringLiteral("historyDock"), Qt::RightDockWidgetArea);
     keying_ = new Keying(*model_, this);
@@ -81,6 +87,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     resizeDocks({dopeDock, timelineDock}, {260, 90}, Qt::Vertical);
     splitDockWidget(propertiesDock, historyDock, Qt::Vertical);
     resizeDocks({outlinerDock, propertiesDock}, {240, 320}, Qt::Horizontal);
+    resizeDocks({propertiesDock, historyDock}, {600, 140}, Qt::Vertical);
 
     buildMenus();
     resize(1500, 950);

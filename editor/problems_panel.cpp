@@ -135,6 +135,9 @@ void ProblemsPanel::rebuild()
         item->setData(kSeverity, kFindingRole, static_cast<qulonglong>(i));
     }
     fixAll_->setEnabled(std::any_of(findings_.begin(), findings_.end(), [](const Finding& f) { return !f.fix.empty(); }));
+    // The columns resize to their contents: repaint the whole list, or rows that went away
+    // can stay on screen where the columns did not change (seen after a Fix under Xvfb).
+    list_->viewport()->update();
     currentChanged();
 }
 

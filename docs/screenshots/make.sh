@@ -22,6 +22,7 @@ shot guide-dope-sheet resources/demo.kinema --clip look_around --raise dopeSheet
 if command -v xdotool >/dev/null; then
     xvfb-run -a -s "-screen 0 1600x1000x24" bash -c "
         $bin --no-recovery resources/demo.kinema & sleep 4
+        xdotool mousemove 900 940 click 1; sleep 0.5  # no window manager: a click on the status bar activates the window
         xdotool key ctrl+e; sleep 1
         xdotool key ctrl+a; xdotool type --delay 5 '$out/lamp.glb'; sleep 0.5
         import -window root $shots/guide-export-dialog.png
