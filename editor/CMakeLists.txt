@@ -38,6 +38,7 @@ add_library(kinema_editor STATIC
   add_track_dialog.cpp add_track_dialog.h
   keying.cpp keying.h
   number_field.cpp number_field.h
+  graph_node_properties.cpp graph_node_properties.h
   properties_panel.cpp properties_panel.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
 # Help > User Guide opens the guide of the tree the editor was built from.

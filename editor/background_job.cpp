@@ -3,6 +3,7 @@
 #include <QEventLoop>
 #include <QProgressDialog>
 #include <QThread>
+#include <QTimer>
 
 namespace kinema::editor {
 
@@ -20,9 +21,13 @@ bool runJob(QWidget* parent, const QString& label, std::function<void(const JobS
     QEventLoop loop;
     QProgressDialog progress(label, QObject::tr("Cancel"), 0, 0, parent);  // busy: the work has no steps to count
     progress.setWindowModality(Qt::WindowModal);
-    progress.setMinimumDuration(300);
     progress.setObjectName(QStringLiteral("jobProgress"));
     bool finished = false;
+    // Shown after 300 ms: quick work never flashes a dialog. (QProgressDialog's own
+    // minimumDuration only starts counting at a setValue, which busy work never calls.)
+    QTimer::singleShot(300, &progress, [&] {
+        if (!finished) progress.show();
+    });
     QObject::connect(thread, &QThread::finished, &loop, [&] {
         finished = true;
         loop.quit();

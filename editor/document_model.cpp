@@ -20,6 +20,7 @@ void DocumentModel::reset(Document doc, const QString& path, bool saved)
     const Document& d = history_.current();
     clip_ = d.clips.empty() ? 0 : d.clips.front()->id;
     graph_ = 0;
+    graphNode_ = 0;
     nodes_.clear();
     time_ = 0;
     emit documentReset();
@@ -89,6 +90,10 @@ void DocumentModel::dropStale()
         graph_ = 0;
         emit currentGraphChanged(graph_);
     }
+    if (graphNode_ != 0 && (!graph() || !graph()->find(graphNode_))) {
+        graphNode_ = 0;
+        emit currentGraphNodeChanged(graphNode_);
+    }
     const NodeLookup lookup(*d.scene);
     const auto stale = std::remove_if(nodes_.begin(), nodes_.end(), [&](NodeId n) { return lookup.indexOf(n) < 0; });
     if (stale != nodes_.end()) {
@@ -136,6 +141,16 @@ void DocumentModel::setCurrentGraph(GraphId graph)
     if (graph == graph_) return;
     graph_ = graph;
     emit currentGraphChanged(graph_);
+    const BlendGraph* g = this->graph();
+    setCurrentGraphNode(g && !g->nodes.empty() ? g->nodes.front().id : 0);
+}
+
+void DocumentModel::setCurrentGraphNode(GraphNodeId node)
+{
+    if (node != 0 && (!graph() || !graph()->find(node))) node = 0;
+    if (node == graphNode_) return;
+    graphNode_ = node;
+    emit currentGraphNodeChanged(graphNode_);
 }
 
 void DocumentModel::setSelectedNodes(std::vector<NodeId> nodes)

@@ -57,6 +57,11 @@ public:
     void setCurrentClip(ClipId clip);
     void setCurrentGraph(GraphId graph);
 
+    // The node of the current graph that Properties shows (0: none); a later graph editor
+    // selects it too.
+    GraphNodeId currentGraphNode() const { return graphNode_; }
+    void setCurrentGraphNode(GraphNodeId node);
+
     // Selected scene nodes, in selection order; the last one is the active node.
     const std::vector<NodeId>& selectedNodes() const { return nodes_; }
     NodeId activeNode() const { return nodes_.empty() ? kNoNode : nodes_.back(); }
@@ -77,6 +82,7 @@ signals:
     void modifiedChanged();
     void currentClipChanged(kinema::ClipId clip);
     void currentGraphChanged(kinema::GraphId graph);
+    void currentGraphNodeChanged(kinema::GraphNodeId node);
     void nodeSelectionChanged();
     void timeChanged(double seconds);
 
@@ -89,6 +95,7 @@ private:
     QString path_;
     ClipId clip_ = 0;
     GraphId graph_ = 0;
+    GraphNodeId graphNode_ = 0;
     std::vector<NodeId> nodes_;
     double time_ = 0;
 };

@@ -14,6 +14,7 @@
 #include "editor/channels.h"
 #include "editor/curve_view.h"
 #include "editor/document_model.h"
+#include "editor/graph_node_properties.h"
 #include "editor/number_field.h"
 #include "editor/outliner_edits.h"
 #include "model/repair_plan.h"
@@ -70,6 +71,9 @@ PropertiesPanel::PropertiesPanel(DocumentModel& model, QWidget* parent) : QWidge
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(nodeGroup_);
     layout->addWidget(clipGroup_);
+    graphNode_ = new GraphNodeProperties(model_, this);
+    connect(graphNode_, &GraphNodeProperties::edited, this, &PropertiesPanel::edited);
+    layout->addWidget(graphNode_);
     layout->addWidget(trackGroup_);
     layout->addWidget(keyGroup_);
     layout->addWidget(status_);

@@ -23,6 +23,7 @@ namespace kinema::editor {
 
 class CurveView;
 class DocumentModel;
+class GraphNodeProperties;
 class NumberField;
 
 class PropertiesPanel : public QWidget {
@@ -38,6 +39,8 @@ public:
     QGroupBox* clipGroup() const { return clipGroup_; }
     QGroupBox* keyGroup() const { return keyGroup_; }
     QGroupBox* trackGroup() const { return trackGroup_; }
+    // Shown while a graph is the current one.
+    GraphNodeProperties* graphNodeGroup() const { return graphNode_; }
     QLabel* trackKind() const { return trackKind_; }
     QLabel* trackNode() const { return trackNode_; }
     QLineEdit* trackName() const { return trackName_; }
@@ -94,6 +97,7 @@ private:
     QGroupBox* clipGroup_ = nullptr;
     QGroupBox* keyGroup_ = nullptr;
     QGroupBox* trackGroup_ = nullptr;
+    GraphNodeProperties* graphNode_ = nullptr;
     QLabel* trackKind_ = nullptr;
     QLabel* trackNode_ = nullptr;
     QLineEdit* trackName_ = nullptr;

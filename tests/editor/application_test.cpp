@@ -8,6 +8,12 @@
 #include <QSettings>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QElapsedTimer>
+#include <QMimeData>
+#include <QProgressDialog>
+#include <QThread>
+#include <QUrl>
 #include <QDir>
 #include <QFile>
 #include <QLineEdit>
@@ -22,6 +28,7 @@
 #include <csignal>
 #include <functional>
 
+#include "editor/background_job.h"
 #include "editor/curve_editor.h"
 #include "editor/curve_view.h"
 #include "editor/document_model.h"
@@ -328,6 +335,55 @@ private slots:
         window.resetLayout();
         QVERIFY(history->isVisible());
         for (QDockWidget* dock : window.findChildren<QDockWidget*>()) QVERIFY2(!dock->isHidden(), qPrintable(dock->objectName()));
+    }
+
+    void droppingAFileOpensIt()
+    {
+        MainWindow window(nullptr, dir.filePath(QStringLiteral("rec-drop")));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QMimeData data;
+        data.setUrls({QUrl::fromLocalFile(kBox)});
+        QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&window, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&window, &drop);
+        QTRY_VERIFY(window.windowTitle().startsWith(QStringLiteral("BoxAnimated.glb (imported)")));
+        QCOMPARE(window.model().document().clips[0]->name, std::string("animation_0"));
+        // Something Kinema does not open is not taken.
+        QMimeData other;
+        other.setUrls({QUrl::fromLocalFile(dir.filePath(QStringLiteral("notes.txt")))});
+        QDragEnterEvent refused(QPoint(50, 50), Qt::CopyAction, &other, Qt::LeftButton, Qt::NoModifier);
+        refused.ignore();
+        QApplication::sendEvent(&window, &refused);
+        QVERIFY(!refused.isAccepted());
+    }
+
+    void cancellingALongJobLeavesEverythingAsItWas()
+    {
+        MainWindow window(nullptr, dir.filePath(QStringLiteral("rec-cancel-job")));
+        window.show();
+        // A job that would run for 10 s unless cancelled: Cancel on its progress dialog.
+        Answer<QProgressDialog> cancel([](QProgressDialog* p) { QTest::mouseClick(p->findChild<QPushButton*>(), Qt::LeftButton); });
+        QElapsedTimer clock;
+        clock.start();
+        const std::optional<int> result = runInBackground<int>(&window, QStringLiteral("Working"), [](const std::atomic<bool>& cancelled) {
+            for (int i = 0; i < 1000 && !cancelled; ++i) QThread::msleep(10);
+            return 42;
+        });
+        QVERIFY(cancel.answered());
+        QVERIFY(!result);
+        QVERIFY(clock.elapsed() < 5000);
+        // A job that finishes gives its value; one that throws rethrows on the GUI thread.
+        QCOMPARE(runInBackground<int>(&window, QStringLiteral("Quick"), [](const std::atomic<bool>&) { return 7; }), std::optional<int>(7));
+        bool thrown = false;
+        try {
+            runInBackground<int>(&window, QStringLiteral("Failing"), [](const std::atomic<bool>&) -> int { throw std::runtime_error("walk.glb: accessor 7: bad"); });
+        } catch (const std::runtime_error& e) {
+            thrown = std::string(e.what()) == "walk.glb: accessor 7: bad";
+        }
+        QVERIFY(thrown);
     }
 
     void aFailedExportSaysWhyAndWritesNothing()

@@ -15,6 +15,8 @@
 #include "editor/document_model.h"
 #include "editor/number_field.h"
 #include "editor/properties_panel.h"
+#include "editor/graph_node_properties.h"
+#include "model/blend_graph_edits.h"
 #include "model/repair_plan.h"
 #include "io/kinema_file.h"
 #include "model/edits.h"
@@ -204,6 +206,39 @@ private slots:
         QCOMPARE(model->history().label(2), std::string("Change Euler order YZX"));
         QCOMPARE(model->history().size(), std::size_t(3));
         panel->setKeySource(nullptr);
+    }
+
+    void aGraphNodesParametersAreEditedOneStepEach()
+    {
+        GraphNodeProperties* group = panel->graphNodeGroup();
+        QVERIFY(!group->isVisible());  // a clip is current, not a graph
+        // lamp_performance: node 3 "nod to look" is a timed crossfade at 1 s over 1 s, warped.
+        model->setCurrentGraph(original.graphs[0]->id);
+        QVERIFY(group->isVisible());
+        model->setCurrentGraphNode(3);
+        QCOMPARE(group->nodeBox()->currentData().toUInt(), 3u);
+        QVERIFY(group->durationField()->isVisible() && !group->speedField()->isVisible());
+        QCOMPARE(group->durationField()->value(), 1.0);
+        type(group->durationField(), QStringLiteral("0.75"));
+        CrossfadeNode fade = std::get<CrossfadeNode>(original.graphs[0]->find(3)->params);
+        fade.duration = 0.75;
+        const Document afterDuration = setGraphNodeParams(original, 0, 3, fade);
+        QCOMPARE(model->document(), afterDuration);
+        QCOMPARE(model->history().size(), std::size_t(2));
+        // graph/'s rule: a timed crossfade's duration is > 0; refused, nothing pushed.
+        type(group->durationField(), QStringLiteral("0"));
+        QCOMPARE(model->document(), afterDuration);
+        QVERIFY(!group->status()->text().isEmpty());
+        // A clip node (node 6 "steady base": nod at speed 0.5, ping-pong): its speed.
+        group->nodeBox()->setCurrentIndex(group->nodeBox()->findData(6u));
+        model->setCurrentGraphNode(6);
+        QVERIFY(group->speedField()->isVisible() && !group->durationField()->isVisible());
+        type(group->speedField(), QStringLiteral("2"));
+        ClipNode steady = std::get<ClipNode>(original.graphs[0]->find(6)->params);
+        steady.speed = 2;
+        QCOMPARE(model->document(), setGraphNodeParams(afterDuration, 0, 6, steady));
+        QCOMPARE(model->history().size(), std::size_t(3));
+        QCOMPARE(model->history().label(2), std::string("Set speed"));
     }
 
     void aKeyWhoseTrackWentIsNoLongerShown()
