@@ -10,6 +10,9 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QElapsedTimer>
+#include <QFileInfo>
+#include <QMenu>
+#include <QRadioButton>
 #include <QMimeData>
 #include <QProgressDialog>
 #include <QThread>
@@ -335,6 +338,45 @@ private slots:
         window.resetLayout();
         QVERIFY(history->isVisible());
         for (QDockWidget* dock : window.findChildren<QDockWidget*>()) QVERIFY2(!dock->isHidden(), qPrintable(dock->objectName()));
+    }
+
+    void bakingAGraphThroughTheDialogExportsItsClip()
+    {
+        MainWindow window(nullptr, dir.filePath(QStringLiteral("rec-bake")));
+        QVERIFY(window.openFile(kDemo));
+        const QString out = dir.filePath(QStringLiteral("performance.glb"));
+        Answer<ExportDialog> fill([&](ExportDialog* d) {
+            QTest::mouseClick(d->bakeGraphButton(), Qt::LeftButton);
+            d->graphBox()->setCurrentIndex(d->graphBox()->findText(QStringLiteral("lamp_performance")));
+            d->fpsBox()->setValue(30);
+            d->outputField()->setText(out);
+            QTest::mouseClick(d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok), Qt::LeftButton);
+        });
+        window.exportDocument();
+        QVERIFY(fill.answered());
+        const Document back = importGltf(out.toStdString()).doc;
+        QCOMPARE(back.clips.size(), std::size_t(1));  // the graph, baked into one clip
+        QCOMPARE(back.clips[0]->name, std::string("lamp_performance"));
+        QVERIFY(window.model().document().clips.size() == 3);  // the document is not changed by an export
+    }
+
+    void openedFilesAreRecent()
+    {
+        MainWindow window(nullptr, dir.filePath(QStringLiteral("rec-recent")));
+        QVERIFY(window.openFile(kDemo));
+        QVERIFY(window.openFile(kBox));
+        const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+        QCOMPARE(recent.value(0), QFileInfo(kBox).absoluteFilePath());  // newest first
+        QCOMPARE(recent.value(1), QFileInfo(kDemo).absoluteFilePath());
+        QMenu* menu = window.findChild<QMenu*>(QStringLiteral("recentMenu"));
+        QVERIFY(menu);
+        emit menu->aboutToShow();
+        QCOMPARE(menu->actions().value(0)->text(), QStringLiteral("BoxAnimated.glb"));
+        // demo.kinema again; the imported glb is unsaved work, so Open asks first.
+        Answer<QMessageBox> discard([](QMessageBox* box) { click(box, QMessageBox::Discard); });
+        menu->actions().value(1)->trigger();
+        QVERIFY(discard.answered());
+        QCOMPARE(window.model().path(), QFileInfo(kDemo).absoluteFilePath());
     }
 
     void droppingAFileOpensIt()
