@@ -136,6 +136,7 @@ private:
     Recovery* recovery_ = nullptr;
     QTimer* autosave_ = nullptr;
     bool autosaving_ = false;
+    std::optional<Document> lastAutosave_;  // what the recovery file holds
 };
 
 }  // namespace kinema::editor

@@ -85,6 +85,7 @@ void MainWindow::newDocument()
 {
     if (!maybeSave()) return;
     recovery_->remove();
+    lastAutosave_.reset();
     origin_.clear();
     model_->reset(Document{});
     statusBar()->showMessage(tr("New document"));
@@ -116,6 +117,7 @@ bool MainWindow::openFile(const QString& path)
     // An imported glTF is untitled: Save asks where to put its .kinema.
     origin_ = loaded->imported ? QFileInfo(path).fileName() : QString();
     model_->reset(std::move(loaded->doc), loaded->imported ? QString() : path, !loaded->imported);
+    lastAutosave_.reset();
     addRecent(path);
     statusBar()->showMessage(tr("Opened %1").arg(path));
     if (!loaded->warnings.empty())
@@ -205,6 +207,7 @@ bool MainWindow::saveTo(const QString& path)
     model_->markSaved(path);
     origin_.clear();
     recovery_->remove();
+    lastAutosave_.reset();
     addRecent(path);
     statusBar()->showMessage(tr("Saved %1").arg(path));
     return true;
@@ -293,12 +296,14 @@ void MainWindow::setAutosaveSeconds(double seconds)
 void MainWindow::autosaveNow()
 {
     if (!model_->isModified() || autosaving_) return;
+    if (lastAutosave_ && *lastAutosave_ == model_->document()) return;  // written already (shared parts compare by pointer)
     // The document is an immutable value whose parts are shared: the copy costs pointers,
     // and writing it off the GUI thread never sees a half-made edit.
     const Document doc = model_->document();
     const QString original = model_->path();
     const Recovery recovery = *recovery_;
     autosaving_ = true;
+    lastAutosave_ = doc;
     QThread* thread = QThread::create([doc, original, recovery] {
         try {
             recovery.write(toKinemaJson(doc), original);
@@ -340,6 +345,7 @@ bool MainWindow::offerRecovery()
         // Restored work is unsaved: Save writes it to its own file, not the recovery file.
         model_->reset(std::move(doc), f.originalPath, false);
         origin_.clear();
+        lastAutosave_.reset();
     } catch (const std::exception& e) {
         showError(tr("Cannot restore"), QString::fromStdString(e.what()));
         return false;
