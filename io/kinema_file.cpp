@@ -383,6 +383,12 @@ BlendGraph readGraph(const Reader& r, const json& j, const std::string& path, co
         n.params = readGraphParams(r, jn, p, kind);
         if (const auto problems = parameterProblems(n.params); !problems.empty())
             r.fail(p, label + ", " + describe(n) + ": " + problems.front());
+        if (auto* v = r.optional(jn, "position")) {
+            const std::string pp = Reader::join(p, "position");
+            if (!v->is_array() || v->size() != 2) r.fail(pp, "expected an array of 2 numbers (x, y)");
+            n.x = r.number((*v)[0], pp + "[0]");
+            n.y = r.number((*v)[1], pp + "[1]");
+        }
         g.nodes.push_back(std::move(n));
     }
     const std::string ep = Reader::join(path, "edges");
@@ -422,6 +428,7 @@ json writeGraph(const BlendGraph& g)
     for (const GraphNode& n : g.nodes) {
         json jn = {{"id", n.id}, {"kind", std::string(kindName(n.params))}};
         if (!n.name.empty()) jn["name"] = n.name;
+        if (n.x != 0 || n.y != 0) jn["position"] = json::array({n.x, n.y});
         if (const auto* c = std::get_if<ClipNode>(&n.params)) {
             jn["clip"] = c->clip;
             jn["start"] = c->start;

@@ -90,6 +90,9 @@ struct GraphNode {
     GraphNodeId id = 0;
     std::string name;  // the user's label; may be empty
     GraphNodeParams params;
+    // The node's top-left in the graph editor, in scene units. (0, 0) also means "never
+    // placed" (files before positions): the editor lays such nodes out for display.
+    double x = 0, y = 0;
     bool operator==(const GraphNode&) const = default;
 };
 

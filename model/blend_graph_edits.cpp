@@ -1,6 +1,7 @@
 #include "model/blend_graph_edits.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "model/edits.h"
 
@@ -153,6 +154,22 @@ Document setGraphNodeParams(Document doc, std::size_t graph, GraphNodeId node, G
     checkParams(doc, g, changed);
     BlendGraph& edited = editGraph(doc, graph);
     edited.nodes[static_cast<std::size_t>(edited.indexOf(node))] = std::move(changed);
+    return doc;
+}
+
+Document moveGraphNodes(Document doc, std::size_t graph, const std::vector<GraphNodePosition>& positions)
+{
+    const BlendGraph& g = graphAt(doc, graph);
+    for (const GraphNodePosition& p : positions) {
+        nodeAt(g, p.node);
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw EditError(where(g, p.node) + ": position is not finite");
+    }
+    BlendGraph& edited = editGraph(doc, graph);
+    for (const GraphNodePosition& p : positions) {
+        GraphNode& n = edited.nodes[static_cast<std::size_t>(edited.indexOf(p.node))];
+        n.x = p.x;
+        n.y = p.y;
+    }
     return doc;
 }
 

@@ -6,6 +6,7 @@
 // input left unconnected) is graph/validate_graph.h's to report.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "model/blend_graph.h"
 #include "model/document.h"
@@ -26,6 +27,13 @@ Document removeGraphNode(Document doc, std::size_t graph, GraphNodeId node);
 Document renameGraphNode(Document doc, std::size_t graph, GraphNodeId node, std::string name);
 // The new parameters must be of the node's kind (its ports stay the same).
 Document setGraphNodeParams(Document doc, std::size_t graph, GraphNodeId node, GraphNodeParams params);
+
+struct GraphNodePosition {
+    GraphNodeId node = 0;
+    double x = 0, y = 0;
+};
+// Sets each listed node's editor position; all finite, all nodes existing.
+Document moveGraphNodes(Document doc, std::size_t graph, const std::vector<GraphNodePosition>& positions);
 
 // An edge into an input that already has one replaces it.
 Document connect(Document doc, std::size_t graph, Edge edge);

@@ -15,6 +15,7 @@ function(kinema_editor_test name)
 endfunction()
 
 foreach(unit main_window view_transform channels curve_geometry curve_edits curve_view curve_editor problems_panel application
-    transport timeline_content timeline history_panel dope_rows dope_edits dope_sheet end_to_end outliner keying properties_panel)
+    transport timeline_content timeline history_panel dope_rows dope_edits dope_sheet end_to_end outliner keying properties_panel
+    graph_layout graph_view)
   kinema_editor_test(${unit}_test)
 endforeach()

@@ -86,5 +86,32 @@ TEST(KinemaGraphs, ErrorsNameThePathTheGraphAndTheNode)
     EXPECT_EQ(errorOf(j.dump()), "bad.kinema: graphs[0].nodes[2].warp: expected a boolean, got a string");
 }
 
+TEST(KinemaGraphs, PositionsRoundTripAndAreWrittenOnlyWhenNotTheOrigin)
+{
+    nlohmann::json j = withGraph();
+    j["graphs"][0]["nodes"][2]["position"] = {120.5, -40};
+    const Document doc = parseKinema(j.dump(), "g.kinema");
+    const BlendGraph& g = *doc.graphs[0];
+    EXPECT_EQ(g.nodes[2].x, 120.5);
+    EXPECT_EQ(g.nodes[2].y, -40);
+    EXPECT_EQ(g.nodes[0].x, 0);
+    EXPECT_EQ(g.nodes[0].y, 0);
+    const nlohmann::json written = nlohmann::json::parse(toKinemaJson(doc));
+    EXPECT_EQ(written["graphs"][0]["nodes"][2]["position"], nlohmann::json::array({120.5, -40}));
+    EXPECT_FALSE(written["graphs"][0]["nodes"][0].contains("position"));
+    EXPECT_EQ(parseKinema(toKinemaJson(doc), "again.kinema"), doc);
+}
+
+TEST(KinemaGraphs, ABadPositionNamesItsPath)
+{
+    nlohmann::json j = withGraph();
+    j["graphs"][0]["nodes"][1]["position"] = {1};
+    EXPECT_EQ(errorOf(j.dump()), "bad.kinema: graphs[0].nodes[1].position: expected an array of 2 numbers (x, y)");
+    j["graphs"][0]["nodes"][1]["position"] = "here";
+    EXPECT_EQ(errorOf(j.dump()), "bad.kinema: graphs[0].nodes[1].position: expected an array of 2 numbers (x, y)");
+    j["graphs"][0]["nodes"][1]["position"] = {1, "y"};
+    EXPECT_EQ(errorOf(j.dump()), "bad.kinema: graphs[0].nodes[1].position[1]: expected a number, got a string");
+}
+
 }  // namespace
 }  // namespace kinema

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "model/edits.h"
 
 namespace kinema {
@@ -116,6 +118,31 @@ TEST(BlendGraphEdits, GraphNamesAreUniqueAndOnlyTheEditedGraphIsCopied)
     EXPECT_TRUE(renamed.clips[0].sharesWith(doc.clips[0]));
     EXPECT_THROW(renameGraph(doc, 1, "main"), EditError);
     EXPECT_EQ(removeGraph(doc, 0).graphs.size(), 1u);
+}
+
+TEST(BlendGraphEdits, MoveSetsPositionsOfTheListedNodesOnly)
+{
+    const Document doc = baseDoc();
+    const Document moved = moveGraphNodes(doc, 0, {{1, 10.5, -20}, {3, 300, 40}});
+    const BlendGraph& g = *moved.graphs[0];
+    EXPECT_EQ(g.nodes[0].x, 10.5);
+    EXPECT_EQ(g.nodes[0].y, -20);
+    EXPECT_EQ(g.nodes[2].x, 300);
+    EXPECT_EQ(g.nodes[2].y, 40);
+    EXPECT_EQ(g.nodes[1], doc.graphs[0]->nodes[1]);
+    EXPECT_EQ(g.nodes[3], doc.graphs[0]->nodes[3]);
+    EXPECT_EQ(g.nodes[0].params, doc.graphs[0]->nodes[0].params);
+}
+
+TEST(BlendGraphEdits, MoveRefusesUnknownNodesAndNonFinitePositions)
+{
+    const Document doc = baseDoc();
+    EXPECT_THROW(moveGraphNodes(doc, 0, {{9, 1, 1}}), EditError);
+    EXPECT_THROW(moveGraphNodes(doc, 0, {{1, std::numeric_limits<double>::quiet_NaN(), 0}}), EditError);
+    EXPECT_THROW(moveGraphNodes(doc, 0, {{1, 0, std::numeric_limits<double>::infinity()}}), EditError);
+    EXPECT_THROW(moveGraphNodes(doc, 1, {{1, 0, 0}}), EditError);
+    // All or nothing: a bad entry after a good one changes nothing (the input is returned untouched).
+    EXPECT_THROW(moveGraphNodes(doc, 0, {{1, 5, 5}, {9, 1, 1}}), EditError);
 }
 
 }  // namespace

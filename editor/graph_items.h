@@ -1,0 +1,59 @@
+#pragma once
+// The graph editor's items: they hold ids and paint from the model (nothing of the graph is
+// copied into them); GraphView places them and turns mouse events into edits.
+#include <QGraphicsPathItem>
+#include <QGraphicsItem>
+#include <QPointF>
+#include <QSizeF>
+#include <QString>
+
+#include "model/blend_graph.h"
+
+namespace kinema::editor {
+
+class DocumentModel;
+
+// Node geometry in scene units, relative to the node's top-left.
+namespace node_geometry {
+constexpr double kWidth = 170;
+constexpr double kTitle = 24;     // kind and name
+constexpr double kParam = 20;     // the main parameter
+constexpr double kPortRow = 20;   // one input port per row
+constexpr double kPortRadius = 5;
+QSizeF size(const GraphNode& node);
+// Input `port` on the left edge; the output on the right edge, level with input 0.
+QPointF inputPort(int port);
+QPointF outputPort();
+}  // namespace node_geometry
+
+// "walk" for a clip, "weight 0.50" or "timed 1 s" for a crossfade, "scale 2" ...
+QString mainParameter(const GraphNodeParams& params);
+// "Clip", "Crossfade", "Additive", "Mask", "Time scale", "Output".
+QString kindTitle(const GraphNodeParams& params);
+
+class NodeItem : public QGraphicsItem {
+public:
+    NodeItem(const DocumentModel& model, GraphNodeId node) : model_(model), node_(node) {}
+    GraphNodeId node() const { return node_; }
+    QRectF boundingRect() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+private:
+    const GraphNode* find() const;
+    const DocumentModel& model_;
+    GraphNodeId node_;
+};
+
+// A curve from an output port to an input port; hit-tested on a thick stroke.
+class EdgeItem : public QGraphicsPathItem {
+public:
+    explicit EdgeItem(Edge edge) : edge_(edge) {}
+    const Edge& edge() const { return edge_; }
+    QPainterPath shape() const override;
+    static QPainterPath wire(QPointF from, QPointF to);
+
+private:
+    Edge edge_;
+};
+
+}  // namespace kinema::editor

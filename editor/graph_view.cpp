@@ -1,0 +1,404 @@
+#include "editor/graph_view.h"
+
+#include <QContextMenuEvent>
+#include <QCursor>
+#include <QGraphicsPathItem>
+#include <QKeyEvent>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QScrollBar>
+#include <QToolTip>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+#include "editor/document_model.h"
+#include "editor/graph_items.h"
+#include "editor/graph_layout.h"
+#include "model/blend_graph_edits.h"
+#include "model/edits.h"
+
+namespace kinema::editor {
+
+namespace {
+constexpr double kPortPickPixels = 9;
+const char* const kMoveKey = "graph-view-move";
+const QStringList kKinds = {QStringLiteral("Crossfade"), QStringLiteral("Additive"), QStringLiteral("Mask"),
+                            QStringLiteral("Time scale"), QStringLiteral("Output")};
+
+bool isSubsequence(const QString& needle, const QString& hay)
+{
+    qsizetype at = 0;
+    for (const QChar c : needle) {
+        at = hay.indexOf(c, at, Qt::CaseInsensitive);
+        if (at < 0) return false;
+        ++at;
+    }
+    return true;
+}
+}  // namespace
+
+GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(parent), model_(model), actions_(this)
+{
+    setScene(new QGraphicsScene(this));
+    scene()->setSceneRect(-5000, -5000, 10000, 10000);
+    setRenderHint(QPainter::Antialiasing);
+    setBackgroundBrush(QColor(34, 34, 38));
+    setTransformationAnchor(QGraphicsView::NoAnchor);
+    viewport()->setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    actions_.add(tr("Add node..."), {Qt::Key_Tab}, [this] {
+        // At the cursor (QCursor also knows it when no mouse move reached the view).
+        const QPoint cursor = viewport()->mapFromGlobal(QCursor::pos());
+        if (menuAt_) return openPalette(*menuAt_);
+        openPalette(mapToScene(viewport()->rect().contains(cursor) ? cursor : lastMouse_));
+    });
+    actions_.add(tr("Delete"), {Qt::Key_Delete, Qt::Key_Backspace}, [this] { deleteSelection(); });
+    actions_.add(tr("Frame all"), {Qt::Key_Home}, [this] { frameAll(); });
+    connect(&model_, &DocumentModel::documentChanged, this, &GraphView::rebuild);
+    connect(&model_, &DocumentModel::documentReset, this, [this] {
+        selected_.clear();
+        selectedEdge_.reset();
+        rebuild();
+    });
+    connect(&model_, &DocumentModel::currentGraphChanged, this, [this] {
+        selected_.clear();
+        selectedEdge_.reset();
+        rebuild();
+    });
+    rebuild();
+}
+
+QPointF GraphView::shownPos(const GraphNode& node) const
+{
+    if (node.x != 0 || node.y != 0) return {node.x, node.y};
+    for (const auto& [id, p] : layout_)
+        if (id == node.id) return p;
+    return {};
+}
+
+void GraphView::rebuild()
+{
+    for (NodeItem* n : nodeItems_) delete n;
+    for (EdgeItem* e : edgeItems_) delete e;
+    nodeItems_.clear();
+    edgeItems_.clear();
+    layout_.clear();
+    const BlendGraph* g = model_.graph();
+    if (!g) return;
+    std::erase_if(selected_, [&](GraphNodeId id) { return !g->find(id); });
+    if (selectedEdge_ && std::find(g->edges.begin(), g->edges.end(), *selectedEdge_) == g->edges.end()) selectedEdge_.reset();
+    for (const LaidOutNode& l : layeredLayout(*g)) layout_.emplace_back(l.node, QPointF(l.x, l.y));
+    for (const GraphNode& n : g->nodes) {
+        auto* item = new NodeItem(model_, n.id);
+        item->setFlag(QGraphicsItem::ItemIsSelectable);
+        item->setPos(shownPos(n));
+        item->setSelected(selected_.count(n.id) > 0);
+        item->setZValue(1);
+        scene()->addItem(item);
+        nodeItems_.push_back(item);
+    }
+    for (const Edge& e : g->edges) {
+        auto* item = new EdgeItem(e);
+        item->setPath(EdgeItem::wire(portPos(e.fromNode, true, e.fromPort), portPos(e.toNode, false, e.toPort)));
+        const bool selected = selectedEdge_ && *selectedEdge_ == e;
+        item->setPen(QPen(selected ? QColor(255, 200, 60) : QColor(200, 200, 200), selected ? 3 : 2));
+        scene()->addItem(item);
+        edgeItems_.push_back(item);
+    }
+}
+
+QPointF GraphView::portPos(GraphNodeId node, bool output, int port) const
+{
+    const BlendGraph* g = model_.graph();
+    const GraphNode* n = g ? g->find(node) : nullptr;
+    if (!n) return {};
+    return shownPos(*n) + (output ? node_geometry::outputPort() : node_geometry::inputPort(port));
+}
+
+QPointF GraphView::nodePos(GraphNodeId node) const
+{
+    const BlendGraph* g = model_.graph();
+    const GraphNode* n = g ? g->find(node) : nullptr;
+    if (!n) return {};
+    return shownPos(*n) + QPointF(node_geometry::kWidth / 2, node_geometry::kTitle / 2);
+}
+
+std::optional<GraphView::PortHit> GraphView::portAt(QPoint viewPos) const
+{
+    const BlendGraph* g = model_.graph();
+    if (!g) return std::nullopt;
+    const auto near = [&](QPointF scenePos) {
+        const QPointF d = QPointF(mapFromScene(scenePos)) - QPointF(viewPos);
+        return std::hypot(d.x(), d.y()) <= kPortPickPixels;
+    };
+    for (const GraphNode& n : g->nodes) {
+        if (hasOutput(n.params) && near(portPos(n.id, true, 0))) return PortHit{n.id, true, 0};
+        const auto ports = inputPorts(n.params);
+        for (int i = 0; i < static_cast<int>(ports.size()); ++i)
+            if (near(portPos(n.id, false, i))) return PortHit{n.id, false, i};
+    }
+    return std::nullopt;
+}
+
+GraphNodeId GraphView::nodeAt(QPointF scenePos) const
+{
+    const BlendGraph* g = model_.graph();
+    if (!g) return 0;
+    for (auto it = g->nodes.rbegin(); it != g->nodes.rend(); ++it)
+        if (QRectF(shownPos(*it), node_geometry::size(*it)).contains(scenePos)) return it->id;
+    return 0;
+}
+
+void GraphView::select(std::set<GraphNodeId> nodes, std::optional<Edge> edge)
+{
+    selected_ = std::move(nodes);
+    selectedEdge_ = edge;
+    for (NodeItem* n : nodeItems_) n->setSelected(selected_.count(n->node()) > 0);
+    for (EdgeItem* e : edgeItems_) {
+        const bool on = selectedEdge_ && *selectedEdge_ == e->edge();
+        e->setPen(QPen(on ? QColor(255, 200, 60) : QColor(200, 200, 200), on ? 3 : 2));
+    }
+    if (selected_.size() == 1) model_.setCurrentGraphNode(*selected_.begin());
+}
+
+void GraphView::mousePressEvent(QMouseEvent* event)
+{
+    const QPoint pos = event->position().toPoint();
+    pressView_ = pos;
+    pressScene_ = mapToScene(pos);
+    if (event->button() == Qt::MiddleButton) {
+        gesture_ = Gesture::Pan;
+        return;
+    }
+    if (event->button() != Qt::LeftButton || !model_.graph()) return QGraphicsView::mousePressEvent(event);
+    if (const auto port = portAt(pos)) {
+        gesture_ = Gesture::Wire;
+        wireFrom_ = *port;
+        wire_ = scene()->addPath(QPainterPath(), QPen(QColor(255, 255, 255), 2, Qt::DashLine));
+        wire_->setZValue(2);
+        return;
+    }
+    if (const GraphNodeId node = nodeAt(pressScene_)) {
+        std::set<GraphNodeId> nodes = selected_;
+        if (event->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier)) {
+            if (!nodes.erase(node)) nodes.insert(node);
+        } else if (!nodes.count(node)) {
+            nodes = {node};
+        }
+        select(nodes, std::nullopt);
+        if (nodes.count(node)) {
+            gesture_ = Gesture::Move;
+            gestureStart_ = model_.document();
+            moved_ = false;
+        }
+        return;
+    }
+    for (EdgeItem* e : edgeItems_)
+        if (e->shape().contains(pressScene_)) return select({}, e->edge());
+    select({}, std::nullopt);
+}
+
+void GraphView::mouseMoveEvent(QMouseEvent* event)
+{
+    const QPoint pos = event->position().toPoint();
+    lastMouse_ = pos;
+    const QPointF scenePos = mapToScene(pos);
+    if (gesture_ == Gesture::Pan) {
+        const QPoint d = pos - pressView_;
+        pressView_ = pos;
+        horizontalScrollBar()->setValue(horizontalScrollBar()->value() - d.x());
+        verticalScrollBar()->setValue(verticalScrollBar()->value() - d.y());
+    } else if (gesture_ == Gesture::Wire && wire_) {
+        const QPointF from = portPos(wireFrom_.node, wireFrom_.output, wireFrom_.port);
+        wire_->setPath(wireFrom_.output ? EdgeItem::wire(from, scenePos) : EdgeItem::wire(scenePos, from));
+    } else if (gesture_ == Gesture::Move) {
+        const int index = model_.currentGraphIndex();
+        if (index < 0) return;
+        const QPointF d = scenePos - pressScene_;
+        const BlendGraph& g = *gestureStart_.graphs[static_cast<std::size_t>(index)];
+        // Nodes shown by the layout get the positions they are shown at, so nothing jumps.
+        std::vector<GraphNodePosition> positions;
+        for (const GraphNode& n : g.nodes) {
+            const QPointF p = shownPos(n) + (selected_.count(n.id) ? d : QPointF());
+            if (selected_.count(n.id) || (n.x == 0 && n.y == 0)) positions.push_back({n.id, p.x(), p.y()});
+        }
+        moved_ = true;
+        model_.push(moveGraphNodes(gestureStart_, static_cast<std::size_t>(index), positions), "Move graph nodes",
+                    {kMoveKey, false});
+    }
+    QGraphicsView::mouseMoveEvent(event);
+}
+
+void GraphView::mouseReleaseEvent(QMouseEvent* event)
+{
+    const Gesture g = gesture_;
+    gesture_ = Gesture::None;
+    if (g == Gesture::Move && moved_) model_.commit();
+    if (g == Gesture::Wire) finishWire(event->position().toPoint());
+    if (g == Gesture::None) QGraphicsView::mouseReleaseEvent(event);
+}
+
+void GraphView::finishWire(QPoint viewPos)
+{
+    delete wire_;
+    wire_ = nullptr;
+    const auto to = portAt(viewPos);
+    const int index = model_.currentGraphIndex();
+    if (!to || index < 0 || (to->node == wireFrom_.node && to->output == wireFrom_.output && to->port == wireFrom_.port))
+        return;
+    const auto refuse = [&](const QString& why) {
+        lastRefusal_ = why;
+        QToolTip::showText(mapToGlobal(viewPos), why, this);
+    };
+    if (to->output == wireFrom_.output)
+        return refuse(to->output ? tr("Cannot connect an output to an output") : tr("Cannot connect an input to an input"));
+    const PortHit& out = to->output ? *to : wireFrom_;
+    const PortHit& in = to->output ? wireFrom_ : *to;
+    const Edge edge{out.node, out.port, in.node, in.port};
+    const BlendGraph& graph = *model_.graph();
+    if (const Edge* existing = graph.inputEdge(in.node, in.port)) {
+        const auto ports = inputPorts(graph.find(in.node)->params);
+        return refuse(tr("Input \"%1\" of %2 is connected already (to node %3): disconnect it first")
+                          .arg(QString::fromUtf8(ports[static_cast<std::size_t>(in.port)].data(),
+                                                 static_cast<int>(ports[static_cast<std::size_t>(in.port)].size())),
+                               QString::fromStdString(describe(*graph.find(in.node))))
+                          .arg(existing->fromNode));
+    }
+    try {
+        Document next = kinema::connect(model_.document(), static_cast<std::size_t>(index), edge);
+        lastRefusal_.clear();
+        model_.push(std::move(next), "Connect graph nodes");
+    } catch (const EditError& e) {
+        refuse(QString::fromStdString(e.what()));
+    }
+}
+
+void GraphView::deleteSelection()
+{
+    const int index = model_.currentGraphIndex();
+    if (index < 0 || (selected_.empty() && !selectedEdge_)) return;
+    const auto graph = static_cast<std::size_t>(index);
+    Document doc = model_.document();
+    if (!selected_.empty()) {
+        for (GraphNodeId id : selected_) doc = removeGraphNode(std::move(doc), graph, id);
+        model_.push(std::move(doc), "Delete graph nodes");
+    } else {
+        model_.push(kinema::disconnect(std::move(doc), graph, *selectedEdge_), "Disconnect graph nodes");
+    }
+}
+
+void GraphView::frameAll()
+{
+    QRectF all;
+    for (NodeItem* n : nodeItems_) all |= n->sceneBoundingRect();
+    if (!all.isEmpty()) fitInView(all.adjusted(-40, -40, 40, 40), Qt::KeepAspectRatio);
+}
+
+void GraphView::wheelEvent(QWheelEvent* event)
+{
+    // Zoom about the cursor: the scene point under it stays under it.
+    const QPointF at = event->position();
+    const QPointF before = mapToScene(at.toPoint());
+    const double factor = std::pow(1.0015, event->angleDelta().y());
+    scale(factor, factor);
+    const QPointF after = mapToScene(at.toPoint());
+    translate(after.x() - before.x(), after.y() - before.y());
+}
+
+void GraphView::keyPressEvent(QKeyEvent* event)
+{
+    if (!actions_.triggerShortcut(event)) QGraphicsView::keyPressEvent(event);
+}
+
+bool GraphView::focusNextPrevChild(bool) { return false; }  // Tab opens the palette
+
+void GraphView::contextMenuEvent(QContextMenuEvent* event)
+{
+    QMenu menu(this);
+    for (QAction* a : actions_.all()) menu.addAction(a);
+    menuAt_ = mapToScene(event->pos());  // Add node from the menu adds where it was opened
+    menu.exec(event->globalPos());
+    menuAt_.reset();
+}
+
+QStringList GraphView::paletteEntries(const QString& filter) const
+{
+    QStringList all = kKinds;
+    for (const auto& clip : model_.document().clips) all << QStringLiteral("Clip: ") + QString::fromStdString(clip->name);
+    QStringList out;
+    for (const QString& e : all)
+        if (isSubsequence(filter, e)) out << e;
+    return out;
+}
+
+void GraphView::openPalette(QPointF scenePos)
+{
+    if (!model_.graph()) return;
+    closePalette();
+    paletteAt_ = scenePos;
+    palette_ = new QFrame(this, Qt::Popup);
+    palette_->setAttribute(Qt::WA_DeleteOnClose);
+    auto* layout = new QVBoxLayout(palette_);
+    paletteFilter_ = new QLineEdit(palette_);
+    paletteFilter_->setPlaceholderText(tr("Add node..."));
+    paletteList_ = new QListWidget(palette_);
+    layout->addWidget(paletteFilter_);
+    layout->addWidget(paletteList_);
+    const auto refill = [this](const QString& text) {
+        paletteList_->clear();
+        paletteList_->addItems(paletteEntries(text));
+        paletteList_->setCurrentRow(0);
+    };
+    refill({});
+    connect(paletteFilter_, &QLineEdit::textChanged, palette_, refill);
+    connect(paletteFilter_, &QLineEdit::returnPressed, palette_, [this] {
+        if (QListWidgetItem* item = paletteList_->currentItem()) addFromPalette(item->text());
+        closePalette();
+    });
+    connect(paletteList_, &QListWidget::itemActivated, palette_, [this](QListWidgetItem* item) {
+        addFromPalette(item->text());
+        closePalette();
+    });
+    connect(palette_, &QObject::destroyed, this, [this] {
+        palette_ = nullptr;
+        paletteFilter_ = nullptr;
+        paletteList_ = nullptr;
+    });
+    palette_->move(mapToGlobal(mapFromScene(scenePos)));
+    palette_->resize(220, 240);
+    palette_->show();
+    paletteFilter_->setFocus();
+}
+
+void GraphView::closePalette()
+{
+    if (palette_) palette_->close();
+}
+
+void GraphView::addFromPalette(const QString& entry)
+{
+    const int index = model_.currentGraphIndex();
+    if (index < 0) return;
+    GraphNode node;
+    node.x = paletteAt_.x();
+    node.y = paletteAt_.y();
+    const QString clipPrefix = QStringLiteral("Clip: ");
+    if (entry.startsWith(clipPrefix)) node.params.emplace<ClipNode>().clip = entry.mid(clipPrefix.size()).toStdString();
+    else if (entry == kKinds[0]) node.params.emplace<CrossfadeNode>();
+    else if (entry == kKinds[1]) node.params.emplace<AdditiveNode>();
+    else if (entry == kKinds[2]) node.params.emplace<MaskNode>();
+    else if (entry == kKinds[3]) node.params.emplace<TimeScaleNode>();
+    else node.params.emplace<OutputNode>();
+    try {
+        model_.push(addGraphNode(model_.document(), static_cast<std::size_t>(index), std::move(node)), "Add graph node");
+    } catch (const EditError& e) {
+        lastRefusal_ = QString::fromStdString(e.what());
+    }
+}
+
+}  // namespace kinema::editor

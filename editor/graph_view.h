@@ -1,0 +1,110 @@
+#pragma once
+// The blend-graph node editor: shows the document's current graph (DocumentModel::graph())
+// as nodes and wires on a QGraphicsScene, rebuilt from the model whenever the document or
+// the current graph changes. Gestures become model edits (model/blend_graph_edits.h):
+//   drag nodes: one undo step "Move graph nodes" (merged while dragging, committed on release);
+//   drag from a port to a port: connect, refused (nothing changes, lastRefusal() says why)
+//     for a cycle, an input to an input, an output to an output, or an input already fed;
+//   Tab / right click > Add node: a search palette of node kinds and "Clip: <name>";
+//   Delete: the selected nodes (and their edges) or the selected edge; Home frames all;
+//   wheel zooms about the cursor, middle-drag pans.
+// Nodes never placed (at (0, 0), from older files) are shown where graph_layout.h puts
+// them; the first move stores the positions shown.
+#include <QGraphicsView>
+#include <QPointF>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "editor/view_actions.h"
+#include "model/blend_graph.h"
+#include "model/document.h"
+
+class QGraphicsPathItem;
+class QLineEdit;
+class QListWidget;
+
+namespace kinema::editor {
+
+class DocumentModel;
+class NodeItem;
+class EdgeItem;
+
+class GraphView : public QGraphicsView {
+    Q_OBJECT
+public:
+    explicit GraphView(DocumentModel& model, QWidget* parent = nullptr);
+
+    // Scene positions, for tests: a port's centre; the middle of a node's title bar.
+    QPointF portPos(GraphNodeId node, bool output, int port = 0) const;
+    QPointF nodePos(GraphNodeId node) const;
+    // Why the last connection was refused ("" when the last one was made).
+    const QString& lastRefusal() const { return lastRefusal_; }
+    const std::set<GraphNodeId>& selectedNodes() const { return selected_; }
+    const std::optional<Edge>& selectedEdge() const { return selectedEdge_; }
+    // The Add palette (nullptr unless open): a QLineEdit and a QListWidget.
+    QWidget* palette() const { return palette_; }
+    const ViewActions& actions() const { return actions_; }
+
+    // The palette's entries matching `filter` as a subsequence, case-insensitively.
+    QStringList paletteEntries(const QString& filter) const;
+
+public slots:
+    void deleteSelection();
+    void frameAll();
+    void openPalette(QPointF scenePos);
+
+protected:
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+    bool focusNextPrevChild(bool next) override;
+
+private:
+    struct PortHit {
+        GraphNodeId node = 0;
+        bool output = false;
+        int port = 0;
+    };
+    void rebuild();
+    void select(std::set<GraphNodeId> nodes, std::optional<Edge> edge);
+    QPointF shownPos(const GraphNode& node) const;
+    std::optional<PortHit> portAt(QPoint viewPos) const;
+    GraphNodeId nodeAt(QPointF scenePos) const;
+    void finishWire(QPoint viewPos);
+    void addFromPalette(const QString& entry);
+    void closePalette();
+
+    DocumentModel& model_;
+    ViewActions actions_;
+    std::vector<NodeItem*> nodeItems_;
+    std::vector<EdgeItem*> edgeItems_;
+    std::vector<std::pair<GraphNodeId, QPointF>> layout_;  // where unplaced nodes are shown
+    std::set<GraphNodeId> selected_;
+    std::optional<Edge> selectedEdge_;
+    QString lastRefusal_;
+
+    enum class Gesture { None, Move, Wire, Pan };
+    Gesture gesture_ = Gesture::None;
+    QPointF pressScene_;
+    QPoint pressView_;
+    Document gestureStart_;
+    bool moved_ = false;
+    PortHit wireFrom_;
+    QGraphicsPathItem* wire_ = nullptr;
+    QPoint lastMouse_;
+    std::optional<QPointF> menuAt_;
+
+    QWidget* palette_ = nullptr;
+    QLineEdit* paletteFilter_ = nullptr;
+    QListWidget* paletteList_ = nullptr;
+    QPointF paletteAt_;
+};
+
+}  // namespace kinema::editor

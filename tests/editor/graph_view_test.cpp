@@ -1,0 +1,218 @@
+// The graph editor driven by real mouse and key events (QTest, offscreen) on a small graph
+// built here; every expected document comes from the model's own edits
+// (model/blend_graph_edits.h) applied to the original document.
+#include <QLineEdit>
+#include <QtTest>
+
+#include "editor/document_model.h"
+#include "editor/graph_items.h"
+#include "editor/graph_view.h"
+#include "model/blend_graph_edits.h"
+#include "model/edits.h"
+
+using namespace kinema;
+using namespace kinema::editor;
+
+namespace {
+
+GraphNode placed(GraphNodeId id, GraphNodeParams params, double x, double y)
+{
+    GraphNode n;
+    n.id = id;
+    n.params = std::move(params);
+    n.x = x;
+    n.y = y;
+    return n;
+}
+
+ClipNode clipNode(const char* clip)
+{
+    ClipNode c;
+    c.clip = clip;
+    return c;
+}
+
+// walk (1) and run (2) clips; 1 -> fade (3) input a; fade -> slow (5, time scale) -> out (4).
+// Fade's input b is free.
+Document makeDocument()
+{
+    Document doc;
+    for (const char* name : {"walk", "run"}) {
+        Clip clip;
+        clip.name = name;
+        clip.duration = 1;
+        doc = addClip(doc, clip);
+    }
+    BlendGraph g;
+    g.name = "main";
+    g.nodes = {placed(1, clipNode("walk"), 10, 10), placed(2, clipNode("run"), 10, 160), placed(3, CrossfadeNode{}, 260, 60),
+               placed(4, OutputNode{}, 740, 60), placed(5, TimeScaleNode{}, 500, 60)};
+    g.edges = {{1, 0, 3, 0}, {3, 0, 5, 0}, {5, 0, 4, 0}};
+    return addGraph(doc, g);
+}
+
+}  // namespace
+
+class GraphViewTest : public QObject {
+    Q_OBJECT
+
+    DocumentModel* model = nullptr;
+    GraphView* view = nullptr;
+    Document original;
+
+    QPoint at(QPointF scenePos) const { return view->mapFromScene(scenePos); }
+    void drag(QPoint from, QPoint to)
+    {
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, from);
+        for (int i = 1; i <= 4; ++i) QTest::mouseMove(view->viewport(), from + (to - from) * i / 4);
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, to);
+    }
+    void dragPorts(GraphNodeId a, bool aOut, int aPort, GraphNodeId b, bool bOut, int bPort)
+    {
+        drag(at(view->portPos(a, aOut, aPort)), at(view->portPos(b, bOut, bPort)));
+    }
+    void expectRefused(const QString& because)
+    {
+        QCOMPARE(model->document(), original);
+        QCOMPARE(model->history().size(), std::size_t(1));
+        QVERIFY2(view->lastRefusal().contains(because), qPrintable(view->lastRefusal()));
+    }
+
+private slots:
+    void init()
+    {
+        model = new DocumentModel;
+        model->reset(makeDocument());
+        model->setCurrentGraph(model->document().graphs[0]->id);
+        original = model->document();
+        view = new GraphView(*model);
+        view->resize(1100, 600);
+        view->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view));
+    }
+    void cleanup()
+    {
+        delete view;
+        delete model;
+    }
+
+    void aPortDragConnectsExactlyThoseTwoPorts()
+    {
+        dragPorts(2, true, 0, 3, false, 1);
+        QCOMPARE(model->document(), kinema::connect(original, 0, {2, 0, 3, 1}));
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(view->lastRefusal(), QString());
+        // Dragging from the input end works the same way.
+        model->undo();
+        dragPorts(3, false, 1, 2, true, 0);
+        QCOMPARE(model->document(), kinema::connect(original, 0, {2, 0, 3, 1}));
+    }
+    void aCycleIsRefused()
+    {
+        dragPorts(5, true, 0, 3, false, 1);  // slow already takes fade's output
+        expectRefused("cycle");
+    }
+    void anOccupiedInputIsRefusedNotReplaced()
+    {
+        dragPorts(2, true, 0, 3, false, 0);  // fade's input a is walk's
+        expectRefused("connected already");
+    }
+    void anInputToAnInputIsRefused()
+    {
+        dragPorts(3, false, 1, 4, false, 0);
+        expectRefused("input to an input");
+    }
+    void tabThenCrossAddsACrossfadeAtTheCursor()
+    {
+        const QPoint cursor(400, 420);
+        QTest::mouseMove(view->viewport(), cursor);
+        QTest::keyClick(view, Qt::Key_Tab);
+        QVERIFY(view->palette());
+        auto* filter = view->palette()->findChild<QLineEdit*>();
+        QVERIFY(filter);
+        QTest::keyClicks(filter, QStringLiteral("cross"));
+        QTest::keyClick(filter, Qt::Key_Return);
+        const QPointF scenePos = view->mapToScene(cursor);
+        QCOMPARE(model->document(), addGraphNode(original, 0, placed(0, CrossfadeNode{}, scenePos.x(), scenePos.y())));
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(model->history().label(1), std::string("Add graph node"));
+    }
+    void typingAClipNameAddsThatClip()
+    {
+        const QPoint cursor(300, 500);
+        QTest::mouseMove(view->viewport(), cursor);
+        QTest::keyClick(view, Qt::Key_Tab);
+        QVERIFY(view->palette());
+        auto* filter = view->palette()->findChild<QLineEdit*>();
+        QTest::keyClicks(filter, QStringLiteral("run"));
+        QTest::keyClick(filter, Qt::Key_Return);
+        const QPointF scenePos = view->mapToScene(cursor);
+        QCOMPARE(model->document(), addGraphNode(original, 0, placed(0, clipNode("run"), scenePos.x(), scenePos.y())));
+    }
+    void thePaletteMatchesSubsequences()
+    {
+        QCOMPARE(view->paletteEntries(QStringLiteral("tsc")), QStringList{QStringLiteral("Time scale")});
+        QCOMPARE(view->paletteEntries(QStringLiteral("clip")), (QStringList{QStringLiteral("Clip: walk"), QStringLiteral("Clip: run")}));
+    }
+    void deleteRemovesTheNodeAndItsEdgesAndUndoRestores()
+    {
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(view->nodePos(3)));
+        QCOMPARE(model->currentGraphNode(), GraphNodeId(3));
+        QTest::keyClick(view, Qt::Key_Delete);
+        const Document expected = removeGraphNode(original, 0, 3);
+        QCOMPARE(model->document(), expected);
+        QCOMPARE(model->document().graphs[0]->edges, (std::vector<Edge>{{5, 0, 4, 0}}));
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QVERIFY(model->undo());
+        QCOMPARE(model->document(), original);
+    }
+    void clickingAnEdgeAndDeleteDisconnectsIt()
+    {
+        const QPointF mid = EdgeItem::wire(view->portPos(5, true, 0), view->portPos(4, false, 0)).pointAtPercent(0.5);
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(mid));
+        QVERIFY(view->selectedEdge());
+        QTest::keyClick(view, Qt::Key_Delete);
+        QCOMPARE(model->document(), kinema::disconnect(original, 0, {5, 0, 4, 0}));
+    }
+    void aNodeDragMovesByTheDragDistanceAndIsOneStep()
+    {
+        const QPoint from = at(view->nodePos(1));
+        drag(from, from + QPoint(50, 30));
+        const double zoom = view->transform().m11();  // 1 unless zoomed
+        const Document once = moveGraphNodes(original, 0, {{1, 10 + 50 / zoom, 10 + 30 / zoom}});
+        QCOMPARE(model->document(), once);
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(model->history().label(1), std::string("Move graph nodes"));
+        const QPoint again = at(view->nodePos(1));
+        drag(again, again + QPoint(-20, 40));
+        QCOMPARE(model->document(), moveGraphNodes(once, 0, {{1, 10 + 30 / zoom, 10 + 70 / zoom}}));
+        QCOMPARE(model->history().size(), std::size_t(3));
+        QVERIFY(model->undo());
+        QCOMPARE(model->document(), once);
+    }
+    void unplacedNodesAreLaidOutAndTheFirstMoveStoresWhatIsShown()
+    {
+        // The same graph as an older file has it: no positions.
+        Document doc = original;
+        std::vector<GraphNodePosition> origin;
+        for (const GraphNode& n : doc.graphs[0]->nodes) origin.push_back({n.id, 0, 0});
+        doc = moveGraphNodes(doc, 0, origin);
+        model->reset(doc);
+        model->setCurrentGraph(doc.graphs[0]->id);
+        QCOMPARE(model->history().size(), std::size_t(1));  // showing pushes nothing
+        // Depths from the output: walk 3, run 0 (loose), fade 2, slow 1, out 0 (graph_layout.h);
+        // run comes before out in the last column.
+        QCOMPARE(view->portPos(1, true, 0), QPointF(0, 0) + node_geometry::outputPort());
+        QCOMPARE(view->portPos(3, false, 0), QPointF(220, 0) + node_geometry::inputPort(0));
+        QCOMPARE(view->portPos(2, true, 0), QPointF(660, 0) + node_geometry::outputPort());
+        QCOMPARE(view->portPos(4, false, 0), QPointF(660, 120) + node_geometry::inputPort(0));
+        const QPoint from = at(view->nodePos(3));
+        drag(from, from + QPoint(0, 200));
+        const double dy = 200 / view->transform().m22();
+        QCOMPARE(model->document(),
+                 moveGraphNodes(doc, 0, {{1, 0, 0}, {2, 660, 0}, {3, 220, dy}, {4, 660, 120}, {5, 440, 0}}));
+    }
+};
+
+QTEST_MAIN(GraphViewTest)
+#include "graph_view_test.moc"
