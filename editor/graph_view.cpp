@@ -70,6 +70,10 @@ GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(pare
         selectedEdge_.reset();
         rebuild();
     });
+    // Another panel choosing the node (Properties, the Problems list) selects it here.
+    connect(&model_, &DocumentModel::currentGraphNodeChanged, this, [this](GraphNodeId node) {
+        if (node != 0 && !selected_.count(node)) select({node}, std::nullopt);
+    });
     rebuild();
 }
 

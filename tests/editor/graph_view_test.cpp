@@ -190,6 +190,24 @@ private slots:
         QVERIFY(model->undo());
         QCOMPARE(model->document(), once);
     }
+    void ctrlClickSelectsSeveralAndTheyMoveTogether()
+    {
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(view->nodePos(1)));
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::ControlModifier, at(view->nodePos(2)));
+        QCOMPARE(view->selectedNodes(), (std::set<GraphNodeId>{1, 2}));
+        const QPoint from = at(view->nodePos(2));
+        drag(from, from + QPoint(40, -10));
+        const double zoom = view->transform().m11();
+        QCOMPARE(model->document(), moveGraphNodes(original, 0, {{1, 10 + 40 / zoom, 10 - 10 / zoom}, {2, 10 + 40 / zoom, 160 - 10 / zoom}}));
+        QCOMPARE(model->history().size(), std::size_t(2));
+    }
+    void choosingANodeElsewhereSelectsIt()
+    {
+        model->setCurrentGraphNode(5);
+        QCOMPARE(view->selectedNodes(), (std::set<GraphNodeId>{5}));
+        QTest::keyClick(view, Qt::Key_Delete);
+        QCOMPARE(model->document(), removeGraphNode(original, 0, 5));
+    }
     void unplacedNodesAreLaidOutAndTheFirstMoveStoresWhatIsShown()
     {
         // The same graph as an older file has it: no positions.
