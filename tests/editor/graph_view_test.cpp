@@ -1,8 +1,12 @@
 // The graph editor driven by real mouse and key events (QTest, offscreen) on a small graph
 // built here; every expected document comes from the model's own edits
 // (model/blend_graph_edits.h) applied to the original document.
+#include <QApplication>
 #include <QLineEdit>
+#include <QWheelEvent>
 #include <QtTest>
+
+#include <cmath>
 
 #include "editor/document_model.h"
 #include "editor/graph_items.h"
@@ -207,6 +211,26 @@ private slots:
         QCOMPARE(view->selectedNodes(), (std::set<GraphNodeId>{5}));
         QTest::keyClick(view, Qt::Key_Delete);
         QCOMPARE(model->document(), removeGraphNode(original, 0, 5));
+    }
+    void wheelZoomsAboutTheCursorAndHomeFramesAll()
+    {
+        const QPoint cursor(300, 200);
+        const QPointF under = view->mapToScene(cursor);
+        for (int i = 0; i < 3; ++i) {
+            QWheelEvent wheel(cursor, view->viewport()->mapToGlobal(cursor), QPoint(), QPoint(0, 240), Qt::NoButton,
+                              Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(view->viewport(), &wheel);
+        }
+        QVERIFY(view->transform().m11() > 2);
+        const QPointF now = view->mapToScene(cursor);
+        QVERIFY2(std::abs(now.x() - under.x()) < 1 && std::abs(now.y() - under.y()) < 1, "the point under the cursor moved");
+        QVERIFY(!view->viewport()->rect().contains(at(view->portPos(4, false, 0))));  // zoomed in: out is off screen
+        QTest::keyClick(view, Qt::Key_Home);
+        for (GraphNodeId id : {1u, 2u, 3u, 4u, 5u}) {
+            QVERIFY(view->viewport()->rect().contains(at(view->nodePos(id))));
+            QVERIFY(view->viewport()->rect().contains(at(view->portPos(id, false, 0))));
+        }
+        QCOMPARE(model->history().size(), std::size_t(1));
     }
     void unplacedNodesAreLaidOutAndTheFirstMoveStoresWhatIsShown()
     {
