@@ -11,6 +11,7 @@
 #include "editor/document_model.h"
 #include "editor/graph_items.h"
 #include "editor/graph_view.h"
+#include "io/kinema_file.h"
 #include "model/blend_graph_edits.h"
 #include "model/edits.h"
 
@@ -231,6 +232,28 @@ private slots:
             QVERIFY(view->viewport()->rect().contains(at(view->portPos(id, false, 0))));
         }
         QCOMPARE(model->history().size(), std::size_t(1));
+    }
+    void theDemoGraphShowsWithoutAnEditAndConnectsLikeTheModel()
+    {
+        const Document demo = loadKinema(KINEMA_SOURCE_DIR "/resources/demo.kinema");
+        const int index = demo.graphIndex("nod_look_recipe");
+        QVERIFY(index >= 0);
+        model->reset(demo);
+        model->setCurrentGraph(model->document().graphs[static_cast<std::size_t>(index)]->id);  // ids are given on reset
+        const Document shown = model->document();
+        QCOMPARE(model->history().size(), std::size_t(1));
+        // Its output's input is fed: a second edge into it is refused.
+        const BlendGraph& g = *shown.graphs[static_cast<std::size_t>(index)];
+        GraphNodeId out = 0, loose = 0;
+        for (const GraphNode& n : g.nodes)
+            if (std::holds_alternative<OutputNode>(n.params)) out = n.id;
+        QVERIFY(out != 0);
+        QVERIFY(g.inputEdge(out, 0));
+        for (const GraphNode& n : g.nodes)
+            if (n.id != g.inputEdge(out, 0)->fromNode && hasOutput(n.params)) loose = n.id;
+        dragPorts(loose, true, 0, out, false, 0);
+        QCOMPARE(model->document(), shown);
+        QVERIFY(view->lastRefusal().contains("connected already"));
     }
     void unplacedNodesAreLaidOutAndTheFirstMoveStoresWhatIsShown()
     {
