@@ -1,0 +1,283 @@
+// The graph editor driven by real mouse and key events (QTest, offscreen) on a small graph
+// built here; every expected document comes from the model's own edits
+// (model/blend_graph_edits.h) applied to the original document.
+#include <QApplication>
+#include <QLineEdit>
+#include <QWheelEvent>
+#include <QtTest>
+
+#include <cmath>
+
+#include "editor/document_model.h"
+#include "editor/graph_items.h"
+#include "editor/graph_view.h"
+#include "io/kinema_file.h"
+#include "model/blend_graph_edits.h"
+#include "model/edits.h"
+
+using namespace kinema;
+using namespace kinema::editor;
+
+namespace {
+
+GraphNode placed(GraphNodeId id, GraphNodeParams params, double x, double y)
+{
+    GraphNode n;
+    n.id = id;
+    n.params = std::move(params);
+    n.x = x;
+    n.y = y;
+    return n;
+}
+
+ClipNode clipNode(const char* clip)
+{
+    ClipNode c;
+    c.clip = clip;
+    return c;
+}
+
+// walk (1) and run (2) clips; 1 -> fade (3) input a; fade -> slow (5, time scale) -> out (4).
+// Fade's input b is free.
+Document makeDocument()
+{
+    Document doc;
+    for (const char* name : {"walk", "run"}) {
+        Clip clip;
+        clip.name = name;
+        clip.duration = 1;
+        doc = addClip(doc, clip);
+    }
+    BlendGraph g;
+    g.name = "main";
+    g.nodes = {placed(1, clipNode("walk"), 10, 10), placed(2, clipNode("run"), 10, 160), placed(3, CrossfadeNode{}, 260, 60),
+               placed(4, OutputNode{}, 740, 60), placed(5, TimeScaleNode{}, 500, 60)};
+    g.edges = {{1, 0, 3, 0}, {3, 0, 5, 0}, {5, 0, 4, 0}};
+    return addGraph(doc, g);
+}
+
+}  // namespace
+
+class GraphViewTest : public QObject {
+    Q_OBJECT
+
+    DocumentModel* model = nullptr;
+    GraphView* view = nullptr;
+    Document original;
+
+    QPoint at(QPointF scenePos) const { return view->mapFromScene(scenePos); }
+    void drag(QPoint from, QPoint to)
+    {
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, from);
+        for (int i = 1; i <= 4; ++i) QTest::mouseMove(view->viewport(), from + (to - from) * i / 4);
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, to);
+    }
+    void dragPorts(GraphNodeId a, bool aOut, int aPort, GraphNodeId b, bool bOut, int bPort)
+    {
+        drag(at(view->portPos(a, aOut, aPort)), at(view->portPos(b, bOut, bPort)));
+    }
+    void expectRefused(const QString& because)
+    {
+        QCOMPARE(model->document(), original);
+        QCOMPARE(model->history().size(), std::size_t(1));
+        QVERIFY2(view->lastRefusal().contains(because), qPrintable(view->lastRefusal()));
+    }
+
+private slots:
+    void init()
+    {
+        model = new DocumentModel;
+        model->reset(makeDocument());
+        model->setCurrentGraph(model->document().graphs[0]->id);
+        original = model->document();
+        view = new GraphView(*model);
+        view->resize(1100, 600);
+        view->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view));
+    }
+    void cleanup()
+    {
+        delete view;
+        delete model;
+    }
+
+    void aPortDragConnectsExactlyThoseTwoPorts()
+    {
+        dragPorts(2, true, 0, 3, false, 1);
+        QCOMPARE(model->document(), kinema::connect(original, 0, {2, 0, 3, 1}));
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(view->lastRefusal(), QString());
+        // Dragging from the input end works the same way.
+        model->undo();
+        dragPorts(3, false, 1, 2, true, 0);
+        QCOMPARE(model->document(), kinema::connect(original, 0, {2, 0, 3, 1}));
+    }
+    void aCycleIsRefused()
+    {
+        dragPorts(5, true, 0, 3, false, 1);  // slow already takes fade's output
+        expectRefused("cycle");
+    }
+    void anOccupiedInputIsRefusedNotReplaced()
+    {
+        dragPorts(2, true, 0, 3, false, 0);  // fade's input a is walk's
+        expectRefused("connected already");
+    }
+    void anInputToAnInputIsRefused()
+    {
+        dragPorts(3, false, 1, 4, false, 0);
+        expectRefused("input to an input");
+    }
+    void tabThenCrossAddsACrossfadeAtTheCursor()
+    {
+        const QPoint cursor(400, 420);
+        QTest::mouseMove(view->viewport(), cursor);
+        QTest::keyClick(view, Qt::Key_Tab);
+        QVERIFY(view->palette());
+        auto* filter = view->palette()->findChild<QLineEdit*>();
+        QVERIFY(filter);
+        QTest::keyClicks(filter, QStringLiteral("cross"));
+        QTest::keyClick(filter, Qt::Key_Return);
+        const QPointF scenePos = view->mapToScene(cursor);
+        QCOMPARE(model->document(), addGraphNode(original, 0, placed(0, CrossfadeNode{}, scenePos.x(), scenePos.y())));
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(model->history().label(1), std::string("Add graph node"));
+    }
+    void typingAClipNameAddsThatClip()
+    {
+        const QPoint cursor(300, 500);
+        QTest::mouseMove(view->viewport(), cursor);
+        QTest::keyClick(view, Qt::Key_Tab);
+        QVERIFY(view->palette());
+        auto* filter = view->palette()->findChild<QLineEdit*>();
+        QTest::keyClicks(filter, QStringLiteral("run"));
+        QTest::keyClick(filter, Qt::Key_Return);
+        const QPointF scenePos = view->mapToScene(cursor);
+        QCOMPARE(model->document(), addGraphNode(original, 0, placed(0, clipNode("run"), scenePos.x(), scenePos.y())));
+    }
+    void thePaletteMatchesSubsequences()
+    {
+        QCOMPARE(view->paletteEntries(QStringLiteral("tsc")), QStringList{QStringLiteral("Time scale")});
+        QCOMPARE(view->paletteEntries(QStringLiteral("clip")), (QStringList{QStringLiteral("Clip: walk"), QStringLiteral("Clip: run")}));
+    }
+    void deleteRemovesTheNodeAndItsEdgesAndUndoRestores()
+    {
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(view->nodePos(3)));
+        QCOMPARE(model->currentGraphNode(), GraphNodeId(3));
+        QTest::keyClick(view, Qt::Key_Delete);
+        const Document expected = removeGraphNode(original, 0, 3);
+        QCOMPARE(model->document(), expected);
+        QCOMPARE(model->document().graphs[0]->edges, (std::vector<Edge>{{5, 0, 4, 0}}));
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QVERIFY(model->undo());
+        QCOMPARE(model->document(), original);
+    }
+    void clickingAnEdgeAndDeleteDisconnectsIt()
+    {
+        const QPointF mid = EdgeItem::wire(view->portPos(5, true, 0), view->portPos(4, false, 0)).pointAtPercent(0.5);
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(mid));
+        QVERIFY(view->selectedEdge());
+        QTest::keyClick(view, Qt::Key_Delete);
+        QCOMPARE(model->document(), kinema::disconnect(original, 0, {5, 0, 4, 0}));
+    }
+    void aNodeDragMovesByTheDragDistanceAndIsOneStep()
+    {
+        const QPoint from = at(view->nodePos(1));
+        drag(from, from + QPoint(50, 30));
+        const double zoom = view->transform().m11();  // 1 unless zoomed
+        const Document once = moveGraphNodes(original, 0, {{1, 10 + 50 / zoom, 10 + 30 / zoom}});
+        QCOMPARE(model->document(), once);
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(model->history().label(1), std::string("Move graph nodes"));
+        const QPoint again = at(view->nodePos(1));
+        drag(again, again + QPoint(-20, 40));
+        QCOMPARE(model->document(), moveGraphNodes(once, 0, {{1, 10 + 30 / zoom, 10 + 70 / zoom}}));
+        QCOMPARE(model->history().size(), std::size_t(3));
+        QVERIFY(model->undo());
+        QCOMPARE(model->document(), once);
+    }
+    void ctrlClickSelectsSeveralAndTheyMoveTogether()
+    {
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(view->nodePos(1)));
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::ControlModifier, at(view->nodePos(2)));
+        QCOMPARE(view->selectedNodes(), (std::set<GraphNodeId>{1, 2}));
+        const QPoint from = at(view->nodePos(2));
+        drag(from, from + QPoint(40, -10));
+        const double zoom = view->transform().m11();
+        QCOMPARE(model->document(), moveGraphNodes(original, 0, {{1, 10 + 40 / zoom, 10 - 10 / zoom}, {2, 10 + 40 / zoom, 160 - 10 / zoom}}));
+        QCOMPARE(model->history().size(), std::size_t(2));
+    }
+    void choosingANodeElsewhereSelectsIt()
+    {
+        model->setCurrentGraphNode(5);
+        QCOMPARE(view->selectedNodes(), (std::set<GraphNodeId>{5}));
+        QTest::keyClick(view, Qt::Key_Delete);
+        QCOMPARE(model->document(), removeGraphNode(original, 0, 5));
+    }
+    void wheelZoomsAboutTheCursorAndHomeFramesAll()
+    {
+        const QPoint cursor(300, 200);
+        const QPointF under = view->mapToScene(cursor);
+        for (int i = 0; i < 3; ++i) {
+            QWheelEvent wheel(cursor, view->viewport()->mapToGlobal(cursor), QPoint(), QPoint(0, 240), Qt::NoButton,
+                              Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(view->viewport(), &wheel);
+        }
+        QVERIFY(view->transform().m11() > 2);
+        const QPointF now = view->mapToScene(cursor);
+        QVERIFY2(std::abs(now.x() - under.x()) < 1 && std::abs(now.y() - under.y()) < 1, "the point under the cursor moved");
+        QVERIFY(!view->viewport()->rect().contains(at(view->portPos(4, false, 0))));  // zoomed in: out is off screen
+        QTest::keyClick(view, Qt::Key_Home);
+        for (GraphNodeId id : {1u, 2u, 3u, 4u, 5u}) {
+            QVERIFY(view->viewport()->rect().contains(at(view->nodePos(id))));
+            QVERIFY(view->viewport()->rect().contains(at(view->portPos(id, false, 0))));
+        }
+        QCOMPARE(model->history().size(), std::size_t(1));
+    }
+    void theDemoGraphShowsWithoutAnEditAndConnectsLikeTheModel()
+    {
+        const Document demo = loadKinema(KINEMA_SOURCE_DIR "/resources/demo.kinema");
+        const int index = demo.graphIndex("nod_look_recipe");
+        QVERIFY(index >= 0);
+        model->reset(demo);
+        model->setCurrentGraph(model->document().graphs[static_cast<std::size_t>(index)]->id);  // ids are given on reset
+        const Document shown = model->document();
+        QCOMPARE(model->history().size(), std::size_t(1));
+        // Its output's input is fed: a second edge into it is refused.
+        const BlendGraph& g = *shown.graphs[static_cast<std::size_t>(index)];
+        GraphNodeId out = 0, loose = 0;
+        for (const GraphNode& n : g.nodes)
+            if (std::holds_alternative<OutputNode>(n.params)) out = n.id;
+        QVERIFY(out != 0);
+        QVERIFY(g.inputEdge(out, 0));
+        for (const GraphNode& n : g.nodes)
+            if (n.id != g.inputEdge(out, 0)->fromNode && hasOutput(n.params)) loose = n.id;
+        dragPorts(loose, true, 0, out, false, 0);
+        QCOMPARE(model->document(), shown);
+        QVERIFY(view->lastRefusal().contains("connected already"));
+    }
+    void unplacedNodesAreLaidOutAndTheFirstMoveStoresWhatIsShown()
+    {
+        // The same graph as an older file has it: no positions.
+        Document doc = original;
+        std::vector<GraphNodePosition> origin;
+        for (const GraphNode& n : doc.graphs[0]->nodes) origin.push_back({n.id, 0, 0});
+        doc = moveGraphNodes(doc, 0, origin);
+        model->reset(doc);
+        model->setCurrentGraph(doc.graphs[0]->id);
+        QCOMPARE(model->history().size(), std::size_t(1));  // showing pushes nothing
+        // Depths from the output: walk 3, run 0 (loose), fade 2, slow 1, out 0 (graph_layout.h);
+        // run comes before out in the last column.
+        QCOMPARE(view->portPos(1, true, 0), QPointF(0, 0) + node_geometry::outputPort());
+        QCOMPARE(view->portPos(3, false, 0), QPointF(220, 0) + node_geometry::inputPort(0));
+        QCOMPARE(view->portPos(2, true, 0), QPointF(660, 0) + node_geometry::outputPort());
+        QCOMPARE(view->portPos(4, false, 0), QPointF(660, 120) + node_geometry::inputPort(0));
+        const QPoint from = at(view->nodePos(3));
+        drag(from, from + QPoint(0, 200));
+        const double dy = 200 / view->transform().m22();
+        QCOMPARE(model->document(),
+                 moveGraphNodes(doc, 0, {{1, 0, 0}, {2, 660, 0}, {3, 220, dy}, {4, 660, 120}, {5, 440, 0}}));
+    }
+};
+
+QTEST_MAIN(GraphViewTest)
+#include "graph_view_test.moc"
