@@ -7,6 +7,7 @@
 
 #include "editor/curve_editor.h"
 #include "editor/curve_view.h"
+#include "editor/document_model.h"
 #include "editor/main_window.h"
 #include "editor/problems_panel.h"
 
@@ -44,6 +45,9 @@ int main(int argc, char** argv)
     const QCommandLineOption selectOption(QStringLiteral("select-all"),
                                           QStringLiteral("Select every key of the clip shown (for screenshots)"));
     parser.addOption(clipOption);
+    const QCommandLineOption graphOption(QStringLiteral("graph"), QStringLiteral("Show graph NAME (played by the timeline)"),
+                                         QStringLiteral("NAME"));
+    parser.addOption(graphOption);
     parser.addOption(selectOption);
     const QCommandLineOption normalisedOption(QStringLiteral("normalised"),
                                               QStringLiteral("Start the curve editor in normalised mode"));
@@ -67,6 +71,12 @@ int main(int argc, char** argv)
     if (!restored && !parser.positionalArguments().isEmpty()) window.openFile(parser.positionalArguments().first());
     if (parser.isSet(clipOption) && !window.selectClip(parser.value(clipOption)))
         qWarning("no clip named %s", qPrintable(parser.value(clipOption)));
+    if (parser.isSet(graphOption)) {
+        const kinema::Document& doc = window.model().document();
+        const int g = doc.graphIndex(parser.value(graphOption).toStdString());
+        if (g < 0) qWarning("no graph named %s", qPrintable(parser.value(graphOption)));
+        else window.model().setCurrentGraph(doc.graphs[static_cast<std::size_t>(g)]->id);
+    }
     window.show();
     if (parser.isSet(raiseOption)) {
         if (auto* dock = window.findChild<QDockWidget*>(parser.value(raiseOption))) {

@@ -15,6 +15,7 @@
 #include "editor/curve_view.h"
 #include "editor/document_model.h"
 #include "editor/dope_sheet.h"
+#include "editor/graph_view.h"
 #include "editor/history_panel.h"
 #include "editor/keying.h"
 #include "editor/outliner.h"
@@ -60,6 +61,12 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     timeline_->playAction()->setShortcutContext(Qt::WindowShortcut);
     dopeSheet_ = new DopeSheet(*model_, this);
     QDockWidget* dopeDock = addDock(dopeSheet_, tr("Dope Sheet"), QStringLiteral("dopeSheetDock"), Qt::BottomDockWidgetArea);
+    graphView_ = new GraphView(*model_, this);
+    QDockWidget* graphDock = addDock(graphView_, tr("Graph Editor"), QStringLiteral("graphDock"), Qt::BottomDockWidgetArea);
+    // Picking a graph in the Outliner brings its editor to the front.
+    connect(model_, &DocumentModel::currentGraphChanged, graphDock, [graphDock](GraphId graph) {
+        if (graph != 0) graphDock->raise();
+    });
     properties_ = new PropertiesPanel(*model_, this);
     properties_->setKeySource(curves_->view());
     // In a scroll area: its groups never force the window taller than the screen.
@@ -83,6 +90,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
     splitDockWidget(problemsDock_, timelineDock, Qt::Vertical);
     tabifyDockWidget(problemsDock_, dopeDock);
+    tabifyDockWidget(dopeDock, graphDock);
     dopeDock->raise();
     resizeDocks({dopeDock, timelineDock}, {260, 90}, Qt::Vertical);
     splitDockWidget(propertiesDock, historyDock, Qt::Vertical);

@@ -26,6 +26,7 @@ namespace kinema::editor {
 class CurveEditor;
 class DocumentModel;
 class DopeSheet;
+class GraphView;
 class HistoryPanel;
 class Keying;
 class Outliner;
@@ -72,6 +73,7 @@ public:
     Timeline* timeline() const { return timeline_; }
     HistoryPanel* historyPanel() const { return history_; }
     DopeSheet* dopeSheet() const { return dopeSheet_; }
+    GraphView* graphView() const { return graphView_; }
     Outliner* outliner() const { return outliner_; }
     PropertiesPanel* propertiesPanel() const { return properties_; }
     Keying* keying() const { return keying_; }
@@ -128,6 +130,7 @@ private:
     Timeline* timeline_ = nullptr;
     HistoryPanel* history_ = nullptr;
     DopeSheet* dopeSheet_ = nullptr;
+    GraphView* graphView_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QAction* undo_ = nullptr;
     QAction* redo_ = nullptr;

@@ -19,6 +19,7 @@ shot main-window resources/demo.kinema
 shot guide-import "$cube" --raise problemsDock --select-finding 0
 shot guide-fix "$cube" --raise problemsDock --select-finding 0 --fix-finding 0
 shot guide-dope-sheet resources/demo.kinema --clip look_around --raise dopeSheetDock
+shot guide-graph resources/demo.kinema --graph lamp_performance --raise graphDock
 if command -v xdotool >/dev/null; then
     xvfb-run -a -s "-screen 0 1600x1000x24" bash -c "
         $bin --no-recovery resources/demo.kinema & sleep 4
