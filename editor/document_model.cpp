@@ -22,6 +22,7 @@ void DocumentModel::reset(Document doc, const QString& path, bool saved)
     graph_ = 0;
     graphNode_ = 0;
     nodes_.clear();
+    checkedScene_ = history_.current().scene;
     time_ = 0;
     emit documentReset();
     emit currentClipChanged(clip_);
@@ -32,10 +33,28 @@ void DocumentModel::reset(Document doc, const QString& path, bool saved)
     emit modifiedChanged();
 }
 
+namespace {
+// Whether an edit left anything without an id. Only what the edit changed is looked at
+// (unchanged clips are shared with the previous value), and no memory is allocated: a drag
+// pushes on every mouse move. Duplicates cannot come from an edit (addClip, addTrack and
+// addGraph give fresh ids), so 0 is all there is to look for.
+bool lacksIds(const Document& doc, const Document& previous)
+{
+    for (const auto& clip : doc.clips) {
+        const bool shared = std::any_of(previous.clips.begin(), previous.clips.end(), [&](const Cow<Clip>& p) { return p.sharesWith(clip); });
+        if (shared) continue;
+        if (clip->id == 0) return true;
+        for (const auto& track : clip->tracks)
+            if (track->id == 0) return true;
+    }
+    return std::any_of(doc.graphs.begin(), doc.graphs.end(), [](const Cow<BlendGraph>& g) { return g->id == 0; });
+}
+}  // namespace
+
 void DocumentModel::push(Document doc, const std::string& label, HistoryPush options)
 {
     const bool wasModified = isModified();
-    assignMissingIds(doc);
+    if (lacksIds(doc, document())) assignMissingIds(doc);
     history_.push(std::move(doc), label, std::move(options));
     changed(wasModified);
 }
@@ -94,12 +113,16 @@ void DocumentModel::dropStale()
         graphNode_ = 0;
         emit currentGraphNodeChanged(graphNode_);
     }
-    const NodeLookup lookup(*d.scene);
-    const auto stale = std::remove_if(nodes_.begin(), nodes_.end(), [&](NodeId n) { return lookup.indexOf(n) < 0; });
-    if (stale != nodes_.end()) {
-        nodes_.erase(stale, nodes_.end());
-        emit nodeSelectionChanged();
+    // Selected nodes can only go when the scene changed (most edits share it).
+    if (!nodes_.empty() && !d.scene.sharesWith(checkedScene_)) {
+        const NodeLookup lookup(*d.scene);
+        const auto stale = std::remove_if(nodes_.begin(), nodes_.end(), [&](NodeId n) { return lookup.indexOf(n) < 0; });
+        if (stale != nodes_.end()) {
+            nodes_.erase(stale, nodes_.end());
+            emit nodeSelectionChanged();
+        }
     }
+    checkedScene_ = d.scene;
 }
 
 QString DocumentModel::displayName() const { return path_.isEmpty() ? tr("untitled") : QFileInfo(path_).fileName(); }

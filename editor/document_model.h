@@ -97,6 +97,7 @@ private:
     GraphId graph_ = 0;
     GraphNodeId graphNode_ = 0;
     std::vector<NodeId> nodes_;
+    Cow<Scene> checkedScene_;  // the scene nodes_ was last checked against
     double time_ = 0;
 };
 

@@ -24,7 +24,7 @@
 #include "editor/export_job.h"
 #include "editor/main_window.h"
 #include "editor/recovery.h"
-#include "io/gltf_import.h"
+#include "io/document_file.h"
 #include "io/kinema_file.h"
 #include "model/import_clips.h"
 
@@ -33,19 +33,8 @@ namespace kinema::editor {
 namespace {
 constexpr int kMaxRecent = 10;
 
-struct Loaded {
-    Document doc;
-    std::vector<std::string> warnings;
-    bool imported = false;  // a glTF: not a .kinema the document can be saved back to
-};
-
-Loaded load(const QString& path)
-{
-    const std::string p = path.toStdString();
-    if (!isGltfPath(p)) return {loadKinema(p), {}, false};
-    GltfImport imported = importGltf(p);
-    return {std::move(imported.doc), std::move(imported.warnings), true};
-}
+// Import warnings and the "untitled" rule come from io/document_file.h, as in kinema-cli.
+OpenedDocument load(const QString& path) { return openDocumentFile(path.toStdString()); }
 
 bool openable(const QString& path)
 {
@@ -101,9 +90,9 @@ void MainWindow::open()
 bool MainWindow::openFile(const QString& path)
 {
     if (!maybeSave()) return false;
-    std::optional<Loaded> loaded;
+    std::optional<OpenedDocument> loaded;
     try {
-        loaded = runInBackground<Loaded>(this, tr("Opening %1…").arg(QFileInfo(path).fileName()),
+        loaded = runInBackground<OpenedDocument>(this, tr("Opening %1…").arg(QFileInfo(path).fileName()),
                                          [path](const std::atomic<bool>&) { return load(path); });
     } catch (const std::exception& e) {
         showError(tr("Cannot open"), QString::fromStdString(e.what()));

@@ -31,6 +31,7 @@
 #include <csignal>
 #include <functional>
 
+#include "demo_document.h"
 #include "editor/background_job.h"
 #include "editor/curve_editor.h"
 #include "editor/curve_view.h"
@@ -82,8 +83,7 @@ void click(QMessageBox* box, QMessageBox::StandardButton which) { QTest::mouseCl
 // The edits the child makes, done here with the model's own edits: the expected document.
 Document editedDemo()
 {
-    Document doc = loadKinema(KINEMA_SOURCE_DIR "/resources/demo.kinema");
-    assignMissingIds(doc);
+    Document doc = test::demoDocument();
     doc = setTangentMode(doc, {0, 0, 0}, 1, TangentMode::Flat);
     doc = setClipDuration(doc, 0, 3.25);
     return doc;

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "demo_document.h"
 #include "editor/add_track_dialog.h"
 #include "editor/document_model.h"
 #include "editor/keying.h"
@@ -24,12 +25,7 @@ using namespace kinema::editor;
 
 namespace {
 
-Document demo()
-{
-    Document doc = loadKinema(KINEMA_SOURCE_DIR "/resources/demo.kinema");
-    assignMissingIds(doc);
-    return doc;
-}
+Document demo() { return test::demoDocument(); }
 
 std::size_t clipIndex(const Document& doc, const std::string& name) { return static_cast<std::size_t>(doc.clipIndex(name)); }
 

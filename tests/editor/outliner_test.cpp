@@ -14,6 +14,7 @@
 
 #include <map>
 
+#include "demo_document.h"
 #include "editor/document_model.h"
 #include "editor/outliner.h"
 #include "io/gltf_import.h"
@@ -27,12 +28,7 @@ using namespace kinema::editor;
 
 namespace {
 
-Document demo()
-{
-    Document doc = loadKinema(KINEMA_SOURCE_DIR "/resources/demo.kinema");
-    assignMissingIds(doc);  // as the document model does, so undo can be compared with it
-    return doc;
-}
+Document demo() { return test::demoDocument(); }
 
 QPoint centre(QTreeWidget* tree, QTreeWidgetItem* item) { return tree->visualItemRect(item).center(); }
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "demo_document.h"
 #include "editor/curve_view.h"
 #include "editor/document_model.h"
 #include "editor/number_field.h"
@@ -27,12 +28,7 @@ using namespace kinema::editor;
 
 namespace {
 
-Document demo()
-{
-    Document doc = loadKinema(KINEMA_SOURCE_DIR "/resources/demo.kinema");
-    assignMissingIds(doc);
-    return doc;
-}
+Document demo() { return test::demoDocument(); }
 
 void type(QLineEdit* field, const QString& text)
 {
