@@ -59,7 +59,12 @@ GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(pare
     });
     actions_.add(tr("Delete"), {Qt::Key_Delete, Qt::Key_Backspace}, [this] { deleteSelection(); });
     actions_.add(tr("Frame all"), {Qt::Key_Home}, [this] { frameAll(); });
-    connect(&model_, &DocumentModel::documentChanged, this, &GraphView::rebuild);
+    // Only when the shown graph's value changed: a key drag in the curve editor shares it.
+    connect(&model_, &DocumentModel::documentChanged, this, [this] {
+        const int g = model_.currentGraphIndex();
+        if (g >= 0 ? model_.document().graphs[static_cast<std::size_t>(g)].sharesWith(shownGraph_) : nodeItems_.empty()) return;
+        rebuild();
+    });
     connect(&model_, &DocumentModel::documentReset, this, [this] {
         selected_.clear();
         selectedEdge_.reset();
@@ -92,6 +97,8 @@ void GraphView::rebuild()
     nodeItems_.clear();
     edgeItems_.clear();
     layout_.clear();
+    const int index = model_.currentGraphIndex();
+    shownGraph_ = index >= 0 ? model_.document().graphs[static_cast<std::size_t>(index)] : Cow<BlendGraph>();
     const BlendGraph* g = model_.graph();
     if (!g) return;
     std::erase_if(selected_, [&](GraphNodeId id) { return !g->find(id); });

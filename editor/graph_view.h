@@ -84,6 +84,7 @@ private:
     DocumentModel& model_;
     ViewActions actions_;
     std::vector<NodeItem*> nodeItems_;
+    Cow<BlendGraph> shownGraph_;  // the value the items show
     std::vector<EdgeItem*> edgeItems_;
     std::vector<std::pair<GraphNodeId, QPointF>> layout_;  // where unplaced nodes are shown
     std::set<GraphNodeId> selected_;

@@ -135,6 +135,7 @@ void Outliner::documentReset()
     nodeItems_.clear();
     sceneShape_.clear();
     marksSource_ = Cow<SourceAsset>();
+    syncedScene_ = Cow<Scene>();
     status_->clear();
     documentChanged();
     tree_->expandAll();
@@ -153,6 +154,9 @@ void Outliner::documentChanged()
 void Outliner::syncScene()
 {
     const Document& doc = model_.document();
+    // Most edits (every step of a key drag) share the scene and the source: nothing to do.
+    if (doc.scene.sharesWith(syncedScene_) && doc.source.sharesWith(marksSource_)) return;
+    syncedScene_ = doc.scene;
     const Scene& scene = *doc.scene;
     std::vector<std::pair<NodeId, NodeId>> shape;
     shape.reserve(scene.nodes.size());

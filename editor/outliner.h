@@ -89,6 +89,7 @@ private:
     // came from, so an edit that changes neither costs no rebuild and no JSON parse.
     std::vector<std::pair<NodeId, NodeId>> sceneShape_;
     Cow<SourceAsset> marksSource_;
+    Cow<Scene> syncedScene_;  // the scene the tree shows
     std::unordered_map<NodeId, QTreeWidgetItem*> nodeItems_;
 };
 
