@@ -8,16 +8,19 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/graph.h"
+#include "cli/import.h"
 #include "io/export_report.h"
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
 #include "io/kinema_file.h"
 #include "io/three_json_export.h"
+#include "io/bvh_import.h"
+#include "io/three_json_import.h"
 
 namespace kinema::cli {
 
 namespace {
-const char* kImportHelp = R"(usage: kinema-cli import IN.gltf|IN.glb -o DOC.kinema [--allow-outside-uris] [--json]
+const char* kImportHelp = R"(usage: kinema-cli import IN.gltf|IN.glb|IN.json|IN.bvh -o DOC.kinema [--allow-outside-uris] [--json]
 
 Imports every animation of a glTF file into a Kinema document, keeping the file's data
 exactly; meshes, materials, skins and the rest are kept so that export writes them back.
@@ -98,14 +101,17 @@ int exportThreeJsonCommand(const Args& args)
 
 int runImport(const std::vector<std::string>& argv)
 {
-    Args args(argv, {"output"}, {"json", "help", "allow-outside-uris"});
+    Args args(argv, {"output", "scene", "scale", "fps", "rotations", "smooth-start", "smooth-end"}, {"json", "help", "allow-outside-uris"});
     if (args.has("help")) {
-        std::cout << kImportHelp;
+        std::cout << kImportHelp << kImportAnimationHelp;
         return 0;
     }
     if (args.positional().size() != 1 || !args.has("output")) throw UsageError("import takes IN and -o OUT\n" + std::string(kImportHelp));
     const std::string& in = args.positional()[0];
-    if (!isGltfPath(in)) throw UsageError(in + ": import reads .gltf or .glb files");
+    if (isThreeJsonPath(in) || isBvhPath(in)) return runImportAnimation(args);  // cli/import.cpp
+    for (const char* option : {"scene", "scale", "fps", "rotations", "smooth-start", "smooth-end"})
+        if (args.has(option)) throw UsageError(std::string("--") + option + " is for .json and .bvh input");
+    if (!isGltfPath(in)) throw UsageError(in + ": import reads .gltf, .glb, three.js .json or .bvh files");
     GltfImportOptions options;
     options.allowOutsideUris = args.has("allow-outside-uris");
     const GltfImport imported = importGltf(in, options);

@@ -19,6 +19,8 @@ commands:
   info FILE [--json]                                   clips, tracks and key counts
   sample FILE [--clip NAME] (--times T,... | --n N) --json   Kinema's evaluation of clips
   import IN.gltf|IN.glb -o DOC.kinema                  a glTF file into a document
+  import IN.json [--scene MODEL.glb] -o DOC.kinema     three.js AnimationClip / ObjectLoader JSON
+  import IN.bvh -o DOC.kinema [--scale S] [--fps F] [--rotations euler|quaternion]   BVH motion capture
   export IN -o OUT.glb|OUT.gltf|OUT.json [--mode cubic|linear|step] [--fps N] [--tolerance DEG]
          [--clip NAME] [--format gltf|three-json] [--json]      glTF, or three.js AnimationClip JSON
   export DOC --graph NAME --format three-recipe -o OUT.json    a blend graph as three.js mixer actions
@@ -26,7 +28,7 @@ commands:
   sample DOC --graph NAME (--times ... | --n N) --json          Kinema's evaluation of a blend graph
   diagnose FILE [--json]                               rotation problems other tools exported
   fix IN -o OUT(.kinema|.glb|.gltf) [--only KIND,...] [--json]   repair them (docs/ROTATION-REPAIR.md)
-FILE and IN may be .kinema, .gltf or .glb.
+FILE and IN may be .kinema, .gltf, .glb, three.js .json or .bvh.
 )";
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// Reading whatever Kinema opens: a .kinema document, or a .gltf/.glb imported with its
+// Reading whatever Kinema opens: a .kinema document, or a .gltf/.glb, three.js .json or
+// .bvh imported with its
 // warnings. One function for `kinema-cli` and the editor, so both open the same files the
 // same way.
 #include <string>

@@ -37,3 +37,7 @@ add_dependencies(conformance_repair_test kinema-cli)
 kinema_test(conformance_graph_recipe_test SOURCES graph_recipe_test.cpp LIBS ${conformance_libs} kinema_io)
 kinema_test(conformance_graph_bake_test SOURCES graph_bake_test.cpp LIBS kinema_sample_compare)
 add_dependencies(conformance_graph_bake_test kinema-cli)
+# three.js JSON import: clips and an ObjectLoader scene written by three.js, imported by
+# kinema-cli, against AnimationMixer playback of the same JSON (docs/IMPORT.md).
+kinema_test(conformance_three_json_import_test SOURCES three_json_import_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
+add_dependencies(conformance_three_json_import_test kinema-cli)
