@@ -93,7 +93,9 @@ BvhImport importBvhText(const std::string& text, const std::string& name, const 
     // The times keys are read at: every frame, or the resampled grid (sampling the
     // per-frame tracks, which is what a player of the file shows at those times).
     std::vector<double> frameTimes(frames);
-    for (std::size_t f = 0; f < frames; ++f) frameTimes[f] = static_cast<double>(f) * file.frameTime;
+    // Key times rounded to float32, as BVHLoader's Float32Array (and every file format Kinema
+    // writes) hold them, so that Kinema and three.js put the keys at the same instants.
+    for (std::size_t f = 0; f < frames; ++f) frameTimes[f] = static_cast<double>(static_cast<float>(static_cast<double>(f) * file.frameTime));
     const double duration = frameTimes.empty() ? 0 : frameTimes.back();
     std::vector<double> times = frameTimes;
     if (options.fps) {

@@ -41,3 +41,6 @@ add_dependencies(conformance_graph_bake_test kinema-cli)
 # kinema-cli, against AnimationMixer playback of the same JSON (docs/IMPORT.md).
 kinema_test(conformance_three_json_import_test SOURCES three_json_import_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
 add_dependencies(conformance_three_json_import_test kinema-cli)
+# BVH import: generated files in every rotation order against three.js's BVHLoader + AnimationMixer.
+kinema_test(conformance_bvh_import_test SOURCES bvh_import_test.cpp LIBS kinema_sample_compare nlohmann_json::nlohmann_json)
+add_dependencies(conformance_bvh_import_test kinema-cli)
