@@ -153,6 +153,33 @@ TEST_P(BvhPlaysAsThreeJs, EulerAtFramesQuaternionAnywhere)
     }
 }
 
+// Files from Debian's Blender 3.4 BVH exporter (tests/data/bvh/README.md), the same two ways.
+TEST(BvhRealFiles, BlenderExportsPlayAsThreeJs)
+{
+    for (const std::string name : {"native", "zxy", "xyz", "yzx"}) {
+        const std::string bvh = std::string(KINEMA_SOURCE_DIR) + "/tests/data/bvh/blender_" + name + ".bvh";
+        std::string frameTimes, anyTimes;
+        for (int f = 0; f < 30; ++f) {
+            frameTimes += (f ? "," : "") + exact(static_cast<double>(static_cast<float>(f / 30.0)));
+            for (double s : {0.0, 0.3, 0.5})
+                if (f < 29 || s == 0) anyTimes += (anyTimes.empty() ? "" : ",") + exact((f + s) / 30.0);
+        }
+        for (const std::string rotations : {"euler", "quaternion"}) {
+            const std::string doc = temp("blender-" + name + "-" + rotations + ".kinema");
+            runJson(kinemaCli("import " + shellQuote(bvh) + " -o " + shellQuote(doc) + " --rotations " + rotations + " --json"));
+            const std::string& times = rotations == "euler" ? frameTimes : anyTimes;
+            const json kinema = runJson(kinemaCli("sample " + shellQuote(doc) + " --times " + times + " --json"));
+            json three = runJson(nodeScript("sample_bvh.mjs", shellQuote(bvh) + " --times " + times));
+            three["clips"][0]["name"] = kinema["clips"][0]["name"];
+            const SampleDiff diff = compareSamples(kinema, three, {1e-5, 1e-3});
+            for (const auto& f : diff.failures) ADD_FAILURE() << name << " " << rotations << ": " << f;
+            EXPECT_GT(diff.compared, 100u);
+            std::printf("blender_%s, %s: %zu samples, largest difference %.3g units, %.3g degrees\n", name.c_str(), rotations.c_str(), diff.compared,
+                        diff.units, diff.degrees);
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(RootOrders, BvhPlaysAsThreeJs, ::testing::Range(0, 6), [](const auto& p) { return std::string(kOrders[p.param]); });
 
 // The wrap from 170 to -170 degrees between frames 10 and 11 is what diagnose reports.
