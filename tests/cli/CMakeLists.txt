@@ -6,3 +6,5 @@ kinema_test(repair_cli_test SOURCES repair_cli_test.cpp LIBS kinema_io nlohmann_
 add_dependencies(repair_cli_test kinema-cli)
 kinema_test(graph_cli_test SOURCES graph_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(graph_cli_test kinema-cli)
+kinema_test(import_cli_test SOURCES import_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(import_cli_test kinema-cli)

@@ -1,0 +1,131 @@
+// BVH import: the scene and keys by hand, Euler and quaternion tracks at a wrap, and bad
+// input refused with the line. (Playback against three.js: tests/conformance/bvh_import_test.)
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "io/bvh_import.h"
+#include "io/gltf_import.h"
+#include "model/evaluate.h"
+
+namespace kinema {
+namespace {
+
+const char* kSmall = R"(HIERARCHY
+ROOT Hips
+{
+  OFFSET 1 2 3
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT Arm
+  {
+    OFFSET 0 10 0
+    CHANNELS 3 Yrotation Xrotation Zrotation
+    End Site
+    {
+      OFFSET 0 5 0
+    }
+  }
+}
+MOTION
+Frames: 3
+Frame Time: 0.5
+10 20 30 170 0 0 0 0 0
+11 21 31 -170 0 0 90 0 0
+12 22 32 -160 0 0 0 0 45
+)";
+
+TEST(BvhImport, SceneAndKeysByHand)
+{
+    BvhImportOptions o;
+    o.scale = 0.01;
+    const auto r = importBvhText(kSmall, "take.bvh", o);
+    const Scene& s = *r.doc.scene;
+    ASSERT_EQ(s.nodes.size(), 3u);
+    EXPECT_EQ(s.nodes[0].name, "Hips");
+    EXPECT_EQ(s.nodes[2].name, "Arm_end");
+    EXPECT_EQ(s.nodes[2].parent, s.nodes[1].id);
+    EXPECT_NEAR(s.nodes[1].translation.y, 0.1, 1e-15);  // OFFSET 10 * 0.01
+    ASSERT_EQ(r.doc.clips.size(), 1u);
+    const Clip& clip = *r.doc.clips[0];
+    EXPECT_EQ(clip.name, "take");
+    EXPECT_DOUBLE_EQ(clip.duration, 1.0);
+    ASSERT_EQ(clip.tracks.size(), 3u);
+    EXPECT_EQ(clip.tracks[0]->kind, TrackKind::Translation);
+    EXPECT_NEAR(evaluate(*clip.tracks[0]->curves[0], 0.5), (1 + 11) * 0.01, 1e-15);  // (OFFSET + channel) * scale
+    EXPECT_EQ(clip.tracks[1]->kind, TrackKind::EulerRotation);
+    EXPECT_EQ(clip.tracks[1]->order, EulerOrder::ZXY);
+    EXPECT_EQ(clip.tracks[2]->order, EulerOrder::YXZ);
+    EXPECT_NEAR(evaluate(*clip.tracks[2]->curves[1], 0.5), std::numbers::pi / 2, 1e-15);  // X: 90 degrees
+}
+
+// At the wrap 170 -> -170 about Z, half-way between the frames: the Euler track passes 0
+// (the long way, 170 degrees back); the quaternion track 180 (the short way, 10 on).
+TEST(BvhImport, EulerAndQuaternionAtAWrap)
+{
+    const auto euler = importBvhText(kSmall, "take.bvh");
+    BvhImportOptions q;
+    q.rotations = BvhRotations::Quaternion;
+    const auto quat = importBvhText(kSmall, "take.bvh", q);
+    const Quat e = rotationAt(*euler.doc.clips[0]->tracks[1], 0.25, {});
+    const Quat s = rotationAt(*quat.doc.clips[0]->tracks[1], 0.25, {});
+    EXPECT_NEAR(std::abs(e.w), 1.0, 1e-12);             // angle 0: identity
+    EXPECT_NEAR(std::abs(s.z), 1.0, 1e-12);             // 180 degrees about Z
+    EXPECT_EQ(quat.doc.clips[0]->tracks[1]->kind, TrackKind::QuatRotation);
+}
+
+std::string refusal(const std::string& text)
+{
+    try {
+        importBvhText(text, "bad.bvh");
+    } catch (const ImportError& e) {
+        return e.what();
+    }
+    return "(imported)";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to)
+{
+    text.replace(text.find(from), from.size(), to);
+    return text;
+}
+
+TEST(BvhImportBadInput, NamesTheLine)
+{
+    const std::string s = kSmall;
+    EXPECT_EQ(refusal(replaced(s, "12 22 32 -160 0 0 0 0 45\n", "")), "bad.bvh: line 20: MOTION ends after 2 frames; Frames: says 3");
+    EXPECT_EQ(refusal(replaced(s, "11 21 31 -170 0 0 90 0 0", "11 21 31 -170 0 0 90 0")),
+              "bad.bvh: line 20: frame 1 has 8 numbers; the hierarchy has 9 channels");
+    EXPECT_EQ(refusal(replaced(s, "Yrotation Xrotation", "Yrotation Wrotation")),
+              "bad.bvh: line 9: unknown channel \"Wrotation\" (BVH has Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation)");
+    EXPECT_EQ(refusal(replaced(s, "11 21 31", "11 2x1 31")), "bad.bvh: line 20: frame 1: \"2x1\" is not a number");
+    EXPECT_EQ(refusal(replaced(s, "CHANNELS 3", "CHANNELS 4")), "bad.bvh: line 9: CHANNELS says 4 channels and names 3");
+    EXPECT_EQ(refusal(s.substr(0, s.find("MOTION"))), "bad.bvh: line 16: the file ends before MOTION");
+    EXPECT_EQ(refusal(replaced(s, "Frame Time: 0.5", "Frame Time: 0")), "bad.bvh: line 18: Frame Time must be more than 0");
+    EXPECT_EQ(refusal(s.substr(0, s.find("  JOINT Arm"))), "bad.bvh: line 6: the file ends where \"}\" should be");
+}
+
+// "Frames: 1000000000" with three frames present: refused at once, nothing allocated for
+// the claim.
+TEST(BvhImportBadInput, ClaimedFramesAreNotAllocated)
+{
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_EQ(refusal(replaced(kSmall, "Frames: 3", "Frames: 1000000000")), "bad.bvh: line 21: MOTION ends after 3 frames; Frames: says 1000000000");
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+}
+
+// 20,000 nested joints: read with an explicit stack (no recursion), one node each.
+TEST(BvhImportBadInput, DeepHierarchyIsIterative)
+{
+    const int depth = 20000;
+    std::string text = "HIERARCHY\nROOT j\n{\nOFFSET 0 0 0\nCHANNELS 1 Zrotation\n";
+    for (int i = 0; i < depth; ++i) text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 0\n";
+    for (int i = 0; i <= depth; ++i) text += "}\n";
+    text += "MOTION\nFrames: 1\nFrame Time: 0.1\n5\n";
+    const auto r = importBvhText(text, "deep.bvh");
+    EXPECT_EQ(r.doc.scene->nodes.size(), static_cast<std::size_t>(depth + 1));
+}
+
+}  // namespace
+}  // namespace kinema
