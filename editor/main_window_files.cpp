@@ -1,4 +1,4 @@
-// The main window's files: New, Open (.kinema, .gltf, .glb), Open Recent, drag and drop,
+// The main window's files: New, Open (.kinema, .gltf, .glb, three.js .json, .bvh), Open Recent, drag and drop,
 // Import Clips Into, Save, Save As, Export, the unsaved-changes prompt, autosave and
 // recovery (docs/APPLICATION.md).
 #include <QCloseEvent>
@@ -39,7 +39,8 @@ OpenedDocument load(const QString& path) { return openDocumentFile(path.toStdStr
 bool openable(const QString& path)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
-    return suffix == QLatin1String("kinema") || suffix == QLatin1String("gltf") || suffix == QLatin1String("glb");
+    return suffix == QLatin1String("kinema") || suffix == QLatin1String("gltf") || suffix == QLatin1String("glb") ||
+           suffix == QLatin1String("json") || suffix == QLatin1String("bvh");
 }
 
 // A non-modal window with text the user can read and copy (export reports, import warnings).
@@ -83,7 +84,8 @@ void MainWindow::newDocument()
 void MainWindow::open()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QString(),
-                                                      tr("Animation files (*.kinema *.gltf *.glb);;Kinema documents (*.kinema);;glTF (*.gltf *.glb)"));
+                                                      tr("Animation files (*.kinema *.gltf *.glb *.json *.bvh);;Kinema documents (*.kinema);;glTF (*.gltf *.glb);;"
+                                                         "three.js JSON (*.json);;BVH motion capture (*.bvh)"));
     if (!path.isEmpty()) openFile(path);
 }
 
@@ -142,7 +144,7 @@ void MainWindow::openRecent(QMenu* menu)
 void MainWindow::importIntoDialog()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Import clips into this document"), QString(),
-                                                      tr("Animation files (*.kinema *.gltf *.glb)"));
+                                                      tr("Animation files (*.kinema *.gltf *.glb *.json *.bvh)"));
     if (!path.isEmpty()) importInto(path);
 }
 
