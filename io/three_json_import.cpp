@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/detail/json_depth.h"
+#include "io/detail/node_names.h"
 #include "io/detail/three_clip.h"
 #include "io/detail/three_object.h"
 #include "io/document_file.h"
@@ -110,6 +111,15 @@ ThreeJsonImport importThreeJsonText(const std::string& text, const std::string& 
             out.doc = std::move(scene.doc);
             for (std::string& w : scene.warnings) out.warnings.push_back(std::move(w));
             bind = detail::bindSceneOf(*out.doc.scene, true);
+            // Kinema's exports may name nodes the model leaves unnamed (or renames
+            // repeated names): those names bind too, after the model's own.
+            json source = json::object();
+            if (!out.doc.source->empty()) source = json::parse(out.doc.source->gltfJson, nullptr, false);
+            if (!source.is_discarded()) {
+                const gltf::UniqueNames names = gltf::exportNodeNames(out.doc, source);
+                for (std::size_t i = 0; i < names.loaded.size() && i < bind.aliases.size(); ++i)
+                    if (names.loaded[i] != bind.names[i]) bind.aliases[i] = names.loaded[i];
+            }
         } else {
             bind.synthesise = true;
         }

@@ -13,6 +13,7 @@ BindScene bindSceneOf(const Scene& scene, bool sanitise)
     for (const Node& n : scene.nodes) out.names.push_back(sanitise ? gltf::sanitizeNodeName(n.name) : n.name);
     out.uuids.assign(scene.nodes.size(), "");
     out.morphNames.assign(scene.nodes.size(), {});
+    out.aliases.assign(scene.nodes.size(), "");
     return out;
 }
 
@@ -55,6 +56,9 @@ int findThreeNode(const BindScene& bind, int root, const std::vector<int>& order
     if (root < 0 && (name.empty() || name == ".")) return -1;
     for (int n : order)
         if (matches(n)) return n;
+    if (!bind.aliases.empty())
+        for (int n : order)
+            if (!bind.aliases[static_cast<std::size_t>(n)].empty() && bind.aliases[static_cast<std::size_t>(n)] == name) return n;
     return -1;
 }
 

@@ -194,6 +194,7 @@ struct Binder {
         bind.names.push_back(name);
         bind.uuids.emplace_back();
         bind.morphNames.emplace_back();
+        if (!bind.aliases.empty()) bind.aliases.emplace_back();
         order.push_back(static_cast<int>(bind.scene.nodes.size() - 1));
         return static_cast<int>(bind.scene.nodes.size() - 1);
     }

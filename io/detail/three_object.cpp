@@ -154,6 +154,7 @@ ThreeObjectScene readThreeObjects(const json& file, const std::string& where)
         bind.names.push_back(node.name);
         bind.uuids.push_back(uuid);
         bind.morphNames.push_back(morphs);
+        bind.aliases.emplace_back();
         if (o.contains("animations") && o["animations"].is_array())
             for (const json& a : o["animations"])
                 if (a.is_string())

@@ -198,6 +198,36 @@ TEST(ThreeJsonImportRoundTrip, GltfExportPlaysAsTheJson)
     }
 }
 
+// --scene: Kinema's own three-json export of a glTF model, imported back onto that model,
+// binds every track (names as GLTFLoader gives them) and plays as the model's clips do,
+// within the deviation the export reports.
+TEST(ThreeJsonImportScene, BindsToAGltfModel)
+{
+    for (const std::string model : {"khronos-samples/BoxAnimated.glb", "khronos-samples/AnimatedMorphCube.glb"}) {
+        const std::string glb = std::string(KINEMA_SHARED_DIR) + "/assets/" + model;
+        const std::string clips = dir() + "/scene-export.json", doc = dir() + "/scene-import.kinema";
+        const json exported = runJson(kinemaCli("export " + shellQuote(glb) + " -o " + shellQuote(clips) + " --json"));
+        const json imported = runJson(kinemaCli("import " + shellQuote(clips) + " --scene " + shellQuote(glb) + " -o " + shellQuote(doc) + " --json"));
+        EXPECT_EQ(imported["unbound"], json::array()) << model;
+        const json info = runJson(kinemaCli("info " + shellQuote(glb) + " --json"));
+        const json after = runJson(kinemaCli("info " + shellQuote(doc) + " --json"));
+        ASSERT_EQ(after["clips"].size(), 2 * info["clips"].size()) << model;
+        for (std::size_t i = 0; i < info["clips"].size(); ++i) {
+            const std::string original = info["clips"][i]["name"].get<std::string>();
+            const std::string again = after["clips"][info["clips"].size() + i]["name"].get<std::string>();
+            EXPECT_EQ(again, original + "_1");
+            json a = runJson(kinemaCli("sample " + shellQuote(doc) + " --clip " + shellQuote(original) + " --n 301 --json"));
+            const json b = runJson(kinemaCli("sample " + shellQuote(doc) + " --clip " + shellQuote(again) + " --n 301 --json"));
+            a["clips"][0]["name"] = again;
+            const SampleDiff diff = compareSamples(b, a, {1e-5 + exported["maxDeviation"].get<double>(), 1e-4 + exported["maxDeviationDegrees"].get<double>()});
+            for (const auto& f : diff.failures) ADD_FAILURE() << model << ": " << f;
+            EXPECT_GT(diff.compared, 100u);
+            std::printf("%s %s back on its model: %zu samples, %.3g units, %.3g degrees (export reports %.3g, %.3g)\n", model.c_str(), original.c_str(),
+                        diff.compared, diff.units, diff.degrees, exported["maxDeviation"].get<double>(), exported["maxDeviationDegrees"].get<double>());
+        }
+    }
+}
+
 // Track names: Kinema's parse against PropertyBinding.parseTrackName's, field for field.
 TEST(ThreeTrackName, ParsesAsPropertyBinding)
 {
