@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -47,6 +48,7 @@ struct RawTrack {
     std::vector<double> times;
     std::vector<double> values;
     std::size_t valueSize = 0;
+    std::vector<bool> holds;  // per key after cleanTimes: its segment is constant (a step's flat side)
 };
 
 double number(const json& v, const std::string& where)
@@ -124,13 +126,17 @@ RawTrack readTrack(const json& j, const std::string& where, double frameTime)
 
 // Repeated times: three.js takes the later key at that time (right-continuous) and,
 // for Linear, interpolates towards the earlier one just before it. Kinema keys need
-// increasing times, so the earlier key moves one float32 step back (Linear), or goes
-// (Discrete: it is never shown). Decreasing times, and repeats in a Smooth track (whose
-// weights three.js divides by the zero gap), are refused.
-void cleanTimes(RawTrack& t, std::vector<std::string>& warnings)
+// increasing times. When the earlier key repeats the key before it (a flat run into a
+// step, as Kinema's own export writes a step), the segment before becomes constant: exact.
+// Otherwise the earlier key moves one float32 step back (Linear), or goes (Discrete: it is
+// never shown). Decreasing times, and repeats in a Smooth track (whose weights three.js
+// divides by the zero gap), are refused.
+void cleanTimes(RawTrack& t, bool canHold, std::vector<std::string>& warnings)
 {
     std::vector<double> times, values;
+    std::vector<bool> holds;
     const std::size_t n = t.times.size(), w = t.valueSize;
+    auto value = [&](std::size_t k) { return t.values.begin() + static_cast<std::ptrdiff_t>(k * w); };
     bool moved = false;
     for (std::size_t k = 0; k < n; ++k) {
         if (k > 0 && t.times[k] < t.times[k - 1])
@@ -143,17 +149,23 @@ void cleanTimes(RawTrack& t, std::vector<std::string>& warnings)
         double time = t.times[k];
         if (repeatsNext) {
             if (t.interpolation == kDiscrete || repeatsPrev) continue;  // never played
+            if (canHold && !times.empty() && std::equal(value(k), value(k) + static_cast<std::ptrdiff_t>(w), values.end() - static_cast<std::ptrdiff_t>(w))) {
+                holds.back() = true;  // flat up to the step: a constant segment is exact
+                continue;
+            }
             time = static_cast<double>(std::nextafter(static_cast<float>(time), -std::numeric_limits<float>::infinity()));
             if (!times.empty() && time <= times.back()) continue;
             moved = true;
         }
         times.push_back(time);
-        values.insert(values.end(), t.values.begin() + static_cast<std::ptrdiff_t>(k * w), t.values.begin() + static_cast<std::ptrdiff_t>((k + 1) * w));
+        holds.push_back(false);
+        values.insert(values.end(), value(k), value(k) + static_cast<std::ptrdiff_t>(w));
     }
     if (moved)
-        warnings.push_back(t.where + ": repeated key times (a step): the key before each step is kept one float32 step (~60 ns at 1 s) earlier");
+        warnings.push_back(t.where + ": repeated key times (a step after a ramp): the key before each step is kept one float32 step (~60 ns at 1 s) earlier");
     t.times = std::move(times);
     t.values = std::move(values);
+    t.holds = std::move(holds);
 }
 
 Curve componentCurve(const RawTrack& t, std::size_t offset, const CubicEndings& endings)
@@ -167,8 +179,9 @@ Curve componentCurve(const RawTrack& t, std::size_t offset, const CubicEndings& 
         Key key;
         key.time = t.times[k];
         key.value = t.values[k * t.valueSize + offset];
-        key.interpolation = t.interpolation == kDiscrete ? Interpolation::Constant : Interpolation::Linear;
-        key.tangentMode = t.interpolation == kDiscrete ? TangentMode::Flat : TangentMode::Linear;
+        const bool hold = t.interpolation == kDiscrete || (k < t.holds.size() && t.holds[k]);
+        key.interpolation = hold ? Interpolation::Constant : Interpolation::Linear;
+        key.tangentMode = hold ? TangentMode::Flat : TangentMode::Linear;
         c.keys.push_back(key);
     }
     updateTangents(c);
@@ -306,7 +319,8 @@ struct Binder {
         const auto parsed = parseThreeTrackName(t.name);
         if (!parsed) return unbound(t, "three.js cannot parse the track name");
         if (t.type == ValueType::String) return unbound(t, "a string track; Kinema animates numbers");
-        cleanTimes(t, out.warnings);
+        // A quaternion curve has one interpolation for all its segments: no constant one.
+        cleanTimes(t, t.type != ValueType::Quaternion, out.warnings);
         std::string nodeName = parsed->nodeName.value_or("");
         bool bone = false;
         if (parsed->objectName == "bones") {

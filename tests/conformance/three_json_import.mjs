@@ -12,7 +12,8 @@
 //                        scene.animations, tracks naming nodes by name, by uuid and
 //                        morph targets by name
 //
-//   node three_json_import.mjs sample FILE --info INFO.json --times T,... --loop MODE [--clip NAME]
+//   node three_json_import.mjs sample FILE --info INFO.json --times T,... --loop MODE [--clip NAME] [--report EXPORT-REPORT.json]
+//     (--report: name the nodes as `kinema-cli export --format three-json --json` named them)
 //     Plays every clip of FILE (a clip file, bound to a scene built from `kinema-cli info
 //     --json` of Kinema's import: one object per node, by name; bones in the root's
 //     skeleton; a mesh with morph targets where the node has weights; a material where a
@@ -152,7 +153,10 @@ function generate(dir) {
 }
 
 // The scene a clip file plays on: Kinema's imported scene, node by node, by name.
-function sceneFromInfo(info, json) {
+function sceneFromInfo(info, json, report) {
+    // With an export report: nodes named as the export named them in its tracks.
+    const exportNames = new Map();
+    if (report) for (const t of report.tracks) if (!t.skipped) exportNames.set(t.node, THREE.PropertyBinding.parseTrackName(t.trackName).nodeName);
     const root = new THREE.Object3D();
     const clips = Array.isArray(json) ? json : [json];
     const boneNames = new Set(), materialNodes = new Set();
@@ -172,7 +176,7 @@ function sceneFromInfo(info, json) {
             o = new THREE.Mesh(g, new THREE.MeshStandardMaterial());
             n.weights.forEach((w, i) => (o.morphTargetInfluences[i] = w));
         } else o = new THREE.Object3D();
-        o.name = n.name;
+        o.name = exportNames.get(n.index) ?? n.name;
         o.position.fromArray(n.translation);
         o.quaternion.fromArray(n.rotation);
         o.scale.fromArray(n.scale);
@@ -212,10 +216,10 @@ function play(root, clip, times, mode, read) {
     return out;
 }
 
-function sample(file, infoFile, times, mode, only) {
+function sample(file, infoFile, times, mode, only, reportFile) {
     const json = readJson(file);
     const objectLoader = !Array.isArray(json) && json.metadata && json.metadata.type === 'Object';
-    const { root, objects, clips } = objectLoader ? sceneFromObjectLoader(json) : sceneFromInfo(readJson(infoFile), json);
+    const { root, objects, clips } = objectLoader ? sceneFromObjectLoader(json) : sceneFromInfo(readJson(infoFile), json, reportFile && readJson(reportFile));
     const out = { clips: [] };
     for (const clip of clips) {
         if (only !== undefined && clip.name !== only) continue;
@@ -280,7 +284,7 @@ const option = (name) => {
 try {
     if (command === 'generate') generate(rest[0]);
     else if (command === 'sample')
-        process.stdout.write(JSON.stringify(sample(rest[0], option('--info'), option('--times').split(',').map(Number), option('--loop') ?? 'once', option('--clip'))) + '\n');
+        process.stdout.write(JSON.stringify(sample(rest[0], option('--info'), option('--times').split(',').map(Number), option('--loop') ?? 'once', option('--clip'), option('--report'))) + '\n');
     else if (command === 'parse-names') process.stdout.write(JSON.stringify(parseNames(rest[0])) + '\n');
     else throw new Error('usage: node three_json_import.mjs generate DIR | sample FILE [--info INFO.json] --times T,... [--loop MODE] | parse-names NAMES.json');
 } catch (error) {

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "io/detail/three_track_name.h"
 #include "io/kinema_file.h"
@@ -80,6 +81,14 @@ std::string sampleTimes(const json& file, bool repeat, const std::string& only =
         text += (text.empty() ? "" : ",") + exact(t);
     }
     return text;
+}
+
+std::vector<std::string> split(const std::string& list)
+{
+    std::vector<std::string> out;
+    std::stringstream s(list);
+    for (std::string item; std::getline(s, item, ',');) out.push_back(item);
+    return out;
 }
 
 json readFile(const std::string& path)
@@ -185,16 +194,48 @@ TEST(ThreeJsonImportRoundTrip, GltfExportPlaysAsTheJson)
         const std::string in = dir() + "/" + name + ".json";
         const std::string doc = dir() + "/" + name + "-rt.kinema", glb = dir() + "/" + name + "-rt.glb";
         runJson(kinemaCli("import " + shellQuote(in) + " -o " + shellQuote(doc) + " --json"));
-        runJson(kinemaCli("export " + shellQuote(doc) + " -o " + shellQuote(glb) + " --mode cubic --tolerance 0.001 --json"));
-        const std::string times = sampleTimes(readFile(in), false);
+        const json report = runJson(kinemaCli("export " + shellQuote(doc) + " -o " + shellQuote(glb) + " --mode cubic --tolerance 0.001 --json"));
+        // Without the millisecond before the generated step at 0.5 s, where glTF (whose
+        // times must increase) ramps it (docs/EXPORT.md; the report counts that ramp).
+        std::string times;
+        for (const std::string& t : split(sampleTimes(readFile(in), false)))
+            if (!(std::stod(t) > 0.499 && std::stod(t) < 0.5)) times += (times.empty() ? "" : ",") + t;
         const std::string info = dir() + "/" + name + "-rt-info.json";
         std::ofstream(info) << runJson(kinemaCli("info " + shellQuote(doc) + " --json")).dump();
         const json fromJson = runJson(nodeScript("three_json_import.mjs", "sample " + shellQuote(in) + " --info " + shellQuote(info) + " --times " + times));
         const json fromGltf = runJson(nodeScript("sample_gltf.mjs", shellQuote(glb) + " --times " + times));
-        const SampleDiff diff = compareSamples(fromGltf, fromJson, {1e-5, 2e-3});
+        const SampleDiff diff = compareSamples(fromGltf, fromJson, {1e-5, 1e-4 + report["maxDeviationDegrees"].get<double>()});
         for (const auto& f : diff.failures) ADD_FAILURE() << name << ": " << f;
         EXPECT_GT(diff.compared, 1000u);
-        std::printf("%s via glTF: %zu samples, largest difference %.3g units, %.3g degrees\n", name.c_str(), diff.compared, diff.units, diff.degrees);
+        std::printf("%s via glTF: %zu samples, largest difference %.3g units, %.3g degrees (export reports %.3g, %.3g)\n", name.c_str(), diff.compared, diff.units,
+                    diff.degrees, report["maxDeviation"].get<double>(), report["maxDeviationDegrees"].get<double>());
+    }
+}
+
+// Import, then export as three.js JSON (linear: Smooth curves sampled at 30 fps and every
+// key): three.js plays the export as it plays the original, within the deviation the export
+// reports plus 1e-5.
+TEST(ThreeJsonImportRoundTrip, ThreeJsonExportPlaysAsTheJson)
+{
+    for (const std::string name : {"clips", "scene"}) {
+        const std::string in = dir() + "/" + name + ".json";
+        const std::string doc = dir() + "/" + name + "-rt3.kinema", out = dir() + "/" + name + "-rt3.json";
+        runJson(kinemaCli("import " + shellQuote(in) + " -o " + shellQuote(doc) + " --json"));
+        const json report = runJson(kinemaCli("export " + shellQuote(doc) + " -o " + shellQuote(out) + " --json"));
+        const std::string times = sampleTimes(readFile(in), false);
+        const std::string info = dir() + "/" + name + "-rt3-info.json";
+        std::ofstream(info) << runJson(kinemaCli("info " + shellQuote(doc) + " --json")).dump();
+        const json original = runJson(nodeScript("three_json_import.mjs", "sample " + shellQuote(in) + " --info " + shellQuote(info) + " --times " + times));
+        const std::string reportFile = dir() + "/" + name + "-rt3-report.json";
+        std::ofstream(reportFile) << report.dump();
+        const json again = runJson(nodeScript("three_json_import.mjs", "sample " + shellQuote(out) + " --info " + shellQuote(info) + " --times " + times +
+                                                                         " --report " + shellQuote(reportFile)));
+        const double units = 1e-5 + report["maxDeviation"].get<double>(), degrees = 1e-4 + report["maxDeviationDegrees"].get<double>();
+        const SampleDiff diff = compareSamples(again, original, {units, degrees});
+        for (const auto& f : diff.failures) ADD_FAILURE() << name << ": " << f;
+        EXPECT_GT(diff.compared, 1000u);
+        std::printf("%s via three-json: %zu samples, largest difference %.3g units, %.3g degrees (export reports %.3g, %.3g)\n", name.c_str(), diff.compared,
+                    diff.units, diff.degrees, report["maxDeviation"].get<double>(), report["maxDeviationDegrees"].get<double>());
     }
 }
 

@@ -108,6 +108,7 @@ TEST(ThreeJsonImport, BindingAndSteps)
 {
     const auto r = importThreeJsonText(R"({"name":"c","tracks":[
         {"name":"a.position","type":"vector","times":[0,1,1,2],"values":[0,0,0, 1,1,1, 5,5,5, 6,6,6]},
+        {"name":"a.scale","type":"vector","times":[0,1,1,2],"values":[2,2,2, 2,2,2, 5,5,5, 6,6,6]},
         {"name":"a.rotation","type":"vector","times":[0],"values":[0,0,0]},
         {"name":"a.material.color","type":"color","times":[0],"values":[1,0,0]},
         {"name":"bad name","type":"number","times":[0],"values":[1]},
@@ -117,13 +118,19 @@ TEST(ThreeJsonImport, BindingAndSteps)
     EXPECT_EQ(r.unbound, (std::vector<std::string>{"a.rotation", "a.material.color", "bad name", ".position"}));
     ASSERT_EQ(r.doc.clips.size(), 1u);
     const Clip& clip = *r.doc.clips[0];
-    ASSERT_EQ(clip.tracks.size(), 2u);
+    ASSERT_EQ(clip.tracks.size(), 3u);
     const Curve& x = *clip.tracks[0]->curves[0];
     EXPECT_NEAR(evaluate(x, 0.5), 0.5, 1e-6);  // ramps towards the earlier key (kept one float32 step before t = 1)
     EXPECT_DOUBLE_EQ(evaluate(x, 1.0), 5.0);   // the later key wins at t = 1, as in three.js
     EXPECT_DOUBLE_EQ(evaluate(x, 1.5), 5.5);
-    EXPECT_EQ(clip.tracks[1]->property, ".visible");
-    EXPECT_DOUBLE_EQ(evaluate(*clip.tracks[1]->curves[0], 0.7), 0.0);
+    // A flat run into a step (as Kinema's export writes a step): a constant segment, exact.
+    const Curve& sx = *clip.tracks[1]->curves[0];
+    ASSERT_EQ(sx.keys.size(), 3u);
+    EXPECT_EQ(sx.keys[0].interpolation, Interpolation::Constant);
+    EXPECT_DOUBLE_EQ(evaluate(sx, 0.999999), 2.0);
+    EXPECT_DOUBLE_EQ(evaluate(sx, 1.0), 5.0);
+    EXPECT_EQ(clip.tracks[2]->property, ".visible");
+    EXPECT_DOUBLE_EQ(evaluate(*clip.tracks[2]->curves[0], 0.7), 0.0);
     EXPECT_DOUBLE_EQ(clip.duration, 2.0);  // no duration: the last key time
 }
 
