@@ -71,6 +71,10 @@ ThreeJsonImport importThreeJson(const std::string& path, const ThreeJsonImportOp
     return importThreeJsonText(text.str(), path, options);
 }
 
+namespace {
+ThreeJsonImport importParsed(const json& file, const std::string& name, const ThreeJsonImportOptions& options);
+}
+
 ThreeJsonImport importThreeJsonText(const std::string& text, const std::string& name, const ThreeJsonImportOptions& options)
 {
     if (auto deep = detail::findJsonTooDeep(text, 256))
@@ -78,9 +82,19 @@ ThreeJsonImport importThreeJsonText(const std::string& text, const std::string& 
     json file;
     try {
         file = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers past double
         throw ImportError(name + ": not JSON: " + e.what());
     }
+    try {
+        return importParsed(file, name, options);
+    } catch (const json::exception& e) {  // a type the readers did not expect: still the file's fault
+        throw ImportError(name + ": unexpected JSON: " + e.what());
+    }
+}
+
+namespace {
+ThreeJsonImport importParsed(const json& file, const std::string& name, const ThreeJsonImportOptions& options)
+{
     ThreeJsonImport out;
     detail::BindScene bind;
     std::vector<std::pair<const json*, std::string>> clips;  // clip object, its JSON path
@@ -142,5 +156,6 @@ ThreeJsonImport importThreeJsonText(const std::string& text, const std::string& 
     assignMissingIds(out.doc);
     return out;
 }
+}  // namespace
 
 }  // namespace kinema

@@ -68,7 +68,7 @@ std::map<std::string, int> geometryMorphNames(const json& geometry)
 bool isObjectLoaderJson(const json& file)
 {
     return file.is_object() && file.contains("object") && file["object"].is_object() && file.contains("metadata") &&
-           file["metadata"].is_object() && file["metadata"].value("type", "") == "Object";
+           file["metadata"].is_object() && file["metadata"].contains("type") && file["metadata"]["type"] == "Object";
 }
 
 ThreeObjectScene readThreeObjects(const json& file, const std::string& where)
@@ -106,7 +106,7 @@ ThreeObjectScene readThreeObjects(const json& file, const std::string& where)
         if (o.contains("name") && o["name"].is_string()) node.name = o["name"].get<std::string>();
         if (o.contains("matrix")) {
             decompose(numbers(o["matrix"], 16, where + ": " + p.path + ".matrix"), node);
-            if (o.value("matrixAutoUpdate", true) == false)
+            if (o.contains("matrixAutoUpdate") && o["matrixAutoUpdate"].is_boolean() && !o["matrixAutoUpdate"].get<bool>())
                 out.warnings.push_back(where + ": " + p.path + ": matrixAutoUpdate is false: three.js keeps the matrix and ignores animated position, rotation and scale; Kinema plays them");
         } else {
             if (o.contains("position")) {

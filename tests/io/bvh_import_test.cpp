@@ -129,3 +129,33 @@ TEST(BvhImportBadInput, DeepHierarchyIsIterative)
 
 }  // namespace
 }  // namespace kinema
+
+namespace kinema {
+namespace {
+
+// Every prefix of a good file, and every one-byte corruption of it, either imports or is
+// refused with ImportError: never a crash, a hang or another exception.
+TEST(BvhImportBadInput, EveryPrefixAndCorruption)
+{
+    const std::string good = kSmall;
+    std::size_t refused = 0;
+    for (std::size_t n = 0; n < good.size(); ++n) {
+        try {
+            importBvhText(good.substr(0, n), "cut.bvh");
+        } catch (const ImportError&) {
+            ++refused;
+        }
+        for (char c : {'x', '{', '}', '\n', '-', '9'}) {
+            std::string bad = good;
+            bad[n] = c;
+            try {
+                importBvhText(bad, "bad.bvh");
+            } catch (const ImportError&) {
+            }
+        }
+    }
+    EXPECT_GT(refused, good.size() / 2);
+}
+
+}  // namespace
+}  // namespace kinema

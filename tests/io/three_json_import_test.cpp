@@ -136,3 +136,40 @@ TEST(ThreeJsonImport, BindingAndSteps)
 
 }  // namespace
 }  // namespace kinema
+
+namespace kinema {
+namespace {
+
+// Every prefix of a good clip file, and values of every JSON type in every field, either
+// import or are refused with ImportError: never a crash or another exception.
+TEST(ThreeJsonImportBadInput, EveryPrefixAndWrongTypes)
+{
+    const std::string good =
+        R"([{"name":"c","duration":2,"fps":30,"tracks":[{"name":"a.position","type":"vector","times":[0,30],"values":[0,0,0,1,1,1],"interpolation":2302},)"
+        R"({"name":"a.morphTargetInfluences[1]","type":"number","keys":[{"time":0,"value":1},{"time":3,"value":[2]}]}]}])";
+    for (std::size_t n = 0; n < good.size(); ++n) {
+        try {
+            importThreeJsonText(good.substr(0, n), "cut.json");
+        } catch (const ImportError&) {
+        }
+    }
+    for (const std::string field : {"\"c\"", "2", "30", "\"a.position\"", "\"vector\"", "[0,30]", "[0,0,0,1,1,1]", "2302", "\"number\"", "0", "1", "3", "[2]"})
+        for (const std::string other : {"null", "true", "-1", "1e300", "\"s\"", "[]", "{}", "[[1]]"}) {
+            std::string bad = good;
+            bad.replace(bad.find(field), field.size(), other);
+            try {
+                importThreeJsonText(bad, "bad.json");
+            } catch (const ImportError&) {
+            }
+        }
+    // An ObjectLoader file with wrong types in its objects.
+    for (const std::string object : {R"({"children":5})", R"({"children":[5]})", R"({"matrix":[1,2]})", R"({"position":"x"})",
+                                     R"({"morphTargetDictionary":{"a":-1}})", R"({"morphTargetInfluences":[1,"x"]})", R"({"animations":[1,{}]})"})
+        try {
+            importThreeJsonText(R"({"metadata":{"type":"Object"},"animations":[{"uuid":"u","tracks":[]}],"object":)" + object + "}", "o.json");
+        } catch (const ImportError&) {
+        }
+}
+
+}  // namespace
+}  // namespace kinema
