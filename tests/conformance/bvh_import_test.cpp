@@ -39,7 +39,8 @@ std::vector<std::string> rotations(const std::string& order)
 }
 
 // Root with 6 channels in `rootOrder`, then a chain and a branch using every order, one
-// joint with position channels between its rotations, End Sites on the leaves. Joint
+// joint with position channels between its rotations, one with two rotation channels, one
+// that repeats an axis (Z X Z), End Sites on the leaves. Joint
 // "wrap" turns about its first axis from 170 to -170 degrees between frames 10 and 11.
 std::string generateBvh(unsigned seed, const std::string& rootOrder, std::size_t frames, double frameTime)
 {
@@ -58,6 +59,8 @@ std::string generateBvh(unsigned seed, const std::string& rootOrder, std::size_t
     mixed.insert(mixed.begin() + 1, {"Xposition", "Yposition", "Zposition"});
     joints.push_back({"Mixed", 2, mixed});
     joints.push_back({"wrap", 7, rotations("YXZ")});
+    joints.push_back({"TwoAxes", 4, {"Zrotation", "Xrotation"}});                 // Euler ZXY, Y held at 0
+    joints.push_back({"Repeated", 5, {"Zrotation", "Xrotation", "Zrotation"}});    // no Euler order: a quaternion track
     std::ostringstream out;
     out.precision(9);
     out << "HIERARCHY\n";
