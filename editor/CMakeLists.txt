@@ -1,4 +1,4 @@
-find_package(Qt6 REQUIRED COMPONENTS Widgets)
+find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
 set(CMAKE_AUTOMOC ON)
 add_library(kinema_editor STATIC
   main_window.cpp main_window.h
@@ -43,7 +43,12 @@ add_library(kinema_editor STATIC
   graph_items.cpp graph_items.h
   graph_view.cpp graph_view.h
   properties_panel.cpp properties_panel.h)
-target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
+# The 3D viewport (docs/VIEWPORT.md).
+target_sources(kinema_editor PRIVATE viewport.cpp viewport_input.cpp viewport.h viewport_camera.cpp viewport_camera.h
+  viewport_shaders.cpp viewport_shaders.h viewport_pose.cpp viewport_pose.h viewport_lines.cpp viewport_lines.h
+  viewport_frame.cpp viewport_frame.h viewport_gpu.cpp viewport_gpu.h viewport_gizmo.cpp viewport_gizmo.h
+  pose_edits.cpp pose_edits.h)
+target_link_libraries(kinema_editor PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
 # Help > User Guide opens the guide of the tree the editor was built from.
 target_compile_definitions(kinema_editor PRIVATE KINEMA_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_executable(kinema main.cpp)

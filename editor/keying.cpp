@@ -16,6 +16,10 @@ Keying::Keying(DocumentModel& model, QWidget* parent) : QObject(parent), model_(
     insertKey_->setToolTip(tr("Key every track of the active node at the playhead, on the value it has there"));
     addTrack_ = new QAction(tr("Add track…"), this);
     addTrack_->setToolTip(tr("Add a track to the active node in the current clip, keyed at the playhead"));
+    autoKey_ = new QAction(tr("Auto-key"), this);
+    autoKey_->setObjectName(QStringLiteral("autoKeyAction"));
+    autoKey_->setCheckable(true);
+    autoKey_->setToolTip(tr("Gizmo drags in the viewport key the current clip at the playhead"));
     connect(insertKey_, &QAction::triggered, this, &Keying::insertKey);
     connect(addTrack_, &QAction::triggered, this, &Keying::openAddTrack);
     connect(&model_, &DocumentModel::nodeSelectionChanged, this, &Keying::updateActions);

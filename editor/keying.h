@@ -23,6 +23,9 @@ public:
 
     QAction* insertKeyAction() const { return insertKey_; }
     QAction* addTrackAction() const { return addTrack_; }
+    // Checkable, off by default: a gizmo drag in the viewport keys the current clip at the
+    // playhead instead of changing the rest transform (editor/viewport.h).
+    QAction* autoKeyAction() const { return autoKey_; }
 
     // What the actions do; false when refused or there is nothing to key (reported()).
     bool insertKey();
@@ -42,6 +45,7 @@ private:
     QWidget* dialogParent_ = nullptr;
     QAction* insertKey_ = nullptr;
     QAction* addTrack_ = nullptr;
+    QAction* autoKey_ = nullptr;
 };
 
 }  // namespace kinema::editor

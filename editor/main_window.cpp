@@ -26,6 +26,7 @@
 #include "editor/settings_dialog.h"
 #include "editor/shortcuts.h"
 #include "editor/timeline.h"
+#include "editor/viewport.h"
 #include "model/diagnose.h"
 #include "model/repair_plan.h"
 #include "model/rotation.h"
@@ -83,6 +84,12 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     connect(properties_, &PropertiesPanel::edited, this, say);
     connect(keying_, &Keying::edited, this, say);
     connect(keying_, &Keying::reported, this, say);
+    // The 3D viewport above the curve editor; its gizmo keys when Auto-key is on.
+    viewport_ = new Viewport(*model_, this);
+    viewport_->setAutoKeyAction(keying_->autoKeyAction());
+    QDockWidget* viewportDock = addDock(viewport_, tr("Viewport"), QStringLiteral("viewportDock"), Qt::TopDockWidgetArea);
+    connect(viewport_, &Viewport::edited, this, say);
+    connect(viewport_, &Viewport::reported, this, say);
 
     // The default layout: the bottom area spans the window, with the dope sheet and the
     // Problems list as tabs above the timeline.
@@ -99,6 +106,7 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
 
     buildMenus();
     resize(1500, 950);
+    resizeDocks({viewportDock}, {420}, Qt::Vertical);
     defaultLayout_ = saveState();
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -153,6 +161,7 @@ void MainWindow::buildMenus()
     animation->addSeparator();
     animation->addAction(keying_->insertKeyAction());
     animation->addAction(keying_->addTrackAction());
+    animation->addAction(keying_->autoKeyAction());
     QMenu* playback = menuBar()->addMenu(tr("&Playback"));
     for (QAction* a : {timeline_->playAction(), timeline_->loopAction(), timeline_->goToStartAction(), timeline_->goToEndAction(),
                        timeline_->stepBackAction(), timeline_->stepForwardAction()})
@@ -186,6 +195,7 @@ void MainWindow::applySettings(const EditorSettings& s)
     setAutosaveSeconds(s.autosaveSeconds);
     curves_->view()->setEulerInDegrees(s.eulerInDegrees);
     curves_->view()->setNavigation(s.mayaNavigation ? Navigation::Maya : Navigation::Blender);
+    viewport_->setNavigation(s.mayaNavigation ? Navigation::Maya : Navigation::Blender);
 }
 
 void MainWindow::resetLayout()

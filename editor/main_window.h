@@ -33,6 +33,7 @@ class Outliner;
 class PropertiesPanel;
 class ProblemsPanel;
 class Timeline;
+class Viewport;
 class Recovery;
 struct RecoveryFile;
 struct EditorSettings;
@@ -77,6 +78,7 @@ public:
     Outliner* outliner() const { return outliner_; }
     PropertiesPanel* propertiesPanel() const { return properties_; }
     Keying* keying() const { return keying_; }
+    Viewport* viewport() const { return viewport_; }
     const Recovery& recovery() const { return *recovery_; }
     // The current clip's index, or -1.
     int currentClip() const;
@@ -131,6 +133,7 @@ private:
     HistoryPanel* history_ = nullptr;
     DopeSheet* dopeSheet_ = nullptr;
     GraphView* graphView_ = nullptr;
+    Viewport* viewport_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QAction* undo_ = nullptr;
     QAction* redo_ = nullptr;

@@ -1,0 +1,41 @@
+#include "editor/viewport_pose.h"
+
+#include <exception>
+
+namespace kinema::editor {
+
+void PoseSource::setContent(const Document& doc, int clip, int graph)
+{
+    if (valid_ && doc == doc_ && clip == clip_ && graph == graph_) return;  // Cow parts compare by pointer first
+    doc_ = doc;
+    clip_ = clip;
+    graph_ = graph;
+    valid_ = true;
+    graphEval_.reset();
+    problem_.clear();
+    binding_ = {};
+    if (graph >= 0 && static_cast<std::size_t>(graph) < doc.graphs.size()) {
+        try {
+            graphEval_ = std::make_unique<GraphEvaluator>(doc, *doc.graphs[static_cast<std::size_t>(graph)]);
+        } catch (const std::exception& e) {
+            problem_ = e.what();
+        }
+    } else if (clip >= 0 && static_cast<std::size_t>(clip) < doc.clips.size()) {
+        binding_ = bindClip(*doc.scene, *doc.clips[static_cast<std::size_t>(clip)]);
+    }
+}
+
+Pose PoseSource::at(double t) const
+{
+    if (graphEval_) {
+        Pose out;
+        graphEval_->evaluate(t, scratch_, out);
+        return out;
+    }
+    Pose pose = restPose(*doc_.scene);
+    if (graph_ < 0 && clip_ >= 0 && static_cast<std::size_t>(clip_) < doc_.clips.size())
+        applyClip(*doc_.clips[static_cast<std::size_t>(clip_)], binding_, t, pose);
+    return pose;
+}
+
+}  // namespace kinema::editor
