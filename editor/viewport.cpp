@@ -68,6 +68,12 @@ void Viewport::setShowGrid(bool on)
     update();
 }
 
+void Viewport::setShowGizmo(bool on)
+{
+    showGizmo_ = on;
+    update();
+}
+
 void Viewport::documentChanged()
 {
     const Document& doc = model_.document();
@@ -265,13 +271,16 @@ void Viewport::sceneLines(const FrameData& f, std::vector<LineVertex>& out) cons
         const bool sel = std::find(selected.begin(), selected.end(), scene.nodes[static_cast<std::size_t>(p)].id) != selected.end();
         addLine(out, glm::dvec3(f.world[static_cast<std::size_t>(p)][3]), glm::dvec3(f.world[i][3]), sel ? kSelectedColour : kBoneColour);
     }
-    for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
-        const bool sel = std::find(selected.begin(), selected.end(), scene.nodes[i].id) != selected.end();
-        const bool hasMesh = i < asset_->nodeMesh.size() && asset_->nodeMesh[i] >= 0;
-        if (hasMesh && !sel) continue;
-        if (joint[i] && hasJointChild[i] && !sel) continue;
-        addAxes(out, f.world[i], joint[i] ? axisLength_ * 0.5 : axisLength_, sel);
-    }
+    // The selected nodes' axes last, on top of everything else.
+    for (int pass = 0; pass < 2; ++pass)
+        for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+            const bool sel = std::find(selected.begin(), selected.end(), scene.nodes[i].id) != selected.end();
+            if (sel != (pass == 1)) continue;
+            const bool hasMesh = i < asset_->nodeMesh.size() && asset_->nodeMesh[i] >= 0;
+            if (hasMesh && !sel) continue;
+            if (joint[i] && hasJointChild[i] && !sel) continue;
+            addAxes(out, f.world[i], joint[i] ? axisLength_ * 0.5 : axisLength_, sel);
+        }
 }
 
 void Viewport::drawViewAxes()
@@ -331,16 +340,21 @@ void Viewport::paintGL()
         lines.clear();
     }
     // Axes and bones show through meshes: they are what is picked and posed.
+    // The gizmo first: the selected node's own axes stay on top of it.
     glDisable(GL_DEPTH_TEST);
-    sceneLines(f, lines);
     const int active = model_.document().scene->indexOf(model_.activeNode());
-    if (active >= 0) {
-        const double length = camera_.distance * std::tan(camera_.fovY / 2) * 2 * 110.0 / std::max(1, height());
-        addGizmo(lines, gizmo_.mode, f.world[static_cast<std::size_t>(active)], gizmo_.local && gizmo_.mode != GizmoMode::Scale, length,
+    if (active >= 0 && showGizmo_)
+        addGizmo(lines, gizmo_.mode, f.world[static_cast<std::size_t>(active)], gizmo_.local && gizmo_.mode != GizmoMode::Scale, gizmoLength(),
                  drag_ == Drag::Gizmo ? gizmo_.axis : -1);
-    }
+    sceneLines(f, lines);
     drawLines(lines, vp);
     drawViewAxes();
+}
+
+double Viewport::gizmoLength() const
+{
+    // 110 pixels on screen at the camera's target distance.
+    return camera_.distance * std::tan(camera_.fovY / 2) * 2 * 110.0 / std::max(1, height());
 }
 
 void Viewport::renderFrame()

@@ -10,7 +10,7 @@
 // too, its emulated three-button mouse); Maya Alt+left orbits, Alt+middle pans, Alt+right
 // and the wheel zoom. F frames the selected nodes, Home frames all. A left click selects the
 // node under the cursor (Shift adds), in the document model's selection that every panel
-// shares. W, E, R pick the translate, rotate and scale gizmo of the active node; T toggles
+// shares. Q hides the gizmo; W, E, R pick the translate, rotate and scale gizmo of the active node; T toggles
 // local and world axes; a gizmo drag is one undo step (editor/pose_edits.h).
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
@@ -44,6 +44,9 @@ public:
     const OrbitCamera& camera() const { return camera_; }
     void setNavigation(Navigation navigation) { navigation_ = navigation; }
     void setShowGrid(bool on);
+    // Q hides the gizmo (select only), W, E, R show it again.
+    void setShowGizmo(bool on);
+    bool showGizmo() const { return showGizmo_; }
     // The length of a node's drawn axes, in metres (from the scene's size at rest).
     double axisLength() const { return axisLength_; }
     const RenderAsset& asset() const { return *asset_; }
@@ -92,6 +95,7 @@ private:
     void refreshAsset();
     const FrameData& frame();
     glm::dmat4 viewProjection() const;
+    double gizmoLength() const;
     glm::dvec2 project(const glm::dvec3& world) const;  // widget pixels, y down
     void drawMeshes(const FrameData& f, bool pick);
     void drawLines(const std::vector<LineVertex>& lines, const glm::mat4& viewProjection);
@@ -119,6 +123,7 @@ private:
     double axisLength_ = 0.1;
     double sceneRadius_ = 1.0;
     bool showGrid_ = true;
+    bool showGizmo_ = true;
     bool glReady_ = false;
     std::vector<float> morphScratch_, morphNormalScratch_;
     // Input.

@@ -30,6 +30,7 @@ PosePart partOf(GizmoMode mode)
 void Viewport::setGizmoMode(GizmoMode mode)
 {
     gizmo_.mode = mode;
+    showGizmo_ = true;
     update();
 }
 
@@ -42,9 +43,9 @@ void Viewport::setGizmoLocal(bool local)
 std::optional<QPointF> Viewport::gizmoHandle(int axis)
 {
     const int active = model_.document().scene->indexOf(model_.activeNode());
-    if (active < 0 || axis < 0 || axis > 2) return std::nullopt;
+    if (active < 0 || axis < 0 || axis > 2 || !showGizmo_) return std::nullopt;
     const glm::dmat4 world = frame().world[static_cast<std::size_t>(active)];
-    const double length = camera_.distance * std::tan(camera_.fovY / 2) * 2 * 110.0 / std::max(1, height());
+    const double length = gizmoLength();
     const auto axes = gizmoAxes(world, gizmo_.local && gizmo_.mode != GizmoMode::Scale);
     const glm::dvec3 origin(world[3]);
     const glm::dvec3 u = axes[static_cast<std::size_t>((axis + 1) % 3)], v = axes[static_cast<std::size_t>((axis + 2) % 3)];
@@ -66,10 +67,10 @@ bool Viewport::startGizmo(QPoint at)
 {
     const Document& doc = model_.document();
     const int active = doc.scene->indexOf(model_.activeNode());
-    if (active < 0) return false;
+    if (active < 0 || !showGizmo_) return false;
     const FrameData& f = frame();
     const glm::dmat4 world = f.world[static_cast<std::size_t>(active)];
-    const double length = camera_.distance * std::tan(camera_.fovY / 2) * 2 * 110.0 / std::max(1, height());
+    const double length = gizmoLength();
     const bool local = gizmo_.local && gizmo_.mode != GizmoMode::Scale;
     const Projector proj = [this](const glm::dvec3& p) { return project(p); };
     const int axis = hitHandle(gizmo_.mode, world, local, length, proj, glm::dvec2(at.x(), at.y()));
@@ -207,6 +208,7 @@ void Viewport::keyPressEvent(QKeyEvent* event)
     switch (event->key()) {
     case Qt::Key_F: frameSelected(); break;
     case Qt::Key_Home: frameAll(); break;
+    case Qt::Key_Q: setShowGizmo(false); break;
     case Qt::Key_W: setGizmoMode(GizmoMode::Translate); break;
     case Qt::Key_E: setGizmoMode(GizmoMode::Rotate); break;
     case Qt::Key_R: setGizmoMode(GizmoMode::Scale); break;

@@ -15,7 +15,7 @@ struct LineVertex {
 
 // What a selected node's axes and bones are drawn in (tests look for it).
 inline constexpr glm::vec3 kSelectedColour{1.0f, 0.55f, 0.0f};
-inline constexpr glm::vec3 kBoneColour{0.75f, 0.75f, 0.80f};
+inline constexpr glm::vec3 kBoneColour{0.40f, 0.78f, 0.95f};
 inline constexpr glm::vec3 kLinkColour{0.55f, 0.55f, 0.50f};
 
 // A square grid on y = 0 of `half` metres each way, a line every `step`; the X axis red

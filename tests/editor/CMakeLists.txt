@@ -19,3 +19,17 @@ foreach(unit main_window view_transform channels curve_geometry curve_edits curv
     graph_layout graph_view)
   kinema_editor_test(${unit}_test)
 endforeach()
+
+# The 3D viewport needs a real GL: xvfb-run with the xcb platform and Mesa's llvmpipe
+# (QOpenGLWidget crashes offscreen). Its skinning reference reads the glTF with tinygltf.
+find_program(KINEMA_XVFB_RUN xvfb-run)
+if(KINEMA_XVFB_RUN)
+  find_package(TinyGLTF CONFIG REQUIRED)
+  add_executable(viewport_test viewport_test.cpp)
+  target_link_libraries(viewport_test PRIVATE kinema_editor Qt6::Test TinyGLTF::TinyGLTF kinema_warnings)
+  target_compile_definitions(viewport_test PRIVATE KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINEMA_SHARED_DIR="${KINEMA_SHARED_DIR}")
+  add_test(NAME viewport_test COMMAND ${KINEMA_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:viewport_test>)
+  set_tests_properties(viewport_test PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+else()
+  message(WARNING "xvfb-run not found: viewport_test is not built (make deps installs xvfb)")
+endif()
