@@ -29,6 +29,11 @@ if(TARGET kinema_editor)
   add_executable(kinema-editor-bench curve_editor_bench.cpp)
   target_link_libraries(kinema-editor-bench PRIVATE kinema_bench_fixtures kinema_editor
     benchmark::benchmark kinema_warnings)
+  # The viewport's frame; needs a GL (xvfb-run, QT_QPA_PLATFORM=xcb): docs/PERFORMANCE.md.
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  add_executable(kinema-viewport-bench viewport_bench.cpp)
+  target_link_libraries(kinema-viewport-bench PRIVATE kinema_bench_fixtures kinema_editor Qt6::Test benchmark::benchmark kinema_warnings)
+  target_compile_definitions(kinema-viewport-bench PRIVATE KINEMA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 endif()
 # Writes the blend-graph benchmark's clips for bench/graph_side_by_side.sh (three.js's mixer).
 add_executable(kinema-graph-fixture make_graph_fixture.cpp)

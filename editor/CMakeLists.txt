@@ -47,6 +47,7 @@ add_library(kinema_editor STATIC
 target_sources(kinema_editor PRIVATE viewport.cpp viewport_input.cpp viewport.h viewport_camera.cpp viewport_camera.h
   viewport_shaders.cpp viewport_shaders.h viewport_pose.cpp viewport_pose.h viewport_lines.cpp viewport_lines.h
   viewport_frame.cpp viewport_frame.h viewport_gpu.cpp viewport_gpu.h viewport_gizmo.cpp viewport_gizmo.h
+  viewport_paths.cpp viewport_paths.h
   pose_edits.cpp pose_edits.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
 # Help > User Guide opens the guide of the tree the editor was built from.

@@ -63,6 +63,12 @@ int main(int argc, char** argv)
                                          QStringLiteral("Show and raise the dock NAME, e.g. problemsDock (for screenshots)"),
                                          QStringLiteral("NAME"));
     parser.addOption(raiseOption);
+    const QCommandLineOption timeOption(QStringLiteral("time"), QStringLiteral("Start at time S seconds (for screenshots)"),
+                                        QStringLiteral("S"));
+    parser.addOption(timeOption);
+    const QCommandLineOption nodeOption(QStringLiteral("select-node"), QStringLiteral("Select the scene node NAME (for screenshots)"),
+                                        QStringLiteral("NAME"));
+    parser.addOption(nodeOption);
     parser.process(app);
 
     kinema::editor::MainWindow window;
@@ -76,6 +82,18 @@ int main(int argc, char** argv)
         const int g = doc.graphIndex(parser.value(graphOption).toStdString());
         if (g < 0) qWarning("no graph named %s", qPrintable(parser.value(graphOption)));
         else window.model().setCurrentGraph(doc.graphs[static_cast<std::size_t>(g)]->id);
+    }
+    if (parser.isSet(timeOption)) window.model().setTime(parser.value(timeOption).toDouble());
+    if (parser.isSet(nodeOption)) {
+        const kinema::Scene& scene = *window.model().document().scene;
+        bool found = false;
+        for (const kinema::Node& node : scene.nodes)
+            if (QString::fromStdString(node.name) == parser.value(nodeOption)) {
+                window.model().setSelectedNodes({node.id});
+                found = true;
+                break;
+            }
+        if (!found) qWarning("no node named %s", qPrintable(parser.value(nodeOption)));
     }
     window.show();
     if (parser.isSet(raiseOption)) {

@@ -43,7 +43,10 @@ Viewport::Viewport(DocumentModel& model, QWidget* parent)
     connect(&model_, &DocumentModel::currentClipChanged, this, &Viewport::documentChanged);
     connect(&model_, &DocumentModel::currentGraphChanged, this, &Viewport::documentChanged);
     connect(&model_, &DocumentModel::timeChanged, this, redraw);
-    connect(&model_, &DocumentModel::nodeSelectionChanged, this, redraw);
+    connect(&model_, &DocumentModel::nodeSelectionChanged, this, [this, redraw] {
+        pathsValid_ = false;
+        redraw();
+    });
     documentChanged();
     frameAll();
 }
@@ -74,8 +77,33 @@ void Viewport::setShowGizmo(bool on)
     update();
 }
 
+void Viewport::setShowPaths(bool on)
+{
+    showPaths_ = on;
+    update();
+}
+
+const std::vector<MotionPath>& Viewport::motionPaths()
+{
+    if (pathsValid_) return paths_;
+    const Document& doc = model_.document();
+    std::vector<int> nodes;
+    for (NodeId id : model_.selectedNodes()) nodes.push_back(doc.scene->indexOf(id));
+    const int clip = model_.currentGraphIndex() >= 0 ? -1 : model_.currentClipIndex();
+    if (!nodes.empty() && clip >= 0 && !findingsValid_) {
+        findings_ = diagnose(doc);
+        findingsValid_ = true;
+    }
+    const double fps = model_.clip() && model_.currentGraphIndex() < 0 ? model_.clip()->fps : 30.0;
+    paths_ = editor::motionPaths(*doc.scene, poses_, nodes, poses_.end(), fps, doc, clip, findings_);
+    pathsValid_ = true;
+    return paths_;
+}
+
 void Viewport::documentChanged()
 {
+    pathsValid_ = false;
+    findingsValid_ = false;
     const Document& doc = model_.document();
     poses_.setContent(doc, model_.currentGraphIndex() >= 0 ? -1 : model_.currentClipIndex(), model_.currentGraphIndex());
     if (!(doc.source == assetSource_) || doc.scene->nodes.size() != assetScene_->nodes.size()) refreshAsset();
@@ -333,9 +361,9 @@ void Viewport::paintGL()
     const glm::mat4 vp(viewProjection());
     std::vector<LineVertex> lines;
     if (showGrid_) {
-        // A line every power of ten below the scene's size, twenty each way.
+        // A line every power of ten below the scene's size, ten each way.
         const double step = std::pow(10.0, std::floor(std::log10(std::max(1e-3, sceneRadius_ * 0.5))));
-        addGrid(lines, step * 20, step);
+        addGrid(lines, step * 10, step);
         drawLines(lines, vp);
         lines.clear();
     }
@@ -346,6 +374,8 @@ void Viewport::paintGL()
     if (active >= 0 && showGizmo_)
         addGizmo(lines, gizmo_.mode, f.world[static_cast<std::size_t>(active)], gizmo_.local && gizmo_.mode != GizmoMode::Scale, gizmoLength(),
                  drag_ == Drag::Gizmo ? gizmo_.axis : -1);
+    if (showPaths_)
+        for (const MotionPath& path : motionPaths()) addMotionPath(lines, path, axisLength_ * 0.06);
     sceneLines(f, lines);
     drawLines(lines, vp);
     drawViewAxes();

@@ -11,7 +11,8 @@
 // and the wheel zoom. F frames the selected nodes, Home frames all. A left click selects the
 // node under the cursor (Shift adds), in the document model's selection that every panel
 // shares. Q hides the gizmo; W, E, R pick the translate, rotate and scale gizmo of the active node; T toggles
-// local and world axes; a gizmo drag is one undo step (editor/pose_edits.h).
+// local and world axes; P shows or hides the selected nodes' motion paths (a tick at
+// every frame, diagnose's findings on the node's tracks marked in red); a gizmo drag is one undo step (editor/pose_edits.h).
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
 
@@ -24,6 +25,7 @@
 #include "editor/viewport_frame.h"
 #include "editor/viewport_gizmo.h"
 #include "editor/viewport_gpu.h"
+#include "editor/viewport_paths.h"
 #include "editor/viewport_pose.h"
 #include "io/render_asset.h"
 
@@ -47,6 +49,10 @@ public:
     // Q hides the gizmo (select only), W, E, R show it again.
     void setShowGizmo(bool on);
     bool showGizmo() const { return showGizmo_; }
+    // Motion paths of the selected nodes over what the timeline plays (on by default; P).
+    void setShowPaths(bool on);
+    bool showPaths() const { return showPaths_; }
+    const std::vector<MotionPath>& motionPaths();
     // The length of a node's drawn axes, in metres (from the scene's size at rest).
     double axisLength() const { return axisLength_; }
     const RenderAsset& asset() const { return *asset_; }
@@ -124,6 +130,11 @@ private:
     double sceneRadius_ = 1.0;
     bool showGrid_ = true;
     bool showGizmo_ = true;
+    bool showPaths_ = true;
+    std::vector<MotionPath> paths_;
+    bool pathsValid_ = false;
+    std::vector<Finding> findings_;
+    bool findingsValid_ = false;
     bool glReady_ = false;
     std::vector<float> morphScratch_, morphNormalScratch_;
     // Input.

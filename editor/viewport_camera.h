@@ -11,7 +11,7 @@ struct OrbitCamera {
     glm::dvec3 target{0.0, 0.5, 0.0};
     double distance = 3.0;
     double yaw = 0.7;     // radians about +Y; 0 looks down -Z from +Z
-    double pitch = 0.35;  // radians above the horizon, within (-pi/2, pi/2)
+    double pitch = 0.45;  // radians above the horizon, within (-pi/2, pi/2)
     double fovY = 0.7853981633974483;  // 45 degrees
 
     glm::dvec3 eye() const;

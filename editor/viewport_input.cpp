@@ -209,6 +209,7 @@ void Viewport::keyPressEvent(QKeyEvent* event)
     case Qt::Key_F: frameSelected(); break;
     case Qt::Key_Home: frameAll(); break;
     case Qt::Key_Q: setShowGizmo(false); break;
+    case Qt::Key_P: setShowPaths(!showPaths_); break;
     case Qt::Key_W: setGizmoMode(GizmoMode::Translate); break;
     case Qt::Key_E: setGizmoMode(GizmoMode::Rotate); break;
     case Qt::Key_R: setGizmoMode(GizmoMode::Scale); break;

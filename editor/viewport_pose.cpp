@@ -39,3 +39,14 @@ Pose PoseSource::at(double t) const
 }
 
 }  // namespace kinema::editor
+
+namespace kinema::editor {
+
+double PoseSource::end() const
+{
+    if (graphEval_) return graphEval_->naturalDuration();
+    if (graph_ < 0 && clip_ >= 0 && static_cast<std::size_t>(clip_) < doc_.clips.size()) return doc_.clips[static_cast<std::size_t>(clip_)]->duration;
+    return 0;
+}
+
+}  // namespace kinema::editor

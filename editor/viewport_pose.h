@@ -18,6 +18,8 @@ public:
     // `clip` / `graph`: indices in doc, -1 for none. Rebuilds only when something changed.
     void setContent(const Document& doc, int clip, int graph);
     Pose at(double t) const;
+    // Where what is shown ends: the clip's duration, the graph's natural duration, 0.
+    double end() const;
     // Why the graph cannot be played ("" when it can); the rest pose is shown then.
     const std::string& problem() const { return problem_; }
 
