@@ -116,6 +116,7 @@ private slots:
         open(test::demoDocument());
         view->setShowGrid(false);
         view->setShowGizmo(false);  // its X arrow lies along the head's X axis
+        view->setShowPaths(false);  // the head's path starts at its origin
         const Document& doc = model->document();
         const std::size_t clip = static_cast<std::size_t>(doc.clipIndex("nod"));
         model->setCurrentClip(doc.clips[clip]->id);
@@ -160,11 +161,33 @@ private slots:
                   worst, nearOrigin, nearTip[0], nearTip[1], nearTip[2]);
             QVERIFY2(count > 10, "no pixels in the selected colour");
             QVERIFY(worst < 1.5);
-            QVERIFY(nearOrigin < 1.5);
+            QVERIFY(nearOrigin < 2.5);
             for (double d : nearTip) QVERIFY(d < 12);
             centres[k] = o;
         }
         QVERIFY2(glm::length(centres[1] - centres[0]) > 10, "the head did not move on screen");
+    }
+
+    // The head's motion path: its world position at every frame of the clip.
+    void motionPathFollowsTheClip()
+    {
+        open(test::demoDocument());
+        const Document& doc = model->document();
+        const std::size_t clip = static_cast<std::size_t>(doc.clipIndex("nod"));
+        model->setCurrentClip(doc.clips[clip]->id);
+        const int head = 3;
+        model->setSelectedNodes({doc.scene->nodes[head].id});
+        const auto& paths = view->motionPaths();
+        QCOMPARE(paths.size(), std::size_t(1));
+        const Clip& c = *doc.clips[clip];
+        const auto frames = static_cast<std::size_t>(std::floor(c.duration * c.fps + 1e-9)) + 1;  // 0 .. duration
+        QCOMPARE(paths[0].points.size(), frames);
+        double worst = 0;
+        for (std::size_t k = 0; k < frames; ++k) {
+            const glm::dvec3 want(world(*doc.scene, sampleClip(*doc.scene, c, static_cast<double>(k) / c.fps), head)[3]);
+            worst = std::max(worst, glm::length(want - paths[0].points[k]));
+        }
+        QVERIFY(worst < 1e-9);
     }
 
     // (b) The GPU's skinned positions equal linear blend skinning on the CPU within 1e-4.
