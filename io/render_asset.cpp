@@ -316,63 +316,76 @@ RenderAsset renderAsset(const SourceAsset& source, const Scene& scene)
     const NodeLookup lookup(scene);
     const auto sceneIndex = [&](long gltfNode) { return gltfNode < 0 ? -1 : lookup.indexOf(static_cast<NodeId>(gltfNode + 1)); };
 
-    const json& meshes = j.value("meshes", json::array());
+    // Each part on its own: a JSON value of the wrong type (json::value on an array
+    // throws) costs that part only, with a warning, never the rest.
+    const auto guarded = [&out](const std::string& who, const auto& work) {
+        try {
+            work();
+        } catch (const std::exception& e) {
+            out.warnings.push_back(who + ": " + e.what() + "; not drawn");
+        }
+    };
+    const json none = json::array();
+    const auto array = [&j, &none](const char* key) -> const json& {
+        auto it = j.find(key);
+        return it != j.end() && it->is_array() ? *it : none;
+    };
+    const json& meshes = array("meshes");
     for (std::size_t m = 0; m < meshes.size(); ++m) {
         RenderMesh mesh;
-        mesh.name = meshes[m].value("name", std::string());
-        const json& prims = meshes[m].value("primitives", json::array());
-        std::size_t targets = 0;
-        for (const json& p : prims) targets = std::max(targets, p.value("targets", json::array()).size());
-        for (const json& w : meshes[m].value("weights", json::array())) mesh.weights.push_back(w.is_number() ? w.get<double>() : 0.0);
-        mesh.weights.resize(targets, 0.0);
-        for (std::size_t k = 0; k < prims.size(); ++k) {
-            const std::string who = "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(k) + "]: ";
-            const int mode = prims[k].value("mode", 4);
-            if (mode < 4 || mode > 6) {
-                out.warnings.push_back(who + "points and lines are not drawn");
-                continue;
+        guarded("meshes[" + std::to_string(m) + "]", [&] {
+            mesh.name = meshes[m].value("name", std::string());
+            const json& prims = meshes[m].value("primitives", json::array());
+            std::size_t targets = 0;
+            for (const json& p : prims) targets = std::max(targets, p.value("targets", json::array()).size());
+            for (const json& w : meshes[m].value("weights", json::array())) mesh.weights.push_back(w.is_number() ? w.get<double>() : 0.0);
+            mesh.weights.resize(targets, 0.0);
+            for (std::size_t k = 0; k < prims.size(); ++k) {
+                const std::string who = "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(k) + "]: ";
+                try {
+                    const int mode = prims[k].value("mode", 4);
+                    if (mode < 4 || mode > 6) {
+                        out.warnings.push_back(who + "points and lines are not drawn");
+                        continue;
+                    }
+                    mesh.primitives.push_back(primitive(r, prims[k], j, targets));
+                } catch (const std::exception& e) {
+                    out.warnings.push_back(who + e.what() + "; not drawn");
+                }
             }
-            try {
-                mesh.primitives.push_back(primitive(r, prims[k], j, targets));
-            } catch (const std::exception& e) {
-                out.warnings.push_back(who + e.what() + "; not drawn");
-            }
-        }
+        });
         out.meshes.push_back(std::move(mesh));
     }
-    const json& skins = j.value("skins", json::array());
+    const json& skins = array("skins");
     for (std::size_t s = 0; s < skins.size(); ++s) {
         RenderSkin skin;
-        for (const json& jn : skins[s].value("joints", json::array())) skin.joints.push_back(jn.is_number_integer() ? sceneIndex(jn.get<long>()) : -1);
-        skin.inverseBind.assign(skin.joints.size(), glm::dmat4(1.0));
-        if (skins[s].contains("inverseBindMatrices")) {
-            try {
-                const std::vector<double> m = r.accessor(skins[s]["inverseBindMatrices"], 16);
-                for (std::size_t k = 0; k < skin.joints.size() && (k + 1) * 16 <= m.size(); ++k)
-                    for (int c = 0; c < 16; ++c) skin.inverseBind[k][c / 4][c % 4] = m[k * 16 + static_cast<std::size_t>(c)];
-            } catch (const std::exception& e) {
-                out.warnings.push_back("skins[" + std::to_string(s) + "]: " + e.what() + "; identity inverse binds used");
+        guarded("skins[" + std::to_string(s) + "]", [&] {
+            for (const json& jn : skins[s].value("joints", json::array())) skin.joints.push_back(jn.is_number_integer() ? sceneIndex(jn.get<long>()) : -1);
+            skin.inverseBind.assign(skin.joints.size(), glm::dmat4(1.0));
+            if (skins[s].contains("inverseBindMatrices")) {
+                const std::vector<double> mats = r.accessor(skins[s]["inverseBindMatrices"], 16);
+                for (std::size_t k = 0; k < skin.joints.size() && (k + 1) * 16 <= mats.size(); ++k)
+                    for (int c = 0; c < 16; ++c) skin.inverseBind[k][c / 4][c % 4] = mats[k * 16 + static_cast<std::size_t>(c)];
             }
-        }
+        });
+        skin.inverseBind.resize(skin.joints.size(), glm::dmat4(1.0));
         out.skins.push_back(std::move(skin));
     }
-    const json& images = j.value("images", json::array());
+    const json& images = array("images");
     for (std::size_t i = 0; i < images.size(); ++i) {
-        try {
-            out.images.push_back(image(r, images[i], source));
-        } catch (const std::exception& e) {
-            out.warnings.push_back("images[" + std::to_string(i) + "]: " + e.what() + "; drawn without it");
-            out.images.emplace_back();
-        }
+        out.images.emplace_back();
+        guarded("images[" + std::to_string(i) + "]", [&] { out.images.back() = image(r, images[i], source); });
     }
-    const json& nodes = j.value("nodes", json::array());
+    const json& nodes = array("nodes");
     for (std::size_t g = 0; g < nodes.size(); ++g) {
         const int i = sceneIndex(static_cast<long>(g));
-        if (i < 0) continue;
-        const long mesh = nodes[g].value("mesh", -1L);
-        const long skin = nodes[g].value("skin", -1L);
-        if (mesh >= 0 && static_cast<std::size_t>(mesh) < out.meshes.size()) out.nodeMesh[static_cast<std::size_t>(i)] = static_cast<int>(mesh);
-        if (skin >= 0 && static_cast<std::size_t>(skin) < out.skins.size()) out.nodeSkin[static_cast<std::size_t>(i)] = static_cast<int>(skin);
+        if (i < 0 || !nodes[g].is_object()) continue;
+        guarded("nodes[" + std::to_string(g) + "]", [&] {
+            const long mesh = nodes[g].value("mesh", -1L);
+            const long skin = nodes[g].value("skin", -1L);
+            if (mesh >= 0 && static_cast<std::size_t>(mesh) < out.meshes.size()) out.nodeMesh[static_cast<std::size_t>(i)] = static_cast<int>(mesh);
+            if (skin >= 0 && static_cast<std::size_t>(skin) < out.skins.size()) out.nodeSkin[static_cast<std::size_t>(i)] = static_cast<int>(skin);
+        });
     }
     return out;
 }
