@@ -4,6 +4,8 @@
 // (glm::translate * mat4_cast * scale, glm::lookAt, glm::perspective), and for skinning the
 // glTF spec's formula (section 3.7.3.2) on the file's own accessors read with tinygltf.
 #include <QAction>
+#include <QBuffer>
+#include <QTemporaryDir>
 #include <QImage>
 #include <QtTest>
 
@@ -188,6 +190,64 @@ private slots:
             worst = std::max(worst, glm::length(want - paths[0].points[k]));
         }
         QVERIFY(worst < 1e-9);
+    }
+
+    // The base colour texture, with glTF's UV origin at the image's top-left: a quad in
+    // z = 0 whose vertex (x, y) has uv (x, 1 - y), textured with an 8x8 image of four
+    // quadrants (top-left red, top-right green, bottom-left blue, bottom-right white), shows
+    // each quadrant's colour at the matching quarter of the quad.
+    void baseColourTexture()
+    {
+        QImage texture(8, 8, QImage::Format_RGB32);
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 8; ++x)
+                texture.setPixelColor(x, y, y < 4 ? (x < 4 ? Qt::red : Qt::green) : (x < 4 ? Qt::blue : Qt::white));
+        QByteArray png;
+        QBuffer io(&png);
+        io.open(QIODevice::WriteOnly);
+        texture.save(&io, "PNG");
+        QByteArray bin;
+        const auto put = [&bin](auto v) { bin.append(reinterpret_cast<const char*>(&v), sizeof v); };
+        for (float f : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 1.f, 1.f, 0.f, 0.f, 1.f, 0.f}) put(f);   // 0..47
+        for (float f : {0.f, 1.f, 1.f, 1.f, 1.f, 0.f, 0.f, 0.f}) put(f);                       // 48..79
+        for (int i : {0, 1, 2, 0, 2, 3}) put(static_cast<std::uint16_t>(i));                                   // 80..91
+        const QString json = QStringLiteral(R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1},"indices":2,"material":0}]}],
+"materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],"textures":[{"source":0}],
+"images":[{"uri":"data:image/png;base64,%1"}],"buffers":[{"byteLength":92,"uri":"data:application/octet-stream;base64,%2"}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":32},{"buffer":0,"byteOffset":80,"byteLength":12}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+{"bufferView":1,"componentType":5126,"count":4,"type":"VEC2"},{"bufferView":2,"componentType":5123,"count":6,"type":"SCALAR"}]})")
+                                 .arg(QString::fromLatin1(png.toBase64()), QString::fromLatin1(bin.toBase64()));
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("quad.gltf"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(json.toUtf8());
+        file.close();
+        open(openDocumentFile(path.toStdString()).doc);
+        view->setShowGrid(false);
+        view->camera().yaw = 0.3;
+        view->camera().pitch = 0.2;
+        view->frameAll();
+        const QImage image = view->grabFramebuffer();
+        struct Probe {
+            double x, y;
+            const char* what;
+            bool (*ok)(const QColor&);
+        };
+        const Probe probes[] = {
+            {0.25, 0.75, "red", [](const QColor& c) { return c.red() > 100 && c.green() < c.red() / 3 && c.blue() < c.red() / 3; }},
+            {0.75, 0.75, "green", [](const QColor& c) { return c.green() > 100 && c.red() < c.green() / 3 && c.blue() < c.green() / 3; }},
+            {0.25, 0.25, "blue", [](const QColor& c) { return c.blue() > 100 && c.red() < c.blue() / 3 && c.green() < c.blue() / 3; }},
+            {0.75, 0.25, "white", [](const QColor& c) { return c.red() > 100 && std::abs(c.red() - c.green()) < 30 && std::abs(c.red() - c.blue()) < 30; }},
+        };
+        for (const Probe& p : probes) {
+            const glm::dvec2 px = projected(view->camera(), image.width(), image.height(), {p.x, p.y, 0.0});
+            const QColor c = image.pixelColor(int(px.x), int(px.y));
+            qInfo("quad (%.2f, %.2f) at pixel (%.0f, %.0f): %s, want %s", p.x, p.y, px.x, px.y, qPrintable(c.name()), p.what);
+            QVERIFY(p.ok(c));
+        }
     }
 
     // (b) The GPU's skinned positions equal linear blend skinning on the CPU within 1e-4.
