@@ -20,6 +20,10 @@ shot guide-import "$cube" --raise problemsDock --select-finding 0
 shot guide-fix "$cube" --raise problemsDock --select-finding 0 --fix-finding 0
 shot guide-dope-sheet resources/demo.kinema --clip look_around --raise dopeSheetDock
 shot guide-graph resources/demo.kinema --graph lamp_performance --raise graphDock
+# The viewport (docs/VIEWPORT.md): the dock cut out of the window.
+shot viewport-demo resources/demo.kinema --clip nod --time 0.5 --select-node head
+shot viewport-rig ../shared/assets/khronos-samples/rigged_figure.glb --time 0.6 --select-node arm_joint_R_1
+for name in viewport-demo viewport-rig; do convert $shots/$name.png -crop 1500x330+0+35 +repage $shots/$name.png; done
 if command -v xdotool >/dev/null; then
     xvfb-run -a -s "-screen 0 1600x1000x24" bash -c "
         $bin --no-recovery resources/demo.kinema & sleep 4
