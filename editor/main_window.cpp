@@ -3,6 +3,8 @@
 #include <QAction>
 #include <QDesktopServices>
 #include <QDockWidget>
+#include <QGuiApplication>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScrollArea>
@@ -84,12 +86,21 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     connect(properties_, &PropertiesPanel::edited, this, say);
     connect(keying_, &Keying::edited, this, say);
     connect(keying_, &Keying::reported, this, say);
-    // The 3D viewport above the curve editor; its gizmo keys when Auto-key is on.
-    viewport_ = new Viewport(*model_, this);
-    viewport_->setAutoKeyAction(keying_->autoKeyAction());
-    QDockWidget* viewportDock = addDock(viewport_, tr("Viewport"), QStringLiteral("viewportDock"), Qt::TopDockWidgetArea);
-    connect(viewport_, &Viewport::edited, this, say);
-    connect(viewport_, &Viewport::reported, this, say);
+    // The 3D viewport above the curve editor; its gizmo keys when Auto-key is on. The
+    // offscreen platform (the widget tests) has no GL for a QOpenGLWidget: a note instead.
+    QWidget* viewportPanel = nullptr;
+    if (QGuiApplication::platformName() == QLatin1String("offscreen") || QGuiApplication::platformName() == QLatin1String("minimal")) {
+        auto* note = new QLabel(tr("The viewport needs OpenGL, which the %1 platform has not.").arg(QGuiApplication::platformName()), this);
+        note->setAlignment(Qt::AlignCenter);
+        viewportPanel = note;
+    } else {
+        viewport_ = new Viewport(*model_, this);
+        viewport_->setAutoKeyAction(keying_->autoKeyAction());
+        connect(viewport_, &Viewport::edited, this, say);
+        connect(viewport_, &Viewport::reported, this, say);
+        viewportPanel = viewport_;
+    }
+    QDockWidget* viewportDock = addDock(viewportPanel, tr("Viewport"), QStringLiteral("viewportDock"), Qt::TopDockWidgetArea);
 
     // The default layout: the bottom area spans the window, with the dope sheet and the
     // Problems list as tabs above the timeline.
@@ -195,7 +206,7 @@ void MainWindow::applySettings(const EditorSettings& s)
     setAutosaveSeconds(s.autosaveSeconds);
     curves_->view()->setEulerInDegrees(s.eulerInDegrees);
     curves_->view()->setNavigation(s.mayaNavigation ? Navigation::Maya : Navigation::Blender);
-    viewport_->setNavigation(s.mayaNavigation ? Navigation::Maya : Navigation::Blender);
+    if (viewport_) viewport_->setNavigation(s.mayaNavigation ? Navigation::Maya : Navigation::Blender);
 }
 
 void MainWindow::resetLayout()

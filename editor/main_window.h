@@ -78,6 +78,7 @@ public:
     Outliner* outliner() const { return outliner_; }
     PropertiesPanel* propertiesPanel() const { return properties_; }
     Keying* keying() const { return keying_; }
+    // Null on a platform without OpenGL (offscreen): the dock holds a note then.
     Viewport* viewport() const { return viewport_; }
     const Recovery& recovery() const { return *recovery_; }
     // The current clip's index, or -1.

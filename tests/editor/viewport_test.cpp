@@ -4,6 +4,8 @@
 // (glm::translate * mat4_cast * scale, glm::lookAt, glm::perspective), and for skinning the
 // glTF spec's formula (section 3.7.3.2) on the file's own accessors read with tinygltf.
 #include <QAction>
+#include <QDockWidget>
+#include <QMenuBar>
 #include <QBuffer>
 #include <QTemporaryDir>
 #include <QImage>
@@ -18,6 +20,8 @@
 
 #include "demo_document.h"
 #include "editor/document_model.h"
+#include "editor/keying.h"
+#include "editor/main_window.h"
 #include "editor/viewport.h"
 #include "editor/viewport_lines.h"
 #include "io/document_file.h"
@@ -248,6 +252,25 @@ private slots:
             qInfo("quad (%.2f, %.2f) at pixel (%.0f, %.0f): %s, want %s", p.x, p.y, px.x, px.y, qPrintable(c.name()), p.what);
             QVERIFY(p.ok(c));
         }
+    }
+
+    // The main window docks the viewport as "viewportDock" (kinema --raise viewportDock),
+    // toggled from the View menu, with Animation > Auto-key driving its gizmo.
+    void dockedInTheMainWindow()
+    {
+        QTemporaryDir recovery;
+        MainWindow window(nullptr, recovery.path());
+        auto* dock = window.findChild<QDockWidget*>(QStringLiteral("viewportDock"));
+        QVERIFY(dock);
+        QVERIFY(window.viewport());
+        QCOMPARE(dock->widget(), static_cast<QWidget*>(window.viewport()));
+        bool inViewMenu = false;
+        for (QAction* menu : window.menuBar()->actions())
+            if (menu->menu())
+                for (QAction* a : menu->menu()->actions()) inViewMenu |= a == dock->toggleViewAction();
+        QVERIFY(inViewMenu);
+        QVERIFY(window.keying()->autoKeyAction()->isCheckable());
+        QVERIFY(!window.keying()->autoKeyAction()->isChecked());
     }
 
     // (b) The GPU's skinned positions equal linear blend skinning on the CPU within 1e-4.
