@@ -254,6 +254,47 @@ private slots:
         }
     }
 
+    // A rotate gizmo drag on the world X ring with Auto-key on keys the head's quaternion
+    // track at the playhead in one step, and the head's world rotation changes by a turn
+    // about world X only: new * old^-1 has no Y or Z axis component.
+    void rotateDragTurnsAboutTheRingsAxis()
+    {
+        open(test::demoDocument());
+        QAction autoKey;
+        autoKey.setCheckable(true);
+        autoKey.setChecked(true);
+        view->setAutoKeyAction(&autoKey);
+        const Document before = model->document();
+        const std::size_t clip = static_cast<std::size_t>(before.clipIndex("nod"));
+        model->setCurrentClip(before.clips[clip]->id);
+        const int head = 3;
+        model->setSelectedNodes({before.scene->nodes[head].id});
+        model->setTime(0.3);
+        view->frameAll();
+        view->setGizmoMode(GizmoMode::Rotate);
+        const auto handle = view->gizmoHandle(0);
+        QVERIFY(handle.has_value());
+        const glm::dvec3 origin(world(*before.scene, sampleClip(*before.scene, *before.clips[clip], 0.3), head)[3]);
+        const glm::dvec2 centre = projected(view->camera(), view->width(), view->height(), origin);
+        const glm::dvec2 radial = glm::normalize(glm::dvec2(handle->x(), handle->y()) - centre);
+        const QPoint from = handle->toPoint();
+        const QPoint to = from + QPoint(int(std::lround(-radial.y * 30)), int(std::lround(radial.x * 30)));
+        const std::size_t entries = model->history().size();
+        QTest::mousePress(view.get(), Qt::LeftButton, {}, from);
+        QMouseEvent move(QEvent::MouseMove, QPointF(to), view->mapToGlobal(QPointF(to)), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view.get(), &move);
+        QTest::mouseRelease(view.get(), Qt::LeftButton, {}, to);
+        QCOMPARE(model->history().size(), entries + 1);
+        const Document& after = model->document();
+        const glm::dmat4 was = world(*before.scene, sampleClip(*before.scene, *before.clips[clip], 0.3), head);
+        const glm::dmat4 now = world(*after.scene, sampleClip(*after.scene, *after.clips[clip], 0.3), head);
+        const glm::dquat turn = glm::quat_cast(glm::dmat3(now)) * glm::inverse(glm::quat_cast(glm::dmat3(was)));
+        qInfo("turn (x %.6f, y %.6f, z %.6f, w %.6f)", turn.x, turn.y, turn.z, turn.w);
+        QVERIFY(std::abs(turn.x) > 0.01);
+        QVERIFY(std::abs(turn.y) < 1e-6 && std::abs(turn.z) < 1e-6);
+        QVERIFY(glm::length(glm::dvec3(now[3]) - glm::dvec3(was[3])) < 1e-9);  // turned about its origin
+    }
+
     // The main window docks the viewport as "viewportDock" (kinema --raise viewportDock),
     // toggled from the View menu, with Animation > Auto-key driving its gizmo.
     void dockedInTheMainWindow()
