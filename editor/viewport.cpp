@@ -118,6 +118,11 @@ void Viewport::refreshAsset()
     assetScene_ = doc.scene;
     asset_ = std::make_shared<RenderAsset>(renderAsset(*doc.source, *doc.scene));
     assetUploaded_ = false;
+    // What cannot be drawn is said once, in the status bar (each names the object).
+    if (!asset_->warnings.empty()) {
+        const QString more = asset_->warnings.size() > 1 ? tr(" (and %1 more)").arg(asset_->warnings.size() - 1) : QString();
+        emit reported(tr("Viewport: %1%2").arg(QString::fromStdString(asset_->warnings.front()), more));
+    }
     // Axes a tenth of the scene's size at rest: readable on a lamp and on a city.
     std::vector<int> all(doc.scene->nodes.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
