@@ -25,6 +25,7 @@
 #include "editor/viewport.h"
 #include "editor/viewport_lines.h"
 #include "io/document_file.h"
+#include "graph/evaluate_graph.h"
 #include "model/evaluate.h"
 
 using namespace kinema;
@@ -312,6 +313,33 @@ private slots:
         QVERIFY(inViewMenu);
         QVERIFY(window.keying()->autoKeyAction()->isCheckable());
         QVERIFY(!window.keying()->autoKeyAction()->isChecked());
+    }
+
+    // With a graph current, the viewport plays the graph as export bakes it: the head's path
+    // equals GraphEvaluator's pose at every 1/30 s of the graph's natural duration.
+    void playsTheCurrentGraph()
+    {
+        open(test::demoDocument());
+        const Document& doc = model->document();
+        const int g = doc.graphIndex("lamp_performance");
+        QVERIFY(g >= 0);
+        model->setCurrentGraph(doc.graphs[static_cast<std::size_t>(g)]->id);
+        const int head = 3;
+        model->setSelectedNodes({doc.scene->nodes[head].id});
+        const GraphEvaluator eval(doc, *doc.graphs[static_cast<std::size_t>(g)]);
+        const auto& paths = view->motionPaths();
+        QCOMPARE(paths.size(), std::size_t(1));
+        const auto frames = static_cast<std::size_t>(std::floor(eval.naturalDuration() * 30 + 1e-9)) + 1;
+        QCOMPARE(paths[0].points.size(), frames);
+        double worst = 0;
+        for (std::size_t k = 0; k < frames; ++k) {
+            const glm::dvec3 want(world(*doc.scene, eval.evaluate(static_cast<double>(k) / 30), head)[3]);
+            worst = std::max(worst, glm::length(want - paths[0].points[k]));
+        }
+        QVERIFY(worst < 1e-9);
+        QVERIFY(frames > 10);
+        QVERIFY2(glm::length(paths[0].points.front() - paths[0].points[frames / 2]) > 1e-3, "the graph does not move the head");
+        QVERIFY(view->problem().isEmpty());
     }
 
     // (b) The GPU's skinned positions equal linear blend skinning on the CPU within 1e-4.
