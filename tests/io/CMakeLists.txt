@@ -23,3 +23,5 @@ kinema_test(gltf_uri_test SOURCES gltf_uri_test.cpp LIBS kinema_io)
 # three.js JSON and BVH import (docs/IMPORT.md): hand-computed slopes and keys, bad input.
 kinema_test(three_json_import_test SOURCES three_json_import_test.cpp LIBS kinema_io)
 kinema_test(bvh_import_test SOURCES bvh_import_test.cpp LIBS kinema_io)
+# What the viewport draws of a glTF (io/render_asset.h).
+kinema_test(render_asset_test SOURCES render_asset_test.cpp LIBS kinema_io TinyGLTF::TinyGLTF)
