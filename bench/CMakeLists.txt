@@ -14,7 +14,8 @@ add_executable(kinema-bench
   bind_clip.cpp
   edit_undo.cpp
   gltf_io.cpp
-  graph_bench.cpp)
+  graph_bench.cpp
+  playback.cpp)
 target_link_libraries(kinema-bench PRIVATE kinema_bench_fixtures kinema_model kinema_graph kinema_io
   benchmark::benchmark benchmark::benchmark_main kinema_warnings)
 

@@ -60,17 +60,18 @@ Scene makeScene(std::size_t nodes)
 
 namespace {
 
-Track makeCurveTrack(NodeId node, TrackKind kind, std::size_t keys, double spacing, Rng& rng)
+Track makeCurveTrack(NodeId node, TrackKind kind, std::size_t keys, double spacing, Rng& rng,
+                     Interpolation interpolation = Interpolation::Cubic)
 {
     Track track = makeTrack(node, kind);
-    for (auto& curve : track.curves) curve = makeCurve(keys, Interpolation::Cubic, spacing, rng);
+    for (auto& curve : track.curves) curve = makeCurve(keys, interpolation, spacing, rng);
     return track;
 }
 
 }  // namespace
 
 Clip makeTrsClip(const Scene& scene, std::size_t keysPerCurve, double spacing, RotationTracks rotation,
-                 std::uint64_t seed)
+                 std::uint64_t seed, Interpolation curves)
 {
     Rng rng(seed);
     Clip clip;
@@ -78,15 +79,15 @@ Clip makeTrsClip(const Scene& scene, std::size_t keysPerCurve, double spacing, R
     clip.duration = static_cast<double>(keysPerCurve - 1) * spacing;
     clip.tracks.reserve(3 * scene.nodes.size());
     for (const Node& node : scene.nodes) {
-        clip.tracks.emplace_back(makeCurveTrack(node.id, TrackKind::Translation, keysPerCurve, spacing, rng));
+        clip.tracks.emplace_back(makeCurveTrack(node.id, TrackKind::Translation, keysPerCurve, spacing, rng, curves));
         if (rotation == RotationTracks::Quaternion) {
             Track track = makeTrack(node.id, TrackKind::QuatRotation);
             track.rotation = makeQuatCurve(keysPerCurve, Interpolation::Linear, spacing, rng);
             clip.tracks.emplace_back(std::move(track));
         } else {
-            clip.tracks.emplace_back(makeCurveTrack(node.id, TrackKind::EulerRotation, keysPerCurve, spacing, rng));
+            clip.tracks.emplace_back(makeCurveTrack(node.id, TrackKind::EulerRotation, keysPerCurve, spacing, rng, curves));
         }
-        clip.tracks.emplace_back(makeCurveTrack(node.id, TrackKind::Scale, keysPerCurve, spacing, rng));
+        clip.tracks.emplace_back(makeCurveTrack(node.id, TrackKind::Scale, keysPerCurve, spacing, rng, curves));
     }
     return clip;
 }

@@ -30,10 +30,10 @@ Scene makeScene(std::size_t nodes);
 enum class RotationTracks { Quaternion, Euler };
 
 // Translation, rotation and scale tracks for every node of `scene`, each curve with
-// `keysPerCurve` cubic keys (quaternion curves LINEAR, Euler curves cubic in XYZ order).
-// duration = the last key time.
+// `keysPerCurve` keys (quaternion curves LINEAR; translation, scale and Euler curves
+// `curves`, Euler in XYZ order). duration = the last key time.
 Clip makeTrsClip(const Scene& scene, std::size_t keysPerCurve, double spacing, RotationTracks rotation,
-                 std::uint64_t seed);
+                 std::uint64_t seed, Interpolation curves = Interpolation::Cubic);
 
 // `clips` clips, each animating every node of an `nodes`-node scene with ten curves per
 // node (translation, Euler rotation, scale, and a ".material.opacity" property) of

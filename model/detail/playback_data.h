@@ -1,0 +1,76 @@
+#pragma once
+// The layout behind model/playback.h.
+//
+// A channel's records, j = 0 .. keyCount: j = 0 holds the first key (before t_0),
+// j = k + 1 is segment k (from t_k), j = keyCount holds the last key (from t_n-1).
+// Record payloads:
+//   Poly (lanes L): t_k, 1 / (t_k+1 - t_k), cubic (0: every c2 and c3 is 0), then
+//     c0 c1 c2 c3 per lane; a hold has t_k = 0 and 1 / (t_k+1 - t_k) = 0.
+//   Slerp: t_k, 1 / (t_k+1 - t_k), a (4), c (4), theta, lerp (1: normalise(a + s c)).
+// The stream lists the records j >= 1 of every channel by start time (ties in channel,
+// then segment order), so the latest started record of a channel is its current one.
+#include <cstdint>
+#include <vector>
+
+#include "model/rotation.h"
+
+namespace kinema::detail {
+
+enum class PlaybackMode : std::uint8_t { Poly, Slerp };
+
+struct PlaybackChannel {
+    PlaybackMode mode = PlaybackMode::Poly;
+    std::uint32_t lanes = 1;      // Poly: lanes from `slot`; Slerp: 1 quaternion
+    std::uint32_t slot = 0;       // Poly: first lane; Slerp: index of the quaternion
+    std::uint32_t firstKey = 0;   // into times and lookup
+    std::uint32_t keyCount = 0;   // 0: a constant (only record 0)
+    std::uint32_t firstRecord = 0;  // into recordData: keyCount + 1 records
+    double lookupScale = 0;       // lookup entries per second
+};
+
+struct PlaybackEuler {
+    std::uint32_t angles = 0;  // first of 3 poly lanes: x, y, z
+    std::uint32_t out = 0;     // value slot of the quaternion
+    EulerOrder order = EulerOrder::XYZ;
+};
+
+// A keyed, bound translation, rotation or scale track, for applyPlayback's loop.
+struct PlaybackApply {
+    std::uint32_t node = 0;
+    std::uint32_t offset = 0;
+    std::uint32_t kind = 0;  // 0 translation, 1 rotation, 2 scale
+};
+
+struct PlaybackData {
+    std::vector<PlaybackChannel> channels;
+    std::vector<double> times;            // each channel's key times
+    std::vector<std::uint32_t> lookup;    // per key interval: the segment its start is in
+    std::vector<double> payload;          // record payloads, stream records in stream order
+    std::vector<std::uint32_t> recordData;  // per channel record: offset into payload
+    struct StreamRecord {
+        std::uint32_t data = 0;     // offset into payload
+        std::uint32_t channel = 0;
+    };
+    std::vector<double> streamStart;      // the stream's records: start time, ascending
+    std::vector<StreamRecord> stream;
+    // Channel indices by shape, ascending, so that evaluation reads each shape's current
+    // records in payload order.
+    std::vector<std::uint32_t> poly1, poly3, polyOther, slerp;
+    std::vector<std::uint32_t> normalise;   // first lanes of cubic quaternions
+    std::vector<PlaybackEuler> euler;
+    std::vector<PlaybackApply> applyTrs;
+    std::vector<std::uint32_t> applyOther;  // indices of the other keyed, bound tracks
+    std::uint32_t polyLanes = 0;   // value slots [0, polyLanes)
+    std::uint32_t slerps = 0;      // then 4 slots per slerped quaternion
+    std::uint32_t valueCount = 0;  // then 4 per Euler track's quaternion
+};
+
+// A context's cursor: where each channel's current record is.
+struct PlaybackState {
+    double time = 0;
+    bool seeked = false;
+    std::size_t next = 0;  // the first stream record not started at `time`
+    std::vector<std::uint32_t> current;  // per channel: offset of its record in payload
+};
+
+}  // namespace kinema::detail

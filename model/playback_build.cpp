@@ -1,0 +1,408 @@
+// The builder of model/playback.h: a clip's curves as channels of records, and the
+// records as one stream in start-time order (model/detail/playback_data.h).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include "model/detail/playback_data.h"
+#include "model/playback.h"
+
+namespace kinema {
+
+namespace {
+
+using detail::PlaybackChannel;
+using detail::PlaybackData;
+using detail::PlaybackMode;
+
+std::uint32_t narrow(std::size_t n)
+{
+    if (n > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("clip too large to play");
+    return static_cast<std::uint32_t>(n);
+}
+
+bool sameTimes(const Curve& a, const Curve& b)
+{
+    if (a.keys.size() != b.keys.size()) return false;
+    for (std::size_t k = 0; k < a.keys.size(); ++k)
+        if (a.keys[k].time != b.keys[k].time) return false;
+    return true;
+}
+
+// Cubic coefficients in s of segment k (glTF 2.0 Appendix C's Hermite expanded: the
+// tangents scale by t_d).
+void appendSegment(const std::vector<Key>& keys, std::size_t k, std::vector<double>& out)
+{
+    const Key& a = keys[k];
+    const Key& b = keys[k + 1];
+    switch (a.interpolation) {
+    case Interpolation::Constant: out.insert(out.end(), {a.value, 0.0, 0.0, 0.0}); return;
+    case Interpolation::Linear: out.insert(out.end(), {a.value, b.value - a.value, 0.0, 0.0}); return;
+    case Interpolation::Cubic: {
+        const double td = b.time - a.time;
+        const double m0 = a.outSlope * td, m1 = b.inSlope * td;
+        out.insert(out.end(), {a.value, m0, 3 * (b.value - a.value) - 2 * m0 - m1, 2 * (a.value - b.value) + m0 + m1});
+        return;
+    }
+    }
+}
+
+void appendHermite(double v0, double outTangent, double v1, double inTangent, double td, std::vector<double>& out)
+{
+    const double m0 = outTangent * td, m1 = inTangent * td;
+    out.insert(out.end(), {v0, m0, 3 * (v1 - v0) - 2 * m0 - m1, 2 * (v0 - v1) + m0 + m1});
+}
+
+void appendQuat(const Quat& q, std::vector<double>& out) { out.insert(out.end(), {q.x, q.y, q.z, q.w}); }
+double component(const Quat& q, int i) { return i == 0 ? q.x : i == 1 ? q.y : i == 2 ? q.z : q.w; }
+
+// A record holding q: theta 0 gives a cos 0 + c sin 0 = a, unnormalised as three.js
+// holds the end keys (and slerpFlat returns a when a == b).
+void appendSlerpHold(const Quat& q, std::vector<double>& out)
+{
+    out.insert(out.end(), {0.0, 0.0});
+    appendQuat(q, out);
+    out.insert(out.end(), {0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+}
+
+// three.js slerpFlat(a, b, s): the shortest way; lerp and normalise at a dot of 0.9995.
+void appendSlerpSegment(double t0, double t1, const Quat& a, const Quat& b, std::vector<double>& out)
+{
+    if (a == b) {
+        appendSlerpHold(a, out);
+        return;
+    }
+    out.insert(out.end(), {t0, 1 / (t1 - t0)});
+    appendQuat(a, out);
+    Quat q1 = b;
+    double cosine = dot(a, q1);
+    if (cosine < 0) {
+        q1 = -q1;
+        cosine = -cosine;
+    }
+    if (cosine < 0.9995) {
+        const double theta = std::acos(cosine);
+        appendQuat((q1 + a * -cosine) * (1 / std::sin(theta)), out);
+        out.insert(out.end(), {theta, 0.0});
+        return;
+    }
+    appendQuat(q1 + -a, out);
+    out.insert(out.end(), {0.0, 1.0});
+}
+
+struct Record {
+    double start = 0;
+    std::uint32_t channel = 0;
+    std::uint32_t data = 0;  // into the unsorted payload
+};
+
+class Builder {
+public:
+    PlaybackData d;
+    std::vector<double> payload;  // in channel order; sorted into d.payload by finish()
+    std::vector<Record> records;  // every record j >= 1, in channel order
+
+    std::uint32_t allocateLanes(std::size_t n)
+    {
+        const std::uint32_t first = d.polyLanes;
+        d.polyLanes = narrow(d.polyLanes + n);
+        return first;
+    }
+
+    void constant(std::uint32_t lane, double value)
+    {
+        begin(PlaybackMode::Poly, 1, lane, 0);
+        d.recordData.push_back(narrow(payload.size()));
+        payload.insert(payload.end(), {0.0, 0.0, 0.0, value, 0.0, 0.0, 0.0});
+    }
+
+    // Scalar curves on consecutive lanes from `lane`; empty ones hold `fallback`.
+    void scalars(const std::vector<const Curve*>& curves, const std::vector<double>& fallback, std::uint32_t lane)
+    {
+        for (std::size_t i = 0; i < curves.size();) {
+            if (curves[i]->keys.empty()) {
+                constant(narrow(lane + i), fallback[i]);
+                ++i;
+                continue;
+            }
+            std::size_t end = i + 1;
+            while (end < curves.size() && !curves[end]->keys.empty() && sameTimes(*curves[i], *curves[end])) ++end;
+            poly(curves, i, end, narrow(lane + i));
+            i = end;
+        }
+    }
+
+    // A quaternion curve: LINEAR slerps; CUBICSPLINE is 4 Hermite lanes, normalised;
+    // STEP is 4 constant lanes.
+    void quat(const QuatCurve& curve, std::uint32_t slerpIndex, std::uint32_t lane)
+    {
+        const auto& keys = curve.keys;
+        const bool slerp = curve.interpolation == Interpolation::Linear;
+        PlaybackChannel& ch = begin(slerp ? PlaybackMode::Slerp : PlaybackMode::Poly, slerp ? 1 : 4,
+                                    slerp ? slerpIndex : lane, keys.size());
+        const std::uint32_t c = narrow(d.channels.size() - 1);
+        for (const QuatKey& k : keys) d.times.push_back(k.time);
+        auto hold = [&](const Quat& q) {
+            if (slerp) return appendSlerpHold(q, payload);
+            payload.insert(payload.end(), {0.0, 0.0, 0.0});
+            for (int l = 0; l < 4; ++l) payload.insert(payload.end(), {component(q, l), 0.0, 0.0, 0.0});
+        };
+        record(c, -1, [&] { hold(keys.front().value); });
+        for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+            const QuatKey& a = keys[k];
+            const QuatKey& b = keys[k + 1];
+            record(c, a.time, [&] {
+                if (slerp) return appendSlerpSegment(a.time, b.time, a.value, b.value, payload);
+                const double td = b.time - a.time;
+                const std::size_t header = payload.size();
+                payload.insert(payload.end(), {a.time, 1 / td, 0.0});
+                for (int l = 0; l < 4; ++l) {
+                    if (curve.interpolation == Interpolation::Constant)
+                        payload.insert(payload.end(), {component(a.value, l), 0.0, 0.0, 0.0});
+                    else
+                        appendHermite(component(a.value, l), component(a.outTangent, l), component(b.value, l),
+                                      component(b.inTangent, l), td, payload);
+                }
+                markCubic(header, 4);
+            });
+        }
+        record(c, keys.back().time, [&] { hold(keys.back().value); });
+        finishLookup(ch);
+        if (curve.interpolation == Interpolation::Cubic) d.normalise.push_back(lane);
+    }
+
+    // Sorts the records by start into the stream, payloads with them; records j = 0
+    // (never in the stream) go after it.
+    PlaybackData finish()
+    {
+        std::vector<std::size_t> order(records.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return records[a].start < records[b].start; });
+        std::vector<std::uint32_t> moved(payload.size() + 1, 0);  // old payload offset -> new
+        d.payload.reserve(payload.size());
+        auto move = [&](std::uint32_t from, std::size_t size) {
+            moved[from] = narrow(d.payload.size());
+            d.payload.insert(d.payload.end(), payload.begin() + from, payload.begin() + static_cast<std::ptrdiff_t>(from + size));
+        };
+        for (std::size_t i : order) {
+            const Record& r = records[i];
+            d.streamStart.push_back(r.start);
+            d.stream.push_back({narrow(d.payload.size()), r.channel});
+            move(r.data, recordSize(d.channels[r.channel]));
+        }
+        for (const PlaybackChannel& ch : d.channels) move(d.recordData[ch.firstRecord], recordSize(ch));
+        for (std::uint32_t& offset : d.recordData) offset = moved[offset];
+        for (std::uint32_t c = 0; c < d.channels.size(); ++c) {
+            const PlaybackChannel& ch = d.channels[c];
+            auto& shape = ch.mode == PlaybackMode::Slerp ? d.slerp : ch.lanes == 1 ? d.poly1 : ch.lanes == 3 ? d.poly3 : d.polyOther;
+            shape.push_back(c);
+        }
+        return std::move(d);
+    }
+
+private:
+    static std::size_t recordSize(const PlaybackChannel& ch)
+    {
+        return ch.mode == PlaybackMode::Slerp ? 12 : 3 + 4 * std::size_t{ch.lanes};
+    }
+
+    // A poly record's third header value: 1 when some lane has a square or cube term, so
+    // that linear and constant segments skip them.
+    void markCubic(std::size_t header, std::size_t lanes)
+    {
+        for (std::size_t l = 0; l < lanes; ++l) {
+            const double* k = payload.data() + header + 3 + 4 * l;
+            if (k[2] != 0 || k[3] != 0) payload[header + 2] = 1;
+        }
+    }
+
+    PlaybackChannel& begin(PlaybackMode mode, std::size_t lanes, std::uint32_t slot, std::size_t keyCount)
+    {
+        PlaybackChannel ch;
+        ch.mode = mode;
+        ch.lanes = narrow(lanes);
+        ch.slot = slot;
+        ch.firstKey = narrow(d.times.size());
+        ch.keyCount = narrow(keyCount);
+        ch.firstRecord = narrow(d.recordData.size());
+        d.channels.push_back(ch);
+        return d.channels.back();
+    }
+
+    // Record j of channel c: j = 0 (start -1 is a marker, never streamed) or a streamed one.
+    template <class Append>
+    void record(std::uint32_t c, double start, Append append)
+    {
+        const std::uint32_t offset = narrow(payload.size());
+        append();
+        const bool first = d.recordData.size() == d.channels[c].firstRecord;
+        d.recordData.push_back(offset);
+        if (!first) records.push_back({start, c, offset});
+    }
+
+    void poly(const std::vector<const Curve*>& curves, std::size_t first, std::size_t end, std::uint32_t lane)
+    {
+        const auto& keys = curves[first]->keys;
+        PlaybackChannel& ch = begin(PlaybackMode::Poly, end - first, lane, keys.size());
+        const std::uint32_t c = narrow(d.channels.size() - 1);
+        for (const Key& k : keys) d.times.push_back(k.time);
+        auto hold = [&](bool last) {
+            payload.insert(payload.end(), {0.0, 0.0, 0.0});
+            for (std::size_t i = first; i < end; ++i)
+                payload.insert(payload.end(), {last ? curves[i]->keys.back().value : curves[i]->keys.front().value, 0.0, 0.0, 0.0});
+        };
+        record(c, -1, [&] { hold(false); });
+        for (std::size_t k = 0; k + 1 < keys.size(); ++k)
+            record(c, keys[k].time, [&] {
+                const std::size_t header = payload.size();
+                payload.insert(payload.end(), {keys[k].time, 1 / (keys[k + 1].time - keys[k].time), 0.0});
+                for (std::size_t i = first; i < end; ++i) appendSegment(curves[i]->keys, k, payload);
+                markCubic(header, end - first);
+            });
+        record(c, keys.back().time, [&] { hold(true); });
+        finishLookup(ch);
+    }
+
+    // One lookup entry per key interval: the segment holding the entry's start time.
+    void finishLookup(PlaybackChannel& ch)
+    {
+        const double* t = d.times.data() + ch.firstKey;
+        const std::size_t n = ch.keyCount;
+        const std::size_t entries = n > 1 ? n - 1 : 1;
+        const double span = t[n - 1] - t[0];
+        const double scale = static_cast<double>(entries) / span;
+        ch.lookupScale = span > 0 && std::isfinite(scale) ? scale : 0.0;
+        std::size_t k = 0;
+        for (std::size_t e = 0; e < n; ++e) {
+            if (ch.lookupScale > 0) {
+                const double start = t[0] + static_cast<double>(std::min(e, entries)) / ch.lookupScale;
+                while (k + 2 < n && t[k + 1] <= start) ++k;
+            }
+            d.lookup.push_back(narrow(k));
+        }
+    }
+};
+
+double restWeight(const Node* node, std::size_t i)
+{
+    return node && i < node->weights.size() ? node->weights[i] : 0.0;
+}
+
+}  // namespace
+
+PlaybackClip::PlaybackClip() : data_(std::make_shared<PlaybackData>()) {}
+
+std::size_t PlaybackClip::valueCount() const { return data_->valueCount; }
+std::size_t PlaybackClip::channelCount() const { return data_->channels.size(); }
+
+PlaybackClip::PlaybackClip(const Scene& scene, const Clip& clip)
+{
+    Builder b;
+    const NodeLookup nodes(scene);
+    enum class Space { Lanes, Slerps, Euler };
+    std::vector<Space> spaces;
+    tracks_.reserve(clip.tracks.size());
+    for (const auto& trackCow : clip.tracks) {
+        const Track& track = *trackCow;
+        PlaybackTrack pt;
+        pt.kind = track.kind;
+        pt.node = nodes.indexOf(track.node);
+        pt.keyed = track.keyCount() > 0 || track.kind == TrackKind::Weights || track.kind == TrackKind::Property;
+        const Node* node = pt.node >= 0 ? &scene.nodes[static_cast<std::size_t>(pt.node)] : nullptr;
+        const Node rest = node ? *node : Node{};
+        std::vector<const Curve*> curves;
+        for (const auto& c : track.curves) curves.push_back(&*c);
+        Space space = Space::Lanes;
+        switch (track.kind) {
+        case TrackKind::Translation:
+        case TrackKind::Scale: {
+            pt.size = 3;
+            const glm::dvec3 r = track.kind == TrackKind::Scale ? rest.scale : rest.translation;
+            pt.offset = b.allocateLanes(3);
+            if (curves.size() < 3) {  // evaluate3's rule: such a track holds the rest value
+                for (std::uint32_t i = 0; i < 3; ++i) b.constant(pt.offset + i, r[static_cast<int>(i)]);
+            } else {
+                curves.resize(3);
+                b.scalars(curves, {r.x, r.y, r.z}, pt.offset);
+            }
+            break;
+        }
+        case TrackKind::QuatRotation:
+            pt.size = 4;
+            if (track.rotation->keys.empty()) {
+                pt.offset = b.allocateLanes(4);
+                for (std::uint32_t i = 0; i < 4; ++i) b.constant(pt.offset + i, component(rest.rotation, static_cast<int>(i)));
+            } else if (track.rotation->interpolation == Interpolation::Linear) {
+                space = Space::Slerps;
+                pt.offset = b.d.slerps++;
+                b.quat(*track.rotation, pt.offset, 0);
+            } else {
+                pt.offset = b.allocateLanes(4);
+                b.quat(*track.rotation, 0, pt.offset);
+            }
+            break;
+        case TrackKind::EulerRotation: {
+            pt.size = 4;
+            // rotationAt's rule: a missing component takes the rest rotation's angle.
+            const glm::dvec3 restAngles = eulerFromQuat(rest.rotation, track.order);
+            const std::uint32_t angles = b.allocateLanes(3);
+            if (curves.size() < 3) {
+                for (std::uint32_t i = 0; i < 3; ++i) b.constant(angles + i, restAngles[static_cast<int>(i)]);
+            } else {
+                curves.resize(3);
+                b.scalars(curves, {restAngles.x, restAngles.y, restAngles.z}, angles);
+            }
+            space = Space::Euler;
+            pt.offset = narrow(b.d.euler.size());
+            b.d.euler.push_back({angles, 0, track.order});
+            break;
+        }
+        case TrackKind::Weights: {
+            pt.size = narrow(curves.size());
+            pt.offset = b.allocateLanes(curves.size());
+            std::vector<double> fallback;
+            for (std::size_t i = 0; i < curves.size(); ++i) fallback.push_back(restWeight(node, i));
+            b.scalars(curves, fallback, pt.offset);
+            break;
+        }
+        case TrackKind::Property:
+            pt.size = curves.empty() ? 0 : 1;  // applyTrack leaves a property with no curve alone
+            pt.property = track.property;
+            pt.offset = b.allocateLanes(pt.size);
+            if (!curves.empty()) {
+                curves.resize(1);
+                b.scalars(curves, {0.0}, pt.offset);
+            }
+            break;
+        }
+        spaces.push_back(space);
+        tracks_.push_back(std::move(pt));
+    }
+    // Value slots: the lanes, then the slerped quaternions, then the Euler tracks'.
+    PlaybackData& d = b.d;
+    const std::uint32_t eulerBase = narrow(d.polyLanes + 4 * std::size_t{d.slerps});
+    for (std::size_t i = 0; i < tracks_.size(); ++i) {
+        if (spaces[i] == Space::Slerps) tracks_[i].offset = d.polyLanes + 4 * tracks_[i].offset;
+        if (spaces[i] == Space::Euler) {
+            d.euler[tracks_[i].offset].out = eulerBase + 4 * tracks_[i].offset;
+            tracks_[i].offset = eulerBase + 4 * tracks_[i].offset;
+        }
+    }
+    d.valueCount = narrow(eulerBase + 4 * d.euler.size());
+    for (std::size_t i = 0; i < tracks_.size(); ++i) {
+        const PlaybackTrack& t = tracks_[i];
+        if (t.node < 0 || t.size == 0 || !t.keyed) continue;
+        const bool rotation = t.kind == TrackKind::QuatRotation || t.kind == TrackKind::EulerRotation;
+        if (t.kind == TrackKind::Translation || t.kind == TrackKind::Scale || rotation)
+            d.applyTrs.push_back({static_cast<std::uint32_t>(t.node), t.offset,
+                                  rotation ? 1u : t.kind == TrackKind::Scale ? 2u : 0u});
+        else
+            d.applyOther.push_back(narrow(i));
+    }
+    data_ = std::make_shared<PlaybackData>(b.finish());
+}
+
+}  // namespace kinema
