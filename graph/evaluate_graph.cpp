@@ -17,14 +17,8 @@ std::size_t inputIndex(const BlendGraph& g, std::size_t node, int port)
     return static_cast<std::size_t>(g.indexOf(e->fromNode));  // validated: present
 }
 
-glm::dvec3 value3(const Track& track, double t, const glm::dvec3& rest)
-{
-    if (track.curves.size() < 3) return rest;
-    return {evaluate(*track.curves[0], t, rest.x), evaluate(*track.curves[1], t, rest.y),
-            evaluate(*track.curves[2], t, rest.z)};
-}
-
-double restWeight(const NodePose& rest, std::size_t i) { return i < rest.weights.size() ? rest.weights[i] : 0.0; }
+glm::dvec3 vec3At(const double* v) { return {v[0], v[1], v[2]}; }
+Quat quatAt(const double* v) { return {v[0], v[1], v[2], v[3]}; }
 
 // Scene indices selected by a mask: each entry's node, and with `subtree` its descendants.
 std::vector<char> maskSet(const Scene& scene, const MaskNode& mask)
@@ -89,6 +83,13 @@ GraphEvaluator::GraphEvaluator(const Document& doc, const BlendGraph& graph) : d
         if (std::holds_alternative<OutputNode>(graph_.nodes[i].params)) buildPaths(inputIndex(graph_, i, 0), {});
 }
 
+const PlaybackClip& GraphEvaluator::playbackOf(std::size_t clip)
+{
+    auto it = playback_.find(clip);
+    if (it == playback_.end()) it = playback_.emplace(clip, PlaybackClip(*doc_.scene, *doc_.clips[clip])).first;
+    return it->second;
+}
+
 void GraphEvaluator::buildPaths(std::size_t node, GraphPath context)
 {
     const GraphNodeParams& params = graph_.nodes[node].params;
@@ -136,20 +137,20 @@ void GraphEvaluator::buildPaths(std::size_t node, GraphPath context)
         p.duration = clipNode->trim ? clipNode->trim->end - clipNode->trim->start : playDuration(clip);
         p.trimStart = clipNode->trim ? clipNode->trim->start : 0.0;
         p.binding = bindClip(*doc_.scene, clip);
+        p.playback = playbackOf(p.clip);
         if (p.additive) {
             // makeClipAdditive: the reference is each track's value at the reference time
             // (its end keys outside them), for the rest pose where a curve has no keys.
-            for (std::size_t k = 0; k < clip.tracks.size(); ++k) {
-                const Track& track = *clip.tracks[k];
-                const int n = p.binding.nodeIndex[k];
-                const NodePose rest = n >= 0 ? rest_.nodes[static_cast<std::size_t>(n)] : NodePose{};
-                const double rt = p.referenceTime;
-                p.refVec.push_back(track.kind == TrackKind::Scale ? value3(track, rt, rest.scale) : value3(track, rt, rest.translation));
-                p.refQuatInverse.push_back(conjugate(normalize(rotationAt(track, rt, rest.rotation))));
-                std::vector<double> scalars;
-                for (std::size_t i = 0; i < track.curves.size(); ++i)
-                    scalars.push_back(kinema::evaluate(*track.curves[i], rt, track.kind == TrackKind::Weights ? restWeight(rest, i) : 0.0));
-                p.refScalars.push_back(std::move(scalars));
+            PlaybackContext reference;
+            const double* v = samplePlayback(p.playback, p.referenceTime, reference);
+            for (const PlaybackTrack& track : p.playback.tracks()) {
+                const double* x = v + track.offset;
+                const bool vector = track.kind == TrackKind::Translation || track.kind == TrackKind::Scale;
+                const bool rotation = track.kind == TrackKind::QuatRotation || track.kind == TrackKind::EulerRotation;
+                p.refVec.push_back(vector ? vec3At(x) : glm::dvec3(0.0));
+                p.refQuatInverse.push_back(rotation ? conjugate(normalize(quatAt(x))) : Quat{});
+                // Weights and a property: one reference per value.
+                p.refScalars.emplace_back(vector || rotation ? x + track.size : x, x + track.size);
             }
         }
         paths_.push_back(std::move(p));
@@ -258,61 +259,55 @@ void GraphEvaluator::evaluate(double t, GraphScratch& s, Pose& out) const
     for (auto& w : s.weights) w.clear();
     for (auto& p : s.properties) p.clear();
 
-    for (const GraphPath& p : paths_) {
+    if (s.playback.size() != paths_.size()) s.playback.resize(paths_.size());
+    for (std::size_t pi = 0; pi < paths_.size(); ++pi) {
+        const GraphPath& p = paths_[pi];
         const double w = pathWeight(p, t);
         if (w == 0) continue;  // the mixer skips actions of weight 0
-        const double c = pathClipTime(p, t);
-        const Clip& clip = *doc_.clips[p.clip];
-        for (std::size_t k = 0; k < clip.tracks.size(); ++k) {
-            const int ni = p.binding.nodeIndex[k];
-            if (ni < 0) continue;
-            const auto i = static_cast<std::size_t>(ni);
+        const double* values = samplePlayback(p.playback, pathClipTime(p, t), s.playback[pi]);
+        const auto& tracks = p.playback.tracks();
+        for (std::size_t k = 0; k < tracks.size(); ++k) {
+            const PlaybackTrack& track = tracks[k];
+            if (track.node < 0 || track.size == 0) continue;
+            const auto i = static_cast<std::size_t>(track.node);
             if (!p.mask.empty() && !p.mask[i]) continue;
-            const Track& track = *clip.tracks[k];
-            const NodePose& rest = rest_.nodes[i];
+            const double* x = values + track.offset;
             switch (track.kind) {
             case TrackKind::Translation:
             case TrackKind::Scale: {
-                const bool isScale = track.kind == TrackKind::Scale;
-                const glm::dvec3 v = value3(track, c, isScale ? rest.scale : rest.translation);
-                MixedVec3& m = isScale ? s.scale[i] : s.translation[i];
+                MixedVec3& m = track.kind == TrackKind::Scale ? s.scale[i] : s.translation[i];
                 if (p.additive)
-                    accumulateAdditive(m, v - p.refVec[k], w);
+                    accumulateAdditive(m, vec3At(x) - p.refVec[k], w);
                 else
-                    accumulate(m, v, w);
+                    accumulate(m, vec3At(x), w);
                 break;
             }
             case TrackKind::EulerRotation:
-            case TrackKind::QuatRotation: {
-                const Quat q = rotationAt(track, c, rest.rotation);
+            case TrackKind::QuatRotation:
                 if (p.additive)
-                    accumulateAdditive(s.rotation[i], multiply(p.refQuatInverse[k], q), w);
+                    accumulateAdditive(s.rotation[i], multiply(p.refQuatInverse[k], quatAt(x)), w);
                 else
-                    accumulate(s.rotation[i], q, w);
+                    accumulate(s.rotation[i], quatAt(x), w);
                 break;
-            }
             case TrackKind::Weights: {
                 auto& ws = s.weights[i];
-                if (ws.size() < track.curves.size()) ws.resize(track.curves.size());
-                for (std::size_t j = 0; j < track.curves.size(); ++j) {
-                    const double v = kinema::evaluate(*track.curves[j], c, restWeight(rest, j));
+                if (ws.size() < track.size) ws.resize(track.size);
+                for (std::size_t j = 0; j < track.size; ++j) {
                     if (p.additive)
-                        accumulateAdditive(ws[j], v - p.refScalars[k][j], w);
+                        accumulateAdditive(ws[j], x[j] - p.refScalars[k][j], w);
                     else
-                        accumulate(ws[j], v, w);
+                        accumulate(ws[j], x[j], w);
                 }
                 break;
             }
             case TrackKind::Property: {
-                if (track.curves.empty()) break;
                 auto& props = s.properties[i];
                 auto it = std::find_if(props.begin(), props.end(), [&](const auto& e) { return e.first == track.property; });
                 if (it == props.end()) it = props.insert(props.end(), {track.property, MixedScalar{}});
-                const double v = kinema::evaluate(*track.curves[0], c, 0.0);
                 if (p.additive)
-                    accumulateAdditive(it->second, v - p.refScalars[k][0], w);
+                    accumulateAdditive(it->second, x[0] - p.refScalars[k][0], w);
                 else
-                    accumulate(it->second, v, w);
+                    accumulate(it->second, x[0], w);
                 break;
             }
             }

@@ -10,8 +10,11 @@
 // values per property as PropertyMixer does (graph/mix.h), filling with the rest pose
 // where the weights sum below 1 and adding the additive ones last.
 //
-// evaluate() is const and pure; its working buffers are the caller's GraphScratch.
+// evaluate() is const and pure; its working buffers, and each path's playback cursors,
+// are the caller's GraphScratch. Tracks are sampled by the playback runtime
+// (model/playback.h), whose value for a curve without keys is the rest value.
 #include <cstddef>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,11 +23,13 @@
 #include "model/blend_graph.h"
 #include "model/document.h"
 #include "model/evaluate.h"
+#include "model/playback.h"
 #include "model/pose.h"
 
 namespace kinema {
 
 struct GraphScratch {
+    std::vector<PlaybackContext> playback;  // one per path: its clip's cursors
     std::vector<MixedVec3> translation, scale;
     std::vector<MixedQuat> rotation;
     std::vector<std::vector<MixedScalar>> weights;
@@ -54,6 +59,7 @@ struct GraphPath {
     double duration = 0;       // the played span: trimmed length or the clip's three.js duration
     double trimStart = 0;
     ClipBinding binding;
+    PlaybackClip playback;                    // the clip's runtime form (model/playback.h)
     std::vector<glm::dvec3> refVec;           // per track, additive translation/scale reference
     std::vector<Quat> refQuatInverse;         // per track, conj(normalize(reference rotation))
     std::vector<std::vector<double>> refScalars;  // per track, weights/property reference
@@ -86,11 +92,14 @@ public:
 
 private:
     void buildPaths(std::size_t node, GraphPath context);
+    // Each clip's runtime form, built once however many paths play it.
+    const PlaybackClip& playbackOf(std::size_t clip);
 
     Document doc_;
     BlendGraph graph_;
     Pose rest_;
     std::vector<GraphPath> paths_;
+    std::map<std::size_t, PlaybackClip> playback_;
 };
 
 }  // namespace kinema

@@ -1,6 +1,7 @@
 // The builder of model/playback.h: a clip's curves as channels of records, and the
 // records as one stream in start-time order (model/detail/playback_data.h).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -293,7 +294,7 @@ double restWeight(const Node* node, std::size_t i)
 
 }  // namespace
 
-PlaybackClip::PlaybackClip() : data_(std::make_shared<PlaybackData>()) {}
+PlaybackClip::PlaybackClip() : data_(std::make_shared<PlaybackData>()) {}  // built 0: no channels
 
 std::size_t PlaybackClip::valueCount() const { return data_->valueCount; }
 std::size_t PlaybackClip::channelCount() const { return data_->channels.size(); }
@@ -402,6 +403,8 @@ PlaybackClip::PlaybackClip(const Scene& scene, const Clip& clip)
         else
             d.applyOther.push_back(narrow(i));
     }
+    static std::atomic<std::uint64_t> builds{0};
+    b.d.built = ++builds;
     data_ = std::make_shared<PlaybackData>(b.finish());
 }
 

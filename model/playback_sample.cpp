@@ -26,6 +26,7 @@ void resize(const PlaybackData& d, PlaybackState& s, std::vector<double>& values
     s.current.assign(d.channels.size(), 0);
     values.assign(d.valueCount, 0.0);
     s.seeked = false;
+    s.built = d.built;
 }
 
 // The record of channel ch in effect at t (model/detail/playback_data.h numbers them).
@@ -157,7 +158,7 @@ const double* samplePlayback(const PlaybackClip& clip, double t, PlaybackContext
 {
     const PlaybackData& d = clip.data();
     PlaybackState& s = context.state();
-    if (s.current.size() != d.channels.size() || context.values.size() != d.valueCount) resize(d, s, context.values);
+    if (s.built != d.built || context.values.size() != d.valueCount) resize(d, s, context.values);
     advance(d, t, s);
     double* values = context.values.data();
     evaluatePoly<1>(d, s, d.poly1, t, values);

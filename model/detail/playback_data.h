@@ -42,6 +42,7 @@ struct PlaybackApply {
 };
 
 struct PlaybackData {
+    std::uint64_t built = 0;  // unique per built clip (so a context never trusts stale cursors)
     std::vector<PlaybackChannel> channels;
     std::vector<double> times;            // each channel's key times
     std::vector<std::uint32_t> lookup;    // per key interval: the segment its start is in
@@ -67,6 +68,7 @@ struct PlaybackData {
 
 // A context's cursor: where each channel's current record is.
 struct PlaybackState {
+    std::uint64_t built = 0;  // PlaybackData::built of the clip the cursors are for
     double time = 0;
     bool seeked = false;
     std::size_t next = 0;  // the first stream record not started at `time`

@@ -148,6 +148,30 @@ TEST(GraphAdditive, LayerIsADifferenceAgainstItsReferenceFrame)
     }
 }
 
+TEST(GraphAdditive, PropertyAndMorphWeightLayersAddTheirDifference)
+{
+    // layer "fade": opacity 0.2 -> 1.0 and morph weight 0 -> 1 over 2 s, reference t = 0
+    // (0.2 and 0). Neither is in the base, so each starts from its rest value (opacity 0,
+    // the node has no weights: 0). At t = 1 with weight 0.5: opacity 0 + 0.5 (0.6 - 0.2)
+    // = 0.2, weight 0 + 0.5 (0.5 - 0) = 0.25.
+    Document doc = handDoc();
+    Track opacity = makeTrack(1, TrackKind::Property);
+    opacity.property = ".material.opacity";
+    opacity.curves[0] = line(0, 0.2, 2, 1.0);
+    Track weights = makeTrack(1, TrackKind::Weights, 1);
+    weights.curves[0] = line(0, 0, 2, 1);
+    doc.clips.emplace_back(clip("fade", 2, {opacity, weights}));
+    Build b;
+    const BlendGraph g = b.out(b.additive(0.5, 0, b.clip("ramp"), b.clip("fade")));
+    const NodePose a = GraphEvaluator(doc, g).evaluate(1).nodes[0];
+    ASSERT_EQ(a.properties.size(), 1u);
+    EXPECT_EQ(a.properties[0].first, ".material.opacity");
+    EXPECT_NEAR(a.properties[0].second, 0.2, kEps);
+    ASSERT_EQ(a.weights.size(), 1u);
+    EXPECT_NEAR(a.weights[0], 0.25, kEps);
+    EXPECT_NEAR(a.translation.x, 1.0, kEps);  // the base ramp
+}
+
 TEST(GraphMask, MaskedBranchOnlyForChosenNodesOrSubtrees)
 {
     const Document doc = handDoc();
