@@ -13,6 +13,7 @@ int runImport(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
 int runDiagnose(const std::vector<std::string>& args);
 int runFix(const std::vector<std::string>& args);
+int runReduce(const std::vector<std::string>& args);
 
 struct LoadOptions {
     bool allowOutsideUris = false;  // --allow-outside-uris

@@ -26,6 +26,8 @@ commands:
   sample DOC --graph NAME (--times ... | --n N) --json          Kinema's evaluation of a blend graph
   diagnose FILE [--json]                               rotation problems other tools exported
   fix IN -o OUT(.kinema|.glb|.gltf) [--only KIND,...] [--json]   repair them (docs/ROTATION-REPAIR.md)
+  reduce IN -o OUT [--position-tolerance D] [--rotation-tolerance-deg DEG] [--mode cubic|linear] [--json]
+                                                       the fewest keys within a tolerance
 FILE and IN may be .kinema, .gltf or .glb.
 )";
 }
@@ -47,6 +49,7 @@ int main(int argc, char** argv)
         if (command == "bake") return kinema::cli::runBake(args);
         if (command == "diagnose") return kinema::cli::runDiagnose(args);
         if (command == "fix") return kinema::cli::runFix(args);
+        if (command == "reduce") return kinema::cli::runReduce(args);
         std::cerr << "kinema-cli: unknown command \"" << command << "\"\n" << kHelp;
         return 2;
     } catch (const kinema::cli::UsageError& e) {

@@ -3,7 +3,7 @@
 add_library(kinema_model STATIC
   blend_graph.cpp blend_graph_edits.cpp clip.cpp curve.cpp document.cpp edits.cpp evaluate.cpp history.cpp ids.cpp import_clips.cpp
   playback_build.cpp playback_sample.cpp quat_curve.cpp rotation.cpp rotation_fit.cpp scene.cpp diagnose.cpp repair.cpp repair_convert.cpp repair_plan.cpp
-  repair_util.cpp tangents.cpp track.cpp validate.cpp worker_pool.cpp)
+  repair_util.cpp tangents.cpp track.cpp validate.cpp worker_pool.cpp reduce.cpp detail/reduce_fit.cpp)
 target_include_directories(kinema_model PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(kinema_model PUBLIC glm::glm Threads::Threads PRIVATE kinema_warnings)
