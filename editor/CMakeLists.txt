@@ -37,6 +37,7 @@ add_library(kinema_editor STATIC
   keying_edits.cpp keying_edits.h
   add_track_dialog.cpp add_track_dialog.h
   keying.cpp keying.h
+  reduce_dialog.cpp reduce_dialog.h
   number_field.cpp number_field.h
   graph_node_properties.cpp graph_node_properties.h
   graph_layout.cpp graph_layout.h

@@ -21,6 +21,7 @@
 #include "editor/outliner.h"
 #include "editor/properties_panel.h"
 #include "editor/problems_panel.h"
+#include "editor/reduce_dialog.h"
 #include "editor/recovery.h"
 #include "editor/repair_actions.h"
 #include "editor/settings_dialog.h"
@@ -153,6 +154,8 @@ void MainWindow::buildMenus()
     animation->addSeparator();
     animation->addAction(keying_->insertKeyAction());
     animation->addAction(keying_->addTrackAction());
+    animation->addSeparator();
+    animation->addAction(tr("&Reduce Keys…"), this, &MainWindow::reduceKeysDialog)->setObjectName(QStringLiteral("reduceKeysAction"));
     QMenu* playback = menuBar()->addMenu(tr("&Playback"));
     for (QAction* a : {timeline_->playAction(), timeline_->loopAction(), timeline_->goToStartAction(), timeline_->goToEndAction(),
                        timeline_->stepBackAction(), timeline_->stepForwardAction()})
@@ -170,6 +173,14 @@ void MainWindow::buildMenus()
                            tr("<b>Kinema</b><p>An animation editor for clips that must play in three.js exactly as they "
                               "were authored: curves, rotation repair, blend graphs and glTF export checked against three.js.</p>"));
     });
+}
+
+void MainWindow::reduceKeysDialog()
+{
+    ReduceDialog dialog(*model_, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    if (const auto report = reduceKeys(*model_, dialog.options(), reduceTargets(*model_), this))
+        QMessageBox::information(this, tr("Reduce Keys"), reduceSummary(*report));
 }
 
 void MainWindow::editSettings()

@@ -103,6 +103,7 @@ protected:
 private:
     void buildMenus();
     void editSettings();
+    void reduceKeysDialog();
     QDockWidget* addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area);
     void newDocument();
     void open();

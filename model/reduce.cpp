@@ -171,6 +171,7 @@ Track reduceCurves(const Track& track, const ReduceOptions& o, TrackReduction& r
         return out;
     }
     const detail::FitResult fit = detail::fitGreedy(in);
+    if (fit.keys.size() == in.anchors.size()) return track;  // no key could go
     for (std::size_t i = 0; i < used.size(); ++i) {
         const auto& src = track.curves[used[i]]->keys;
         Curve curve;
@@ -271,6 +272,7 @@ Track reduceQuats(const Track& track, const ReduceOptions& o, TrackReduction& re
             fit = detail::fitGreedy(in);
         }
     }
+    if (fit.keys.size() == in.anchors.size()) return track;  // no key could go
     for (std::size_t m : fit.keys) curve.keys.push_back(keyAt(m, curve.interpolation == Interpolation::Cubic));
     out.rotation = curve;
     report.keysAfter = fit.keys.size();
