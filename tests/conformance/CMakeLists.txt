@@ -44,3 +44,6 @@ add_dependencies(conformance_three_json_import_test kinema-cli)
 # BVH import: generated files in every rotation order against three.js's BVHLoader + AnimationMixer.
 kinema_test(conformance_bvh_import_test SOURCES bvh_import_test.cpp LIBS kinema_sample_compare nlohmann_json::nlohmann_json)
 add_dependencies(conformance_bvh_import_test kinema-cli)
+# Keyframe reduction: three.js plays what kinema-cli reduce wrote within the tolerance.
+kinema_test(conformance_reduce_test SOURCES reduce_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
+add_dependencies(conformance_reduce_test kinema-cli)
