@@ -86,7 +86,18 @@ GraphEvaluator::GraphEvaluator(const Document& doc, const BlendGraph& graph) : d
     requireValidGraph(graph_, doc_);
     rest_ = restPose(*doc_.scene);
     for (std::size_t i = 0; i < graph_.nodes.size(); ++i)
-        if (std::holds_alternative<OutputNode>(graph_.nodes[i].params)) buildPaths(inputIndex(graph_, i, 0), {});
+        if (std::holds_alternative<OutputNode>(graph_.nodes[i].params)) {
+            GraphPath root;
+            const std::size_t from = follow(root, i, 0);
+            buildPaths(from, std::move(root));
+        }
+}
+
+std::size_t GraphEvaluator::follow(GraphPath& path, std::size_t node, int port) const
+{
+    const Edge* e = graph_.inputEdge(graph_.nodes[node].id, port);
+    path.edges.push_back(static_cast<std::size_t>(e - graph_.edges.data()));  // validated: present
+    return static_cast<std::size_t>(graph_.indexOf(e->fromNode));
 }
 
 void GraphEvaluator::buildPaths(std::size_t node, GraphPath context)
@@ -96,7 +107,8 @@ void GraphEvaluator::buildPaths(std::size_t node, GraphPath context)
     context.warpNode = -1;  // a warp applies only to the Clip node right below it
     if (const auto* ts = std::get_if<TimeScaleNode>(&params)) {
         context.timeScale *= ts->scale;
-        buildPaths(inputIndex(graph_, node, 0), std::move(context));
+        const std::size_t from = follow(context, node, 0);
+        buildPaths(from, std::move(context));
     } else if (const auto* fade = std::get_if<CrossfadeNode>(&params)) {
         const bool warp = fade->mode == CrossfadeMode::Timed && fade->warp;
         for (int side = 0; side < 2; ++side) {
@@ -109,24 +121,30 @@ void GraphEvaluator::buildPaths(std::size_t node, GraphPath context)
                 const Clip& otherClip = *doc_.clips[static_cast<std::size_t>(doc_.clipIndex(other.clip))];
                 c.otherDuration = other.trim ? other.trim->end - other.trim->start : playDuration(otherClip);
             }
-            buildPaths(inputIndex(graph_, node, side), std::move(c));
+            const std::size_t from = follow(c, node, side);
+            buildPaths(from, std::move(c));
         }
     } else if (const auto* add = std::get_if<AdditiveNode>(&params)) {
-        buildPaths(inputIndex(graph_, node, 0), context);
+        GraphPath base = context;
+        const std::size_t baseFrom = follow(base, node, 0);
+        buildPaths(baseFrom, std::move(base));
         GraphPath c = std::move(context);
         c.factors.push_back({PathFactor::Additive, node, c.timeScale});
         if (!c.additive) {
             c.additive = true;
             c.referenceTime = add->referenceTime;
         }
-        buildPaths(inputIndex(graph_, node, 1), std::move(c));
+        const std::size_t layerFrom = follow(c, node, 1);
+        buildPaths(layerFrom, std::move(c));
     } else if (const auto* mask = std::get_if<MaskNode>(&params)) {
         const std::vector<char> set = maskSet(*doc_.scene, *mask);
         GraphPath masked = context;
         restrict(masked.mask, set, true);
-        buildPaths(inputIndex(graph_, node, 0), std::move(masked));
+        const std::size_t maskedFrom = follow(masked, node, 0);
+        buildPaths(maskedFrom, std::move(masked));
         restrict(context.mask, set, false);
-        buildPaths(inputIndex(graph_, node, 1), std::move(context));
+        const std::size_t restFrom = follow(context, node, 1);
+        buildPaths(restFrom, std::move(context));
     } else if (const auto* clipNode = std::get_if<ClipNode>(&params)) {
         GraphPath p = std::move(context);
         p.warpNode = warpAbove;
@@ -160,41 +178,36 @@ double GraphEvaluator::pathWeight(const GraphPath& p, double t) const
 {
     double w = 1;
     for (const PathFactor& f : p.factors) {
-        const GraphNodeParams& params = graph_.nodes[f.node].params;
-        const double local = t * f.timeScale;
-        if (f.kind == PathFactor::Additive) {
-            w *= std::get<AdditiveNode>(params).weight;
-            continue;
-        }
-        const auto& fade = std::get<CrossfadeNode>(params);
-        const bool b = f.kind == PathFactor::CrossfadeB;
-        switch (fade.mode) {
-        case CrossfadeMode::Constant: w *= b ? fade.weight : 1 - fade.weight; break;
-        case CrossfadeMode::Curve: {
-            const double v = std::clamp(kinema::evaluate(fade.curve, local), 0.0, 1.0);
-            w *= b ? v : 1 - v;
-            break;
-        }
-        case CrossfadeMode::Timed: {
-            // fadeIn/fadeOut: a LinearInterpolant over float32 times [now, now + d] whose
-            // result is stored in a Float32Array (AnimationAction._scheduleFading).
-            const double t0 = f32(fade.start), t1 = f32(fade.start + fade.duration);
-            double v;
-            if (local < t0)
-                v = b ? 0.0 : 1.0;
-            else if (local >= t1)
-                v = b ? 1.0 : 0.0;
-            else {
-                const double s = (local - t0) / (t1 - t0);
-                v = f32(b ? s : 1 - s);
-            }
-            w *= v;
-            break;
-        }
-        }
+        w *= factorWeight(f, t);
         if (w == 0) return 0;
     }
     return w;
+}
+
+double GraphEvaluator::factorWeight(const PathFactor& f, double t) const
+{
+    const GraphNodeParams& params = graph_.nodes[f.node].params;
+    const double local = t * f.timeScale;
+    if (f.kind == PathFactor::Additive) return std::get<AdditiveNode>(params).weight;
+    const auto& fade = std::get<CrossfadeNode>(params);
+    const bool b = f.kind == PathFactor::CrossfadeB;
+    switch (fade.mode) {
+    case CrossfadeMode::Constant: return b ? fade.weight : 1 - fade.weight;
+    case CrossfadeMode::Curve: {
+        const double v = std::clamp(kinema::evaluate(fade.curve, local), 0.0, 1.0);
+        return b ? v : 1 - v;
+    }
+    case CrossfadeMode::Timed: {
+        // fadeIn/fadeOut: a LinearInterpolant over float32 times [now, now + d] whose
+        // result is stored in a Float32Array (AnimationAction._scheduleFading).
+        const double t0 = f32(fade.start), t1 = f32(fade.start + fade.duration);
+        if (local < t0) return b ? 0.0 : 1.0;
+        if (local >= t1) return b ? 1.0 : 0.0;
+        const double s = (local - t0) / (t1 - t0);
+        return f32(b ? s : 1 - s);
+    }
+    }
+    return 1;
 }
 
 double GraphEvaluator::pathClipTime(const GraphPath& p, double t) const

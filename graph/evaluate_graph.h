@@ -43,6 +43,7 @@ struct GraphPath {
     std::size_t clip = 0;      // index in the document's clips
     double timeScale = 1;      // product of the TimeScale nodes above
     std::vector<PathFactor> factors;
+    std::vector<std::size_t> edges;  // indices in the graph's edges, from the Output down
     bool additive = false;
     double referenceTime = 0;  // additive: the innermost Additive node's
     std::vector<char> mask;    // by scene node index; empty: every node
@@ -73,6 +74,8 @@ public:
 
     // The weight of path `p` at graph time t, and the clip time it plays.
     double pathWeight(const GraphPath& p, double t) const;
+    // One factor of a path's weight at graph time t (pathWeight is their product).
+    double factorWeight(const PathFactor& f, double t) const;
     double pathClipTime(const GraphPath& p, double t) const;
 
     const std::vector<GraphPath>& paths() const { return paths_; }
@@ -86,6 +89,8 @@ public:
 
 private:
     void buildPaths(std::size_t node, GraphPath context);
+    // The node feeding input `port` of `node`; records the edge on the path.
+    std::size_t follow(GraphPath& path, std::size_t node, int port) const;
 
     Document doc_;
     BlendGraph graph_;

@@ -32,20 +32,24 @@ ThreeRecipe threeRecipe(const GraphEvaluator& evaluator)
     const Document& doc = evaluator.document();
     ThreeRecipe recipe;
     recipe.graph = g.name;
+    const auto because = [&](const GraphNode& n, const std::string& why) {
+        recipe.bakeReasons.push_back(describe(n) + ": " + why);
+        recipe.bakeReasonNodes.push_back(n.id);
+    };
     for (const std::size_t i : reachable(g)) {
         const GraphNode& n = g.nodes[i];
         if (std::holds_alternative<MaskNode>(n.params))
-            recipe.bakeReasons.push_back(describe(n) + ": three.js's mixer has no masks (each action drives every track of its clip)");
+            because(n, "three.js's mixer has no masks (each action drives every track of its clip)");
         if (const auto* ts = std::get_if<TimeScaleNode>(&n.params); ts && ts->scale != 1)
-            recipe.bakeReasons.push_back(describe(n) + ": a time scale over a sub-graph also rescales its fades and warps, which the recipe does not map");
+            because(n, "a time scale over a sub-graph also rescales its fades and warps, which the recipe does not map");
         if (const auto* fade = std::get_if<CrossfadeNode>(&n.params)) {
             if (fade->mode == CrossfadeMode::Curve)
-                recipe.bakeReasons.push_back(describe(n) + ": a weight curve would need setEffectiveWeight every frame");
+                because(n, "a weight curve would need setEffectiveWeight every frame");
             if (fade->mode == CrossfadeMode::Timed && fade->start < 0)
-                recipe.bakeReasons.push_back(describe(n) + ": the fade starts before time 0, when no mixer time exists to call crossFadeTo at");
+                because(n, "the fade starts before time 0, when no mixer time exists to call crossFadeTo at");
         }
         if (const auto* clip = std::get_if<ClipNode>(&n.params); clip && clip->trim)
-            recipe.bakeReasons.push_back(describe(n) + ": three.js actions play whole clips (AnimationUtils.subclip drops the values at the cut)");
+            because(n, "three.js actions play whole clips (AnimationUtils.subclip drops the values at the cut)");
     }
 
     const auto& paths = evaluator.paths();
@@ -76,7 +80,7 @@ ThreeRecipe threeRecipe(const GraphEvaluator& evaluator)
             }
         }
         if (timed > 1)
-            recipe.bakeReasons.push_back(describe(g.nodes[p.clipNode]) + ": its path passes " + std::to_string(timed) +
+            because(g.nodes[p.clipNode], "its path passes " + std::to_string(timed) +
                                          " timed crossfades, and a three.js action has one fade at a time");
         recipe.actions.push_back(std::move(a));
         // A warped crossfade's two paths are consecutive: a, then b.

@@ -45,6 +45,7 @@ struct ThreeRecipe {
     std::vector<RecipeAction> actions;
     std::vector<RecipeWarp> warps;
     std::vector<std::string> bakeReasons;  // empty: three.js plays the recipe as the graph
+    std::vector<GraphNodeId> bakeReasonNodes;  // the node each reason names, in step with it
     bool expressible() const { return bakeReasons.empty(); }
 };
 

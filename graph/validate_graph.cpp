@@ -48,58 +48,65 @@ const GraphNode* findCycle(const BlendGraph& g)
 
 }  // namespace
 
-std::vector<Problem> validateGraph(const BlendGraph& g, const Document& doc)
+std::vector<GraphProblem> locateGraphProblems(const BlendGraph& g, const Document& doc)
 {
-    std::vector<Problem> out;
+    std::vector<GraphProblem> out;
     std::set<GraphNodeId> ids;
     std::vector<const GraphNode*> outputs;
     for (const GraphNode& n : g.nodes) {
-        if (n.id == 0) out.push_back({at(g, n), "node ids start at 1"});
-        if (!ids.insert(n.id).second) out.push_back({at(g, n), "id " + std::to_string(n.id) + " is used twice"});
+        if (n.id == 0) out.push_back({{at(g, n), "node ids start at 1"}, n.id, -1});
+        if (!ids.insert(n.id).second) out.push_back({{at(g, n), "id " + std::to_string(n.id) + " is used twice"}, n.id, -1});
         if (std::holds_alternative<OutputNode>(n.params)) outputs.push_back(&n);
-        for (const std::string& p : parameterProblems(n.params)) out.push_back({at(g, n), p});
+        for (const std::string& p : parameterProblems(n.params)) out.push_back({{at(g, n), p}, n.id, -1});
         if (const auto* clip = std::get_if<ClipNode>(&n.params); clip && !clip->clip.empty() && doc.clipIndex(clip->clip) < 0)
-            out.push_back({at(g, n), "no clip named \"" + clip->clip + "\""});
+            out.push_back({{at(g, n), "no clip named \"" + clip->clip + "\""}, n.id, -1});
         if (const auto* mask = std::get_if<MaskNode>(&n.params))
             for (const MaskEntry& e : mask->entries)
-                if (doc.scene->indexOf(e.node) < 0) out.push_back({at(g, n), "no scene node with id " + std::to_string(e.node)});
+                if (doc.scene->indexOf(e.node) < 0) out.push_back({{at(g, n), "no scene node with id " + std::to_string(e.node)}, n.id, -1});
     }
-    if (outputs.empty()) out.push_back({at(g), "no output node"});
+    if (outputs.empty()) out.push_back({{at(g), "no output node"}, 0, -1});
     for (std::size_t i = 1; i < outputs.size(); ++i)
-        out.push_back({at(g, *outputs[i]), "a second output node (a graph has exactly one)"});
+        out.push_back({{at(g, *outputs[i]), "a second output node (a graph has exactly one)"}, outputs[i]->id, -1});
 
     for (std::size_t i = 0; i < g.edges.size(); ++i) {
         const Edge& e = g.edges[i];
         const std::string edge = at(g) + ", edge " + std::to_string(i);
         const GraphNode* from = g.find(e.fromNode);
         const GraphNode* to = g.find(e.toNode);
-        if (!from) out.push_back({edge, "no node " + std::to_string(e.fromNode) + " to come from"});
-        if (!to) out.push_back({edge, "no node " + std::to_string(e.toNode) + " to go to"});
+        if (!from) out.push_back({{edge, "no node " + std::to_string(e.fromNode) + " to come from"}, 0, -1});
+        if (!to) out.push_back({{edge, "no node " + std::to_string(e.toNode) + " to go to"}, 0, -1});
         if (!from || !to) continue;
         if (!hasOutput(from->params) || e.fromPort != 0)
-            out.push_back({at(g, *from), "no output port " + std::to_string(e.fromPort)});
+            out.push_back({{at(g, *from), "no output port " + std::to_string(e.fromPort)}, from->id, -1});
         const auto ports = inputPorts(to->params);
         if (e.toPort < 0 || static_cast<std::size_t>(e.toPort) >= ports.size()) {
-            out.push_back({at(g, *to), "no input port " + std::to_string(e.toPort)});
+            out.push_back({{at(g, *to), "no input port " + std::to_string(e.toPort)}, to->id, -1});
             continue;
         }
         for (std::size_t j = 0; j < i; ++j)
             if (g.edges[j].toNode == e.toNode && g.edges[j].toPort == e.toPort)
-                out.push_back({at(g, *to, e.toPort), "connected twice (edges " + std::to_string(j) + " and " + std::to_string(i) + ")"});
+                out.push_back({{at(g, *to, e.toPort), "connected twice (edges " + std::to_string(j) + " and " + std::to_string(i) + ")"}, to->id, e.toPort});
     }
-    if (const GraphNode* n = findCycle(g)) out.push_back({at(g, *n), "is on a cycle"});
+    if (const GraphNode* n = findCycle(g)) out.push_back({{at(g, *n), "is on a cycle"}, n->id, -1});
 
     for (const GraphNode& n : g.nodes) {
         const auto ports = inputPorts(n.params);
         for (std::size_t p = 0; p < ports.size(); ++p)
-            if (!g.inputEdge(n.id, static_cast<int>(p))) out.push_back({at(g, n, static_cast<int>(p)), "not connected"});
+            if (!g.inputEdge(n.id, static_cast<int>(p))) out.push_back({{at(g, n, static_cast<int>(p)), "not connected"}, n.id, static_cast<int>(p)});
         const auto* fade = std::get_if<CrossfadeNode>(&n.params);
         if (fade && fade->mode == CrossfadeMode::Timed && fade->warp)
             for (int p = 0; p < 2; ++p)
                 if (const Edge* e = g.inputEdge(n.id, p); e && g.find(e->fromNode) &&
                                                           !std::holds_alternative<ClipNode>(g.find(e->fromNode)->params))
-                    out.push_back({at(g, n, p), "a warped crossfade needs a Clip node here (three.js warps two actions)"});
+                    out.push_back({{at(g, n, p), "a warped crossfade needs a Clip node here (three.js warps two actions)"}, n.id, p});
     }
+    return out;
+}
+
+std::vector<Problem> validateGraph(const BlendGraph& graph, const Document& doc)
+{
+    std::vector<Problem> out;
+    for (GraphProblem& p : locateGraphProblems(graph, doc)) out.push_back(std::move(p.problem));
     return out;
 }
 

@@ -21,6 +21,15 @@ namespace kinema {
 
 std::vector<Problem> validateGraph(const BlendGraph& graph, const Document& doc);
 
+// The same problems, each with the node it is on (0: the graph, or an edge naming a node
+// that does not exist) and the input port (-1: the node as a whole), for the graph editor.
+struct GraphProblem {
+    Problem problem;
+    GraphNodeId node = 0;
+    int port = -1;
+};
+std::vector<GraphProblem> locateGraphProblems(const BlendGraph& graph, const Document& doc);
+
 struct GraphError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
