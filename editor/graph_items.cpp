@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "editor/document_model.h"
+#include "editor/graph_overlay.h"
 
 namespace kinema::editor {
 
@@ -15,8 +16,14 @@ namespace node_geometry {
 QSizeF size(const GraphNode& node)
 {
     const auto inputs = static_cast<double>(std::max<std::size_t>(1, inputPorts(node.params).size()));
-    return {kWidth, kTitle + kParam + inputs * kPortRow + 6};
+    return {kWidth, kTitle + kParam + inputs * kPortRow + 6 + kLive};
 }
+QRectF liveRow(const GraphNode& node)
+{
+    const QSizeF s = size(node);
+    return {6, s.height() - kLive, kWidth - 12, kLive - 4};
+}
+QRectF badge() { return {kWidth - kBadge - 4, 4, kBadge, kTitle - 8}; }
 QPointF inputPort(int port) { return {0, kTitle + kParam + kPortRow * (port + 0.5)}; }
 QPointF outputPort() { return {kWidth, kTitle + kParam + kPortRow * 0.5}; }
 }  // namespace node_geometry
@@ -40,6 +47,53 @@ QString kindTitle(const GraphNodeParams& params)
 {
     static const char* const titles[] = {"Clip", "Crossfade", "Additive", "Mask", "Time scale", "Output"};
     return QString::fromLatin1(titles[params.index()]);
+}
+
+namespace {
+QString number(double v, int decimals) { return QString::number(v, 'f', decimals); }
+QString lines(const std::vector<std::string>& texts)
+{
+    QStringList out;
+    for (const std::string& t : texts) out << QString::fromStdString(t);
+    return out.join(QLatin1Char('\n'));
+}
+}  // namespace
+
+QString nodeToolTip(const GraphOverlay& overlay, const GraphNode& node)
+{
+    QStringList parts;
+    parts << kindTitle(node.params) + (node.name.empty() ? QString() : QStringLiteral(" \"%1\"").arg(QString::fromStdString(node.name)));
+    if (const auto problems = overlay.problemsOn(node.id, -1, true); !problems.empty())
+        parts << QStringLiteral("Problems:\n") + lines(problems);
+    switch (overlay.threeStatus(node.id)) {
+    case GraphOverlay::Three::Live: parts << QStringLiteral("three.js: plays live from the recipe"); break;
+    case GraphOverlay::Three::BakeNode:
+        parts << QStringLiteral("three.js: must be baked:\n") + lines(overlay.threeReasons(node.id));
+        break;
+    case GraphOverlay::Three::BakeGraph:
+        parts << QStringLiteral("three.js: this node plays live, but the graph must be baked:\n") + lines(overlay.threeReasons(node.id));
+        break;
+    case GraphOverlay::Three::Unknown: break;
+    }
+    if (const ClipTrace* c = overlay.clip(node.id))
+        parts << QStringLiteral("clip time %1 of %2 s, weight %3").arg(number(c->time, 3), number(c->duration, 3), number(c->weight, 3));
+    if (const auto p = overlay.fadeProgress(node.id)) parts << QStringLiteral("fade %1%").arg(number(*p * 100, 1));
+    return parts.join(QStringLiteral("\n\n"));
+}
+
+QPen wirePen(std::optional<double> weight, bool selected)
+{
+    if (selected) return QPen(QColor(255, 200, 60), 3);
+    if (!weight) return QPen(QColor(200, 200, 200), 2);
+    // Width and opacity grow with the weight flowing through; a wire carrying 0 stays
+    // visible, thin and faint.
+    const double w = std::clamp(*weight, 0.0, 1.0);
+    return QPen(QColor(200, 220, 255, static_cast<int>(60 + 195 * w)), 1 + 5 * w);
+}
+
+QString wireToolTip(std::optional<double> weight)
+{
+    return weight ? QStringLiteral("weight %1").arg(number(*weight, 3)) : QString();
 }
 
 namespace {
@@ -72,8 +126,13 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
     if (!n) return;
     const QRectF body(QPointF(0, 0), size(*n));
     const bool selected = option->state & QStyle::State_Selected;
+    const bool problem = overlay_.hasProblem(node_);
     painter->setRenderHint(QPainter::Antialiasing);
-    painter->setPen(QPen(selected ? QColor(255, 200, 60) : QColor(20, 20, 20), selected ? 2 : 1));
+    // Nodes no path reaches at this time carry no weight: dimmed while live.
+    if (const auto w = overlay_.nodeWeight(node_); w && *w == 0) painter->setOpacity(0.55);
+    QPen outline(selected ? QColor(255, 200, 60) : problem ? QColor(230, 50, 50) : QColor(20, 20, 20), selected || problem ? 2 : 1);
+    if (problem && selected) outline.setStyle(Qt::DashLine);
+    painter->setPen(outline);
     painter->setBrush(QColor(48, 48, 52));
     painter->drawRoundedRect(body, 4, 4);
     painter->setBrush(kindColor(n->params));
@@ -81,7 +140,16 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
     painter->setPen(Qt::white);
     QString title = kindTitle(n->params);
     if (!n->name.empty()) title += QStringLiteral(": ") + QString::fromStdString(n->name);
-    painter->drawText(QRectF(6, 0, kWidth - 12, kTitle), Qt::AlignVCenter | Qt::AlignLeft, title);
+    painter->drawText(QRectF(6, 0, kWidth - 16 - kBadge, kTitle), Qt::AlignVCenter | Qt::AlignLeft, title);
+    const GraphOverlay::Three three = overlay_.threeStatus(node_);
+    if (three != GraphOverlay::Three::Unknown) {
+        const bool live = three == GraphOverlay::Three::Live;
+        painter->setPen(Qt::NoPen);
+        painter->setBrush(live ? QColor(40, 150, 70) : three == GraphOverlay::Three::BakeNode ? QColor(210, 110, 30) : QColor(120, 110, 60));
+        painter->drawRoundedRect(badge(), 3, 3);
+        painter->setPen(Qt::white);
+        painter->drawText(badge(), Qt::AlignCenter, live ? QStringLiteral("3js") : QStringLiteral("bake"));
+    }
     painter->setPen(QColor(210, 210, 210));
     painter->drawText(QRectF(6, kTitle, kWidth - 12, kParam), Qt::AlignVCenter | Qt::AlignLeft, mainParameter(n->params));
     const auto ports = inputPorts(n->params);
@@ -90,14 +158,47 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
         painter->setPen(QColor(210, 210, 210));
         painter->drawText(QRectF(p.x() + 10, p.y() - kPortRow / 2, kWidth / 2, kPortRow), Qt::AlignVCenter | Qt::AlignLeft,
                           QString::fromUtf8(ports[i].data(), static_cast<int>(ports[i].size())));
-        painter->setPen(Qt::black);
-        painter->setBrush(QColor(230, 230, 120));
+        const bool bad = !overlay_.problemsOn(node_, static_cast<int>(i)).empty();
+        painter->setPen(bad ? QPen(QColor(230, 50, 50), 2.5) : QPen(Qt::black));
+        painter->setBrush(bad ? QColor(240, 120, 120) : QColor(230, 230, 120));
         painter->drawEllipse(p, kPortRadius, kPortRadius);
     }
+    paintLive(painter, *n);
     if (hasOutput(n->params)) {
         painter->setPen(Qt::black);
         painter->setBrush(QColor(120, 230, 230));
         painter->drawEllipse(outputPort(), kPortRadius, kPortRadius);
+    }
+}
+
+void NodeItem::paintLive(QPainter* painter, const GraphNode& n) const
+{
+    using namespace node_geometry;
+    const QRectF row = liveRow(n);
+    std::optional<double> fraction;
+    QString text;
+    if (const ClipTrace* c = overlay_.clip(node_)) {
+        fraction = c->duration > 0 ? c->time / c->duration : 0.0;
+        text = QStringLiteral("%1 / %2 s").arg(number(c->time, 2), number(c->duration, 2));
+    } else if (const auto p = overlay_.fadeProgress(node_)) {
+        fraction = *p;
+        text = QStringLiteral("fade %1%").arg(number(*p * 100, 0));
+    } else if (const auto w = overlay_.nodeWeight(node_)) {
+        text = QStringLiteral("weight %1").arg(number(*w, 2));
+    }
+    if (fraction) {
+        painter->setPen(Qt::NoPen);
+        painter->setBrush(QColor(30, 30, 34));
+        painter->drawRect(row);
+        painter->setBrush(QColor(90, 170, 230));
+        painter->drawRect(QRectF(row.topLeft(), QSizeF(row.width() * std::clamp(*fraction, 0.0, 1.0), row.height())));
+    }
+    if (!text.isEmpty()) {
+        QFont f = painter->font();
+        f.setPointSizeF(f.pointSizeF() * 0.85);
+        painter->setFont(f);
+        painter->setPen(QColor(235, 235, 235));
+        painter->drawText(row, Qt::AlignCenter, text);
     }
 }
 

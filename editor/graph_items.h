@@ -5,13 +5,17 @@
 #include <QGraphicsItem>
 #include <QPointF>
 #include <QSizeF>
+#include <QPen>
 #include <QString>
+
+#include <optional>
 
 #include "model/blend_graph.h"
 
 namespace kinema::editor {
 
 class DocumentModel;
+class GraphOverlay;
 
 // Node geometry in scene units, relative to the node's top-left.
 namespace node_geometry {
@@ -20,11 +24,21 @@ constexpr double kTitle = 24;     // kind and name
 constexpr double kParam = 20;     // the main parameter
 constexpr double kPortRow = 20;   // one input port per row
 constexpr double kPortRadius = 5;
+constexpr double kLive = 18;      // the live row: a clip's time bar, a fade's progress
+constexpr double kBadge = 34;     // three.js status badge, right of the title
 QSizeF size(const GraphNode& node);
 // Input `port` on the left edge; the output on the right edge, level with input 0.
 QPointF inputPort(int port);
 QPointF outputPort();
+QRectF liveRow(const GraphNode& node);
+QRectF badge();
 }  // namespace node_geometry
+
+// The text of a node's tooltip: its problems, its three.js status and its live figures.
+QString nodeToolTip(const GraphOverlay& overlay, const GraphNode& node);
+// A wire's pen for the weight flowing through it (none: not evaluable), and its tooltip.
+QPen wirePen(std::optional<double> weight, bool selected);
+QString wireToolTip(std::optional<double> weight);
 
 // "walk" for a clip, "weight 0.50" or "timed 1 s" for a crossfade, "scale 2" ...
 QString mainParameter(const GraphNodeParams& params);
@@ -33,14 +47,17 @@ QString kindTitle(const GraphNodeParams& params);
 
 class NodeItem : public QGraphicsItem {
 public:
-    NodeItem(const DocumentModel& model, GraphNodeId node) : model_(model), node_(node) {}
+    NodeItem(const DocumentModel& model, const GraphOverlay& overlay, GraphNodeId node)
+        : model_(model), overlay_(overlay), node_(node) {}
     GraphNodeId node() const { return node_; }
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
 private:
     const GraphNode* find() const;
+    void paintLive(QPainter* painter, const GraphNode& n) const;
     const DocumentModel& model_;
+    const GraphOverlay& overlay_;
     GraphNodeId node_;
 };
 

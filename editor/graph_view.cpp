@@ -62,8 +62,16 @@ GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(pare
     // Only when the shown graph's value changed: a key drag in the curve editor shares it.
     connect(&model_, &DocumentModel::documentChanged, this, [this] {
         const int g = model_.currentGraphIndex();
-        if (g >= 0 ? model_.document().graphs[static_cast<std::size_t>(g)].sharesWith(shownGraph_) : nodeItems_.empty()) return;
+        if (g >= 0 ? model_.document().graphs[static_cast<std::size_t>(g)].sharesWith(shownGraph_) : nodeItems_.empty()) {
+            // The graph is the same, but clips it plays may have changed.
+            overlay_.setGraph(model_.document(), g);
+            return applyOverlay();
+        }
         rebuild();
+    });
+    connect(&model_, &DocumentModel::timeChanged, this, [this](double t) {
+        overlay_.setTime(t);
+        applyOverlay();
     });
     connect(&model_, &DocumentModel::documentReset, this, [this] {
         selected_.clear();
@@ -99,13 +107,15 @@ void GraphView::rebuild()
     layout_.clear();
     const int index = model_.currentGraphIndex();
     shownGraph_ = index >= 0 ? model_.document().graphs[static_cast<std::size_t>(index)] : Cow<BlendGraph>();
+    overlay_.setTime(model_.time());
+    overlay_.setGraph(model_.document(), index);
     const BlendGraph* g = model_.graph();
     if (!g) return;
     std::erase_if(selected_, [&](GraphNodeId id) { return !g->find(id); });
     if (selectedEdge_ && std::find(g->edges.begin(), g->edges.end(), *selectedEdge_) == g->edges.end()) selectedEdge_.reset();
     for (const LaidOutNode& l : layeredLayout(*g)) layout_.emplace_back(l.node, QPointF(l.x, l.y));
     for (const GraphNode& n : g->nodes) {
-        auto* item = new NodeItem(model_, n.id);
+        auto* item = new NodeItem(model_, overlay_, n.id);
         item->setFlag(QGraphicsItem::ItemIsSelectable);
         item->setPos(shownPos(n));
         item->setSelected(selected_.count(n.id) > 0);
@@ -116,11 +126,38 @@ void GraphView::rebuild()
     for (const Edge& e : g->edges) {
         auto* item = new EdgeItem(e);
         item->setPath(EdgeItem::wire(portPos(e.fromNode, true, e.fromPort), portPos(e.toNode, false, e.toPort)));
-        const bool selected = selectedEdge_ && *selectedEdge_ == e;
-        item->setPen(QPen(selected ? QColor(255, 200, 60) : QColor(200, 200, 200), selected ? 3 : 2));
         scene()->addItem(item);
         edgeItems_.push_back(item);
     }
+    applyOverlay();
+}
+
+void GraphView::applyOverlay()
+{
+    const BlendGraph* g = model_.graph();
+    for (EdgeItem* e : edgeItems_) {
+        const auto w = overlay_.edgeWeight(e->edge());
+        e->setPen(wirePen(w, selectedEdge_ && *selectedEdge_ == e->edge()));
+        e->setToolTip(wireToolTip(w));
+    }
+    for (NodeItem* n : nodeItems_) {
+        if (const GraphNode* node = g ? g->find(n->node()) : nullptr) n->setToolTip(nodeToolTip(overlay_, *node));
+        n->update();
+    }
+}
+
+EdgeItem* GraphView::edgeItem(const Edge& edge) const
+{
+    for (EdgeItem* e : edgeItems_)
+        if (e->edge() == edge) return e;
+    return nullptr;
+}
+
+NodeItem* GraphView::nodeItem(GraphNodeId node) const
+{
+    for (NodeItem* n : nodeItems_)
+        if (n->node() == node) return n;
+    return nullptr;
 }
 
 QPointF GraphView::portPos(GraphNodeId node, bool output, int port) const
@@ -170,10 +207,7 @@ void GraphView::select(std::set<GraphNodeId> nodes, std::optional<Edge> edge)
     selected_ = std::move(nodes);
     selectedEdge_ = edge;
     for (NodeItem* n : nodeItems_) n->setSelected(selected_.count(n->node()) > 0);
-    for (EdgeItem* e : edgeItems_) {
-        const bool on = selectedEdge_ && *selectedEdge_ == e->edge();
-        e->setPen(QPen(on ? QColor(255, 200, 60) : QColor(200, 200, 200), on ? 3 : 2));
-    }
+    for (EdgeItem* e : edgeItems_) e->setPen(wirePen(overlay_.edgeWeight(e->edge()), selectedEdge_ && *selectedEdge_ == e->edge()));
     if (selected_.size() == 1) model_.setCurrentGraphNode(*selected_.begin());
 }
 

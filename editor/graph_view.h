@@ -19,6 +19,7 @@
 #include <set>
 #include <vector>
 
+#include "editor/graph_overlay.h"
 #include "editor/view_actions.h"
 #include "model/blend_graph.h"
 #include "model/document.h"
@@ -48,6 +49,10 @@ public:
     // The Add palette (nullptr unless open): a QLineEdit and a QListWidget.
     QWidget* palette() const { return palette_; }
     const ViewActions& actions() const { return actions_; }
+    // Problems, three.js status and the live trace the items show.
+    const GraphOverlay& overlay() const { return overlay_; }
+    EdgeItem* edgeItem(const Edge& edge) const;
+    NodeItem* nodeItem(GraphNodeId node) const;
 
     // The palette's entries matching `filter` as a subsequence, case-insensitively.
     QStringList paletteEntries(const QString& filter) const;
@@ -73,6 +78,8 @@ private:
         int port = 0;
     };
     void rebuild();
+    // The overlay's figures onto the items: wire pens and tooltips, node tooltips, repaint.
+    void applyOverlay();
     void select(std::set<GraphNodeId> nodes, std::optional<Edge> edge);
     QPointF shownPos(const GraphNode& node) const;
     std::optional<PortHit> portAt(QPoint viewPos) const;
@@ -83,6 +90,7 @@ private:
 
     DocumentModel& model_;
     ViewActions actions_;
+    GraphOverlay overlay_;
     std::vector<NodeItem*> nodeItems_;
     Cow<BlendGraph> shownGraph_;  // the value the items show
     std::vector<EdgeItem*> edgeItems_;
