@@ -18,6 +18,23 @@ namespace kinema::editor {
 
 namespace {
 constexpr int kFindingRole = Qt::UserRole + 1;
+constexpr int kGraphRowRole = Qt::UserRole + 2;
+
+std::vector<ProblemsPanel::GraphRow> graphRows(const Document& doc)
+{
+    std::vector<ProblemsPanel::GraphRow> rows;
+    for (const auto& g : doc.graphs)
+        for (GraphProblem& p : locateGraphProblems(*g, doc)) rows.push_back({g->id, std::move(p)});
+    return rows;
+}
+
+bool sameRows(const std::vector<ProblemsPanel::GraphRow>& a, const std::vector<ProblemsPanel::GraphRow>& b)
+{
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) {
+        return x.graph == y.graph && x.problem.problem == y.problem.problem && x.problem.node == y.problem.node &&
+               x.problem.port == y.problem.port;
+    });
+}
 
 bool sameFindings(const std::vector<Finding>& a, const std::vector<Finding>& b)
 {
@@ -100,9 +117,11 @@ void ProblemsPanel::documentChanged()
     std::vector<Finding> fresh = diagnose(doc);
     ++diagnoseRuns_;
     // An edit elsewhere that leaves the findings as they were keeps the list (and its selection).
-    const bool same = sameFindings(fresh, findings_);
+    std::vector<GraphRow> rows = graphRows(doc);
+    const bool same = sameFindings(fresh, findings_) && sameRows(rows, graphProblems_);
     findings_ = std::move(fresh);
-    if (same && list_->topLevelItemCount() == static_cast<int>(findings_.size())) return;
+    graphProblems_ = std::move(rows);
+    if (same && list_->topLevelItemCount() == static_cast<int>(findings_.size() + graphProblems_.size())) return;
     rebuild();
 }
 
@@ -134,6 +153,32 @@ void ProblemsPanel::rebuild()
         item->setToolTip(kFix, f.fix.empty() ? whyNoFix(f) : tr("Fix applies %1 to this track").arg(QString::fromStdString(f.fix)));
         item->setData(kSeverity, kFindingRole, static_cast<qulonglong>(i));
     }
+    for (std::size_t i = 0; i < graphProblems_.size(); ++i) {
+        const GraphRow& r = graphProblems_[i];
+        const int g = doc.graphIndexOf(r.graph);
+        const BlendGraph* graph = g >= 0 ? &doc.graphs[static_cast<std::size_t>(g)].get() : nullptr;
+        const GraphNode* node = graph ? graph->find(r.problem.node) : nullptr;
+        auto* item = new QTreeWidgetItem(list_);
+        item->setIcon(kSeverity, severityIcon(Severity::Error));
+        item->setText(kSeverity, QStringLiteral("error"));
+        item->setText(kClip, graph ? tr("graph %1").arg(QString::fromStdString(graph->name)) : QString());
+        item->setText(kNode, node ? QString::fromStdString(describe(*node)) : QString());
+        if (node && r.problem.port >= 0) {
+            const auto ports = inputPorts(node->params);
+            if (static_cast<std::size_t>(r.problem.port) < ports.size())
+                {
+                const std::string_view port = ports[static_cast<std::size_t>(r.problem.port)];
+                item->setText(kTrack, tr("input %1").arg(QString::fromUtf8(port.data(), static_cast<qsizetype>(port.size()))));
+            }
+        }
+        item->setText(kKind, QStringLiteral("graph"));
+        item->setText(kMessage, QString::fromStdString(r.problem.problem.what));
+        item->setToolTip(kMessage, QString::fromStdString(r.problem.problem.where + ": " + r.problem.problem.what));
+        item->setText(kFix, tr("none"));
+        item->setToolTip(kFix, tr("Edit the graph in the Graph Editor"));
+        item->setData(kSeverity, kFindingRole, static_cast<qulonglong>(-1));
+        item->setData(kSeverity, kGraphRowRole, static_cast<qulonglong>(i));
+    }
     fixAll_->setEnabled(std::any_of(findings_.begin(), findings_.end(), [](const Finding& f) { return !f.fix.empty(); }));
     // The columns resize to their contents: repaint the whole list, or rows that went away
     // can stay on screen where the columns did not change (seen after a Fix under Xvfb).
@@ -161,6 +206,14 @@ void ProblemsPanel::currentChanged()
     if (!i) {
         fix_->setEnabled(false);
         fix_->setToolTip(tr("Select a finding to fix it"));
+        if (const QTreeWidgetItem* item = list_->currentItem(); item && item->data(kSeverity, kGraphRowRole).isValid()) {
+            const std::size_t row = item->data(kSeverity, kGraphRowRole).toULongLong();
+            if (row < graphProblems_.size()) {
+                const GraphRow r = graphProblems_[row];  // a copy: the signals below may rebuild the list
+                model_.setCurrentGraph(r.graph);
+                if (r.problem.node != 0) model_.setCurrentGraphNode(r.problem.node);
+            }
+        }
         return;
     }
     const Finding& f = findings_[*i];

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "graph/validate_graph.h"
 #include "model/diagnose.h"
 #include "model/repair_plan.h"
 
@@ -30,6 +31,13 @@ public:
     explicit ProblemsPanel(DocumentModel& model, QWidget* parent = nullptr);
 
     const std::vector<Finding>& findings() const { return findings_; }
+    // graph/'s validation problems of every graph, listed after the findings; choosing one
+    // makes its graph and node current (the Graph Editor shows them).
+    struct GraphRow {
+        GraphId graph = 0;
+        GraphProblem problem;
+    };
+    const std::vector<GraphRow>& graphProblems() const { return graphProblems_; }
     std::size_t diagnoseRuns() const { return diagnoseRuns_; }
     QTreeWidget* list() const { return list_; }
     QPushButton* fixButton() const { return fix_; }
@@ -66,6 +74,7 @@ private:
     DocumentModel& model_;
     std::optional<Document> diagnosed_;  // the value findings_ belong to
     std::vector<Finding> findings_;
+    std::vector<GraphRow> graphProblems_;
     std::size_t diagnoseRuns_ = 0;
     QTreeWidget* list_ = nullptr;
     QPushButton* fix_ = nullptr;

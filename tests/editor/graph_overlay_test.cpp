@@ -1,4 +1,5 @@
-// The graph editor's live overlay, driven by the document's time as the timeline sets it and
+// The graph editor's overlay: graph/'s validation problems on nodes, ports and in the
+// Problems panel; three.js's live-or-bake status per node; and the live weights, driven by the document's time as the timeline sets it and
 // read back the way a user reads it: the tooltip shown when hovering a wire or a node
 // (a real QHelpEvent at the item's position). The expected figures are worked out by hand
 // from the crossfade rule in docs/BLEND-GRAPHS.md (a timed fade from `start` over
@@ -6,11 +7,13 @@
 #include <QApplication>
 #include <QHelpEvent>
 #include <QToolTip>
+#include <QTreeWidget>
 #include <QtTest>
 
 #include "editor/document_model.h"
 #include "editor/graph_items.h"
 #include "editor/graph_view.h"
+#include "editor/problems_panel.h"
 #include "model/blend_graph_edits.h"
 #include "model/edits.h"
 
@@ -55,7 +58,7 @@ Document makeDocument()
 
 }  // namespace
 
-class GraphLiveTest : public QObject {
+class GraphOverlayTest : public QObject {
     Q_OBJECT
 
     DocumentModel* model = nullptr;
@@ -131,7 +134,59 @@ private slots:
         QCOMPARE(hoverWire(1, 3, 0), QStringLiteral("weight 0.800"));
         QCOMPARE(hoverWire(2, 3, 1), QStringLiteral("weight 0.200"));
     }
+
+    void aDisconnectedInputIsMarkedOnItsPortAndListedInProblems()
+    {
+        ProblemsPanel problems(*model);
+        QCOMPARE(problems.graphProblems().size(), std::size_t(0));
+        // Click run's wire into the fade and delete it: input b of the fade is then free.
+        const QPointF mid = EdgeItem::wire(view->portPos(2, true, 0), view->portPos(3, false, 1)).pointAtPercent(0.5);
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(mid));
+        QTest::keyClick(view, Qt::Key_Delete);
+        QCOMPARE(model->document().graphs[0]->edges, (std::vector<Edge>{{1, 0, 3, 0}, {3, 0, 4, 0}}));
+        QCOMPARE(view->overlay().problemsOn(3, 1), std::vector<std::string>{"not connected"});
+        QVERIFY(view->overlay().problemsOn(3, 0).empty());
+        QVERIFY(!view->overlay().hasProblem(1));
+        QVERIFY2(hover(view->nodePos(3)).contains(QStringLiteral("not connected")), qPrintable(hover(view->nodePos(3))));
+        // The graph cannot be evaluated now: no live weights, no three.js status.
+        QCOMPARE(view->overlay().threeStatus(1), GraphOverlay::Three::Unknown);
+        QCOMPARE(view->edgeItem({1, 0, 3, 0})->toolTip(), QString());
+        // The Problems panel lists it after the (no) findings; choosing it selects the node.
+        QCOMPARE(problems.graphProblems().size(), std::size_t(1));
+        QTreeWidgetItem* row = problems.list()->topLevelItem(0);
+        QVERIFY(row);
+        QCOMPARE(row->text(ProblemsPanel::kMessage), QStringLiteral("not connected"));
+        QCOMPARE(row->text(ProblemsPanel::kTrack), QStringLiteral("input b"));
+        QVERIFY(row->text(ProblemsPanel::kNode).startsWith(QStringLiteral("node 3")));
+        model->setCurrentGraphNode(0);
+        problems.list()->setCurrentItem(row);
+        QCOMPARE(model->currentGraphNode(), GraphNodeId(3));
+        QCOMPARE(view->selectedNodes(), (std::set<GraphNodeId>{3}));
+        // Undo: the problem goes from the view and the panel.
+        QVERIFY(model->undo());
+        QVERIFY(!view->overlay().hasProblem(3));
+        QCOMPARE(problems.list()->topLevelItemCount(), 0);
+    }
+    void eachNodeSaysWhetherThreeJsPlaysItLive()
+    {
+        // A timed crossfade of two clips is crossFadeTo: three.js plays every node live.
+        for (GraphNodeId id : {1u, 2u, 3u, 4u}) QCOMPARE(view->overlay().threeStatus(id), GraphOverlay::Three::Live);
+        QVERIFY(hover(view->nodePos(3)).contains(QStringLiteral("three.js: plays live from the recipe")));
+        // A weight curve would need setEffectiveWeight every frame (docs/BLEND-GRAPHS.md): bake.
+        CrossfadeNode curve;
+        curve.mode = CrossfadeMode::Curve;
+        Key key;
+        key.value = 0.3;
+        curve.curve.keys = {key};
+        model->push(setGraphNodeParams(model->document(), 0, 3, curve), "Set");
+        QCOMPARE(view->overlay().threeStatus(3), GraphOverlay::Three::BakeNode);
+        QCOMPARE(view->overlay().threeStatus(1), GraphOverlay::Three::BakeGraph);
+        const QString tip = hover(view->nodePos(3));
+        QVERIFY2(tip.contains(QStringLiteral("must be baked")) && tip.contains(QStringLiteral("setEffectiveWeight every frame")),
+                 qPrintable(tip));
+        QVERIFY(hover(view->nodePos(1)).contains(QStringLiteral("the graph must be baked")));
+    }
 };
 
-QTEST_MAIN(GraphLiveTest)
-#include "graph_live_test.moc"
+QTEST_MAIN(GraphOverlayTest)
+#include "graph_overlay_test.moc"
