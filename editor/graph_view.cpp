@@ -17,6 +17,7 @@
 #include <cmath>
 
 #include "editor/document_model.h"
+#include "editor/graph_bake.h"
 #include "editor/graph_items.h"
 #include "editor/graph_layout.h"
 #include "model/blend_graph_edits.h"
@@ -59,6 +60,11 @@ GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(pare
     });
     actions_.add(tr("Delete"), {Qt::Key_Delete, Qt::Key_Backspace}, [this] { deleteSelection(); });
     actions_.add(tr("Frame all"), {Qt::Key_Home}, [this] { frameAll(); });
+    bake_ = actions_.add(tr("Bake graph to clip"), {QKeySequence(Qt::CTRL | Qt::Key_B)}, [this] {
+        const GraphBakeOutcome& o = lastBake_ = bakeCurrentGraph(model_, this);
+        if (o.baked) emit edited(o.report);
+        else emit reported(o.report);
+    });
     // Only when the shown graph's value changed: a key drag in the curve editor shares it.
     connect(&model_, &DocumentModel::documentChanged, this, [this] {
         const int g = model_.currentGraphIndex();

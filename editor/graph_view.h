@@ -7,7 +7,8 @@
 //     for a cycle, an input to an input, an output to an output, or an input already fed;
 //   Tab / right click > Add node: a search palette of node kinds and "Clip: <name>";
 //   Delete: the selected nodes (and their edges) or the selected edge; Home frames all;
-//   wheel zooms about the cursor, middle-drag pans.
+//   wheel zooms about the cursor, middle-drag pans;
+//   Ctrl+B: bake the graph into a new clip (editor/graph_bake.h).
 // Nodes never placed (at (0, 0), from older files) are shown where graph_layout.h puts
 // them; the first move stores the positions shown.
 #include <QGraphicsView>
@@ -19,11 +20,13 @@
 #include <set>
 #include <vector>
 
+#include "editor/graph_bake.h"
 #include "editor/graph_overlay.h"
 #include "editor/view_actions.h"
 #include "model/blend_graph.h"
 #include "model/document.h"
 
+class QAction;
 class QGraphicsPathItem;
 class QLineEdit;
 class QListWidget;
@@ -49,6 +52,9 @@ public:
     // The Add palette (nullptr unless open): a QLineEdit and a QListWidget.
     QWidget* palette() const { return palette_; }
     const ViewActions& actions() const { return actions_; }
+    // Bake graph to clip (editor/graph_bake.h), for the Animation menu too.
+    QAction* bakeAction() const { return bake_; }
+    const GraphBakeOutcome& lastBake() const { return lastBake_; }
     // Problems, three.js status and the live trace the items show.
     const GraphOverlay& overlay() const { return overlay_; }
     EdgeItem* edgeItem(const Edge& edge) const;
@@ -56,6 +62,11 @@ public:
 
     // The palette's entries matching `filter` as a subsequence, case-insensitively.
     QStringList paletteEntries(const QString& filter) const;
+
+signals:
+    // An edit made here, or a command that changed nothing, for the status bar.
+    void edited(const QString& report);
+    void reported(const QString& report);
 
 public slots:
     void deleteSelection();
@@ -91,6 +102,8 @@ private:
     DocumentModel& model_;
     ViewActions actions_;
     GraphOverlay overlay_;
+    QAction* bake_ = nullptr;
+    GraphBakeOutcome lastBake_;
     std::vector<NodeItem*> nodeItems_;
     Cow<BlendGraph> shownGraph_;  // the value the items show
     std::vector<EdgeItem*> edgeItems_;

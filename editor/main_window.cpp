@@ -83,6 +83,8 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     connect(properties_, &PropertiesPanel::edited, this, say);
     connect(keying_, &Keying::edited, this, say);
     connect(keying_, &Keying::reported, this, say);
+    connect(graphView_, &GraphView::edited, this, say);
+    connect(graphView_, &GraphView::reported, this, say);
 
     // The default layout: the bottom area spans the window, with the dope sheet and the
     // Problems list as tabs above the timeline.
@@ -153,6 +155,8 @@ void MainWindow::buildMenus()
     animation->addSeparator();
     animation->addAction(keying_->insertKeyAction());
     animation->addAction(keying_->addTrackAction());
+    animation->addSeparator();
+    animation->addAction(graphView_->bakeAction());
     QMenu* playback = menuBar()->addMenu(tr("&Playback"));
     for (QAction* a : {timeline_->playAction(), timeline_->loopAction(), timeline_->goToStartAction(), timeline_->goToEndAction(),
                        timeline_->stepBackAction(), timeline_->stepForwardAction()})
