@@ -23,6 +23,7 @@ QRectF liveRow(const GraphNode& node)
     const QSizeF s = size(node);
     return {6, s.height() - kLive, kWidth - 12, kLive - 4};
 }
+QRectF parameterRow() { return {6, kTitle, kWidth - 12, kParam}; }
 QRectF badge() { return {kWidth - kBadge - 4, 4, kBadge, kTitle - 8}; }
 QPointF inputPort(int port) { return {0, kTitle + kParam + kPortRow * (port + 0.5)}; }
 QPointF outputPort() { return {kWidth, kTitle + kParam + kPortRow * 0.5}; }
@@ -150,8 +151,19 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
         painter->setPen(Qt::white);
         painter->drawText(badge(), Qt::AlignCenter, live ? QStringLiteral("3js") : QStringLiteral("bake"));
     }
+    std::optional<double> slider;
+    if (const auto* f = std::get_if<CrossfadeNode>(&n->params); f && f->mode == CrossfadeMode::Constant) slider = f->weight;
+    if (const auto* a = std::get_if<AdditiveNode>(&n->params)) slider = a->weight;
+    if (slider) {  // a weight is a slider: drag across the row to set it
+        const QRectF row = parameterRow().adjusted(0, 3, 0, -3);
+        painter->setPen(Qt::NoPen);
+        painter->setBrush(QColor(70, 70, 78));
+        painter->drawRect(row);
+        painter->setBrush(kindColor(n->params).darker(130));
+        painter->drawRect(QRectF(row.topLeft(), QSizeF(row.width() * std::clamp(*slider, 0.0, 1.0), row.height())));
+    }
     painter->setPen(QColor(210, 210, 210));
-    painter->drawText(QRectF(6, kTitle, kWidth - 12, kParam), Qt::AlignVCenter | Qt::AlignLeft, mainParameter(n->params));
+    painter->drawText(parameterRow(), Qt::AlignVCenter | Qt::AlignLeft, mainParameter(n->params));
     const auto ports = inputPorts(n->params);
     for (std::size_t i = 0; i < ports.size(); ++i) {
         const QPointF p = inputPort(static_cast<int>(i));

@@ -31,6 +31,7 @@ QSizeF size(const GraphNode& node);
 QPointF inputPort(int port);
 QPointF outputPort();
 QRectF liveRow(const GraphNode& node);
+QRectF parameterRow();  // the main parameter; a slider for weights and speed
 QRectF badge();
 }  // namespace node_geometry
 

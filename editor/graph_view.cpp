@@ -1,6 +1,10 @@
 #include "editor/graph_view.h"
 
 #include <QContextMenuEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QGraphicsRectItem>
+#include <QMimeData>
 #include <QCursor>
 #include <QGraphicsPathItem>
 #include <QKeyEvent>
@@ -20,6 +24,7 @@
 #include "editor/graph_bake.h"
 #include "editor/graph_items.h"
 #include "editor/graph_layout.h"
+#include "editor/outliner.h"
 #include "model/blend_graph_edits.h"
 #include "model/edits.h"
 
@@ -60,6 +65,13 @@ GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(pare
     });
     actions_.add(tr("Delete"), {Qt::Key_Delete, Qt::Key_Backspace}, [this] { deleteSelection(); });
     actions_.add(tr("Frame all"), {Qt::Key_Home}, [this] { frameAll(); });
+    actions_.add(tr("Frame selected"), {Qt::Key_F}, [this] { frameSelected(); });
+    actions_.add(tr("Cut"), {QKeySequence::Cut}, [this] { cutSelection(); });
+    actions_.add(tr("Copy"), {QKeySequence::Copy}, [this] { copySelection(); });
+    actions_.add(tr("Paste"), {QKeySequence::Paste}, [this] { paste(); });
+    actions_.add(tr("Duplicate"), {QKeySequence(Qt::CTRL | Qt::Key_D)}, [this] { duplicateSelection(); });
+    actions_.add(tr("Auto-layout"), {Qt::Key_L}, [this] { autoLayout(); });
+    setAcceptDrops(true);
     bake_ = actions_.add(tr("Bake graph to clip"), {QKeySequence(Qt::CTRL | Qt::Key_B)}, [this] {
         const GraphBakeOutcome& o = lastBake_ = bakeCurrentGraph(model_, this);
         if (o.baked) emit edited(o.report);
@@ -234,6 +246,14 @@ void GraphView::mousePressEvent(QMouseEvent* event)
         wire_->setZValue(2);
         return;
     }
+    if (GraphNodeId slider = 0; sliderAt(pressScene_, slider)) {
+        select({slider}, std::nullopt);
+        gesture_ = Gesture::Slider;
+        sliderNode_ = slider;
+        gestureStart_ = model_.document();
+        moved_ = false;
+        return;
+    }
     if (const GraphNodeId node = nodeAt(pressScene_)) {
         std::set<GraphNodeId> nodes = selected_;
         if (event->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier)) {
@@ -251,7 +271,12 @@ void GraphView::mousePressEvent(QMouseEvent* event)
     }
     for (EdgeItem* e : edgeItems_)
         if (e->shape().contains(pressScene_)) return select({}, e->edge());
-    select({}, std::nullopt);
+    // Empty space: a box select, adding to the selection with Ctrl or Shift.
+    bandBase_ = (event->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier)) ? selected_ : std::set<GraphNodeId>{};
+    select(bandBase_, std::nullopt);
+    gesture_ = Gesture::Band;
+    band_ = scene()->addRect(QRectF(pressScene_, pressScene_), QPen(QColor(255, 200, 60), 0, Qt::DashLine), QColor(255, 200, 60, 30));
+    band_->setZValue(3);
 }
 
 void GraphView::mouseMoveEvent(QMouseEvent* event)
@@ -267,6 +292,16 @@ void GraphView::mouseMoveEvent(QMouseEvent* event)
     } else if (gesture_ == Gesture::Wire && wire_) {
         const QPointF from = portPos(wireFrom_.node, wireFrom_.output, wireFrom_.port);
         wire_->setPath(wireFrom_.output ? EdgeItem::wire(from, scenePos) : EdgeItem::wire(scenePos, from));
+    } else if (gesture_ == Gesture::Slider) {
+        slideTo(scenePos);
+    } else if (gesture_ == Gesture::Band && band_) {
+        const QRectF box = QRectF(pressScene_, scenePos).normalized();
+        band_->setRect(box);
+        std::set<GraphNodeId> nodes = bandBase_;
+        if (const BlendGraph* g = model_.graph())
+            for (const GraphNode& n : g->nodes)
+                if (box.intersects(QRectF(shownPos(n), node_geometry::size(n)))) nodes.insert(n.id);
+        if (nodes != selected_) select(nodes, std::nullopt);
     } else if (gesture_ == Gesture::Move) {
         const int index = model_.currentGraphIndex();
         if (index < 0) return;
@@ -289,7 +324,23 @@ void GraphView::mouseReleaseEvent(QMouseEvent* event)
 {
     const Gesture g = gesture_;
     gesture_ = Gesture::None;
-    if (g == Gesture::Move && moved_) model_.commit();
+    if (g == Gesture::Move && moved_) {
+        // One node dropped onto a wire goes into it, within the move's undo step.
+        if (selected_.size() == 1)
+            if (const auto wire = wireUnder(*selected_.begin())) {
+                try {
+                    model_.push(insertOnWire(model_.document(), *selected_.begin(), *wire), "Move graph nodes", {kMoveKey, false});
+                } catch (const EditError& e) {
+                    emit reported(QString::fromStdString(e.what()));
+                }
+            }
+        model_.commit();
+    }
+    if (g == Gesture::Slider && moved_) model_.commit();
+    if (g == Gesture::Band) {
+        delete band_;
+        band_ = nullptr;
+    }
     if (g == Gesture::Wire) finishWire(event->position().toPoint());
     if (g == Gesture::None) QGraphicsView::mouseReleaseEvent(event);
 }
@@ -300,6 +351,18 @@ void GraphView::finishWire(QPoint viewPos)
     wire_ = nullptr;
     const auto to = portAt(viewPos);
     const int index = model_.currentGraphIndex();
+    if (!to && index >= 0 && nodeAt(mapToScene(viewPos)) == 0 && (viewPos - pressView_).manhattanLength() > 8) {
+        // Into empty space: add a node that fits the port, connected to it.
+        const PortHit from = wireFrom_;
+        openPalette(mapToScene(viewPos));
+        paletteFor_ = from;
+        if (paletteList_) {
+            paletteList_->clear();
+            paletteList_->addItems(paletteEntries({}));
+            paletteList_->setCurrentRow(0);
+        }
+        return;
+    }
     if (!to || index < 0 || (to->node == wireFrom_.node && to->output == wireFrom_.output && to->port == wireFrom_.port))
         return;
     const auto refuse = [&](const QString& why) {
@@ -380,7 +443,11 @@ void GraphView::contextMenuEvent(QContextMenuEvent* event)
 QStringList GraphView::paletteEntries(const QString& filter) const
 {
     QStringList all = kKinds;
-    for (const auto& clip : model_.document().clips) all << QStringLiteral("Clip: ") + QString::fromStdString(clip->name);
+    // From an input port the new node must have an output (not Output); from an output
+    // port it must have an input (not Clip).
+    if (paletteFor_ && !paletteFor_->output) all.removeAll(QStringLiteral("Output"));
+    if (!paletteFor_ || !paletteFor_->output)
+        for (const auto& clip : model_.document().clips) all << QStringLiteral("Clip: ") + QString::fromStdString(clip->name);
     QStringList out;
     for (const QString& e : all)
         if (isSubsequence(filter, e)) out << e;
@@ -415,7 +482,9 @@ void GraphView::openPalette(QPointF scenePos)
         addFromPalette(item->text());
         closePalette();
     });
-    connect(palette_, &QObject::destroyed, this, [this] {
+    connect(palette_, &QObject::destroyed, this, [this, mine = palette_] {
+        if (palette_ != mine) return;  // an older palette, closed when this one opened
+        paletteFor_.reset();
         palette_ = nullptr;
         paletteFilter_ = nullptr;
         paletteList_ = nullptr;
@@ -446,10 +515,49 @@ void GraphView::addFromPalette(const QString& entry)
     else if (entry == kKinds[3]) node.params.emplace<TimeScaleNode>();
     else node.params.emplace<OutputNode>();
     try {
-        model_.push(addGraphNode(model_.document(), static_cast<std::size_t>(index), std::move(node)), "Add graph node");
+        const auto graph = static_cast<std::size_t>(index);
+        Document doc = addGraphNode(model_.document(), graph, std::move(node));
+        if (paletteFor_) {  // opened by a wire dragged into empty space: connect it, same step
+            const GraphNodeId added = graphAt(doc, graph).nodes.back().id;
+            const Edge edge = paletteFor_->output ? Edge{paletteFor_->node, paletteFor_->port, added, 0}
+                                                  : Edge{added, 0, paletteFor_->node, paletteFor_->port};
+            doc = kinema::connect(std::move(doc), graph, edge);
+        }
+        model_.push(std::move(doc), "Add graph node");
     } catch (const EditError& e) {
         lastRefusal_ = QString::fromStdString(e.what());
     }
+}
+
+}  // namespace kinema::editor
+
+namespace kinema::editor {
+
+void GraphView::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (model_.graph() && event->mimeData()->hasFormat(QString::fromLatin1(kClipIdMime))) event->acceptProposedAction();
+    else event->ignore();
+}
+
+void GraphView::dragMoveEvent(QDragMoveEvent* event)
+{
+    if (model_.graph() && event->mimeData()->hasFormat(QString::fromLatin1(kClipIdMime))) event->acceptProposedAction();
+    else event->ignore();
+}
+
+void GraphView::dropEvent(QDropEvent* event)
+{
+    const int index = model_.currentGraphIndex();
+    const QByteArray id = event->mimeData()->data(QString::fromLatin1(kClipIdMime));
+    const int clip = model_.document().clipIndexOf(static_cast<ClipId>(id.toUInt()));
+    if (index < 0 || clip < 0) return event->ignore();
+    GraphNode node;
+    const QPointF at = mapToScene(event->position().toPoint());
+    node.x = at.x();
+    node.y = at.y();
+    node.params.emplace<ClipNode>().clip = model_.document().clips[static_cast<std::size_t>(clip)]->name;
+    model_.push(addGraphNode(model_.document(), static_cast<std::size_t>(index), std::move(node)), "Add graph node");
+    event->acceptProposedAction();
 }
 
 }  // namespace kinema::editor

@@ -8,7 +8,16 @@
 //   Tab / right click > Add node: a search palette of node kinds and "Clip: <name>";
 //   Delete: the selected nodes (and their edges) or the selected edge; Home frames all;
 //   wheel zooms about the cursor, middle-drag pans;
-//   Ctrl+B: bake the graph into a new clip (editor/graph_bake.h).
+//   Ctrl+B: bake the graph into a new clip (editor/graph_bake.h);
+//   drag on empty space: box select (Ctrl/Shift adds); Ctrl+X/C/V/D: cut, copy, paste at the
+//     cursor, duplicate (editor/graph_clipboard.h); F frames the selection; L lays the
+//     graph out left to right (graph_layout.h), one step;
+//   drop a node onto a wire: inserted there (input 0 and output), in the move's one step;
+//   drag from a port into empty space: the palette, filtered to kinds that fit the port,
+//     adds the node there already connected;
+//   drop a clip from the Outliner (kClipIdMime): a Clip node for it;
+//   drag across a node's parameter row: its weight (Crossfade constant, Additive) or speed
+//     (Clip) as a slider, one undo step per drag.
 // Nodes never placed (at (0, 0), from older files) are shown where graph_layout.h puts
 // them; the first move stores the positions shown.
 #include <QGraphicsView>
@@ -28,6 +37,7 @@
 
 class QAction;
 class QGraphicsPathItem;
+class QGraphicsRectItem;
 class QLineEdit;
 class QListWidget;
 
@@ -60,7 +70,8 @@ public:
     EdgeItem* edgeItem(const Edge& edge) const;
     NodeItem* nodeItem(GraphNodeId node) const;
 
-    // The palette's entries matching `filter` as a subsequence, case-insensitively.
+    // The palette's entries matching `filter` as a subsequence, case-insensitively (opened
+    // from a port: only kinds that fit it).
     QStringList paletteEntries(const QString& filter) const;
 
 signals:
@@ -71,6 +82,12 @@ signals:
 public slots:
     void deleteSelection();
     void frameAll();
+    void frameSelected();
+    void copySelection();
+    void cutSelection();
+    void paste();
+    void duplicateSelection();
+    void autoLayout();
     void openPalette(QPointF scenePos);
 
 protected:
@@ -80,6 +97,9 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dragMoveEvent(QDragMoveEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
     bool focusNextPrevChild(bool next) override;
 
 private:
@@ -98,6 +118,12 @@ private:
     void finishWire(QPoint viewPos);
     void addFromPalette(const QString& entry);
     void closePalette();
+    // Edits of graph_view_edit.cpp.
+    std::optional<Edge> wireUnder(GraphNodeId node) const;
+    Document insertOnWire(Document doc, GraphNodeId node, const Edge& wire) const;
+    void pasteFragment(const BlendGraph& fragment, QPointF at, const std::string& label);
+    bool sliderAt(QPointF scenePos, GraphNodeId& node) const;
+    void slideTo(QPointF scenePos);
 
     DocumentModel& model_;
     ViewActions actions_;
@@ -112,7 +138,7 @@ private:
     std::optional<Edge> selectedEdge_;
     QString lastRefusal_;
 
-    enum class Gesture { None, Move, Wire, Pan };
+    enum class Gesture { None, Move, Wire, Pan, Band, Slider };
     Gesture gesture_ = Gesture::None;
     QPointF pressScene_;
     QPoint pressView_;
@@ -120,6 +146,10 @@ private:
     bool moved_ = false;
     PortHit wireFrom_;
     QGraphicsPathItem* wire_ = nullptr;
+    QGraphicsRectItem* band_ = nullptr;
+    std::set<GraphNodeId> bandBase_;  // selected before a Ctrl/Shift box select
+    GraphNodeId sliderNode_ = 0;
+    std::optional<PortHit> paletteFor_;  // the palette adds a node connected to this port
     QPoint lastMouse_;
     std::optional<QPointF> menuAt_;
 

@@ -2,6 +2,7 @@
 
 #include <QHeaderView>
 #include <QLabel>
+#include <QMimeData>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -25,6 +26,7 @@ QTreeWidgetItem* makeItem(Outliner::Kind kind, std::uint32_t id, const QString& 
     item->setData(0, Outliner::KindRole, kind);
     Qt::ItemFlags flags = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
     if (editable) flags |= Qt::ItemIsEditable;
+    if (kind == Outliner::ClipItem) flags |= Qt::ItemIsDragEnabled;  // onto the Graph Editor
     item->setFlags(flags);
     return item;
 }
@@ -44,6 +46,25 @@ QString marksText(const NodeMarks* marks)
     return parts.join(QStringLiteral(", "));
 }
 
+// Clip items can be dragged (onto the Graph Editor) as kClipIdMime.
+class ClipDragTree : public QTreeWidget {
+public:
+    using QTreeWidget::QTreeWidget;
+
+protected:
+    QStringList mimeTypes() const override { return {QString::fromLatin1(kClipIdMime)}; }
+    QMimeData* mimeData(const QList<QTreeWidgetItem*>& items) const override
+    {
+        for (const QTreeWidgetItem* item : items)
+            if (Outliner::kindOf(item) == Outliner::ClipItem) {
+                auto* mime = new QMimeData;
+                mime->setData(QString::fromLatin1(kClipIdMime), QByteArray::number(Outliner::idOf(item)));
+                return mime;
+            }
+        return nullptr;
+    }
+};
+
 // The model index of an item, for one selection-model call that sets the whole selection
 // (item by item would report every half-made state to the document).
 QModelIndex indexOf(const QTreeWidget* tree, QTreeWidgetItem* item)
@@ -57,7 +78,9 @@ QModelIndex indexOf(const QTreeWidget* tree, QTreeWidgetItem* item)
 
 Outliner::Outliner(DocumentModel& model, QWidget* parent) : QWidget(parent), model_(model)
 {
-    tree_ = new QTreeWidget(this);
+    tree_ = new ClipDragTree(this);
+    tree_->setDragEnabled(true);
+    tree_->setDragDropMode(QAbstractItemView::DragOnly);
     tree_->setColumnCount(2);
     tree_->setHeaderLabels({tr("Name"), tr("Has")});
     tree_->header()->setStretchLastSection(false);

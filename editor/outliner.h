@@ -25,6 +25,10 @@ namespace kinema::editor {
 class DocumentModel;
 struct NodeMarks;
 
+// A clip item dragged out of the tree carries its ClipId (decimal) under this type; the
+// Graph Editor makes a Clip node of it.
+inline constexpr const char* kClipIdMime = "application/x-kinema-clip-id";
+
 class Outliner : public QWidget {
     Q_OBJECT
 public:

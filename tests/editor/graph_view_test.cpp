@@ -3,6 +3,9 @@
 // (model/blend_graph_edits.h) applied to the original document.
 #include <QApplication>
 #include <QLineEdit>
+#include <QListWidget>
+#include <QMimeData>
+#include <QTreeWidget>
 #include <QWheelEvent>
 #include <QtTest>
 
@@ -10,7 +13,9 @@
 
 #include "editor/document_model.h"
 #include "editor/graph_items.h"
+#include "editor/graph_layout.h"
 #include "editor/graph_view.h"
+#include "editor/outliner.h"
 #include "io/kinema_file.h"
 #include "model/blend_graph_edits.h"
 #include "model/edits.h"
@@ -276,6 +281,159 @@ private slots:
         const double dy = 200 / view->transform().m22();
         QCOMPARE(model->document(),
                  moveGraphNodes(doc, 0, {{1, 0, 0}, {2, 660, 0}, {3, 220, dy}, {4, 660, 120}, {5, 440, 0}}));
+    }
+    void aBoxSelectsTheNodesItTouchesAndCtrlAdds()
+    {
+        drag(at({0, 130}), at({200, 300}));  // empty space between walk and run, over run
+        QCOMPARE(view->selectedNodes(), (std::set<GraphNodeId>{2}));
+        QTest::mousePress(view->viewport(), Qt::LeftButton, Qt::ControlModifier, at({250, 40}));
+        QTest::mouseMove(view->viewport(), at({280, 60}));
+        QTest::mouseMove(view->viewport(), at({300, 70}));
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, Qt::ControlModifier, at({300, 70}));
+        QCOMPARE(view->selectedNodes(), (std::set<GraphNodeId>{2, 3}));
+        QCOMPARE(model->history().size(), std::size_t(1));
+    }
+    void copyPasteKeepsTheInternalEdgesWithNewIdsInThisAndAnotherGraph()
+    {
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(view->nodePos(1)));
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::ControlModifier, at(view->nodePos(3)));
+        QTest::keyClick(view, Qt::Key_C, Qt::ControlModifier);
+        const QPoint cursor(500, 400);
+        QTest::mouseMove(view->viewport(), cursor);
+        QTest::keyClick(view, Qt::Key_V, Qt::ControlModifier);
+        // walk's corner goes to the cursor, the fade keeps its offset (+250, +50); the edge
+        // walk -> fade a is copied between the new ids 6 and 7, fade -> slow (to a node left
+        // behind) is not.
+        const QPointF p = view->mapToScene(cursor);
+        Document expected = addGraphNode(original, 0, placed(0, clipNode("walk"), p.x(), p.y()));
+        expected = addGraphNode(expected, 0, placed(0, CrossfadeNode{}, p.x() + 250, p.y() + 50));
+        expected = kinema::connect(expected, 0, {6, 0, 7, 0});
+        QCOMPARE(model->document(), expected);
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(view->selectedNodes(), (std::set<GraphNodeId>{6, 7}));
+        // Into another graph: ids from its own numbering.
+        BlendGraph other;
+        other.name = "other";
+        other.nodes = {placed(1, OutputNode{}, 600, 50)};
+        model->push(addGraph(model->document(), other), "Add graph");
+        const Document before = model->document();
+        model->setCurrentGraph(before.graphs[1]->id);
+        QTest::mouseMove(view->viewport(), cursor);
+        QTest::keyClick(view, Qt::Key_V, Qt::ControlModifier);
+        Document there = addGraphNode(before, 1, placed(0, clipNode("walk"), p.x(), p.y()));
+        there = addGraphNode(there, 1, placed(0, CrossfadeNode{}, p.x() + 250, p.y() + 50));
+        there = kinema::connect(there, 1, {2, 0, 3, 0});
+        QCOMPARE(model->document(), there);
+    }
+    void duplicateAndCutAreOneStepEach()
+    {
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(view->nodePos(1)));
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::ControlModifier, at(view->nodePos(3)));
+        QTest::keyClick(view, Qt::Key_D, Qt::ControlModifier);
+        Document expected = addGraphNode(original, 0, placed(0, clipNode("walk"), 40, 40));
+        expected = addGraphNode(expected, 0, placed(0, CrossfadeNode{}, 290, 90));
+        expected = kinema::connect(expected, 0, {6, 0, 7, 0});
+        QCOMPARE(model->document(), expected);
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QVERIFY(model->undo());
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(view->nodePos(3)));
+        QTest::keyClick(view, Qt::Key_X, Qt::ControlModifier);
+        QCOMPARE(model->document(), removeGraphNode(original, 0, 3));
+        QCOMPARE(model->history().label(model->history().index()), std::string("Cut graph nodes"));
+    }
+    void aLooseNodeDroppedOnAWireGoesIntoIt()
+    {
+        model->push(addGraphNode(original, 0, placed(0, TimeScaleNode{}, 300, 400)), "Add");  // node 6
+        const Document added = model->document();
+        const QPoint from = at(view->nodePos(6));
+        drag(from, from + (at({640, 90}) - at({300, 400})));  // its body over the wire slow -> out
+        const GraphNode& moved = *model->document().graphs[0]->find(6);
+        Document expected = moveGraphNodes(added, 0, {{6, moved.x, moved.y}});
+        QVERIFY(std::abs(moved.x - 640) < 2 && std::abs(moved.y - 90) < 2);
+        expected = kinema::disconnect(expected, 0, {5, 0, 4, 0});
+        expected = kinema::connect(expected, 0, {5, 0, 6, 0});
+        expected = kinema::connect(expected, 0, {6, 0, 4, 0});
+        QCOMPARE(model->document(), expected);
+        QCOMPARE(model->history().size(), std::size_t(3));  // the add, then move + insert as one
+        QVERIFY(model->undo());
+        QCOMPARE(model->document(), added);
+    }
+    void aWireDraggedIntoEmptySpaceAddsAFittingNodeConnected()
+    {
+        const QPointF empty(120, 420);
+        dragPorts(3, false, 1, 3, false, 1);  // a click on a port: nothing
+        drag(at(view->portPos(3, false, 1)), at(empty));
+        QVERIFY(view->palette());
+        const QStringList fits = view->paletteEntries({});
+        QVERIFY(!fits.contains(QStringLiteral("Output")));  // an input needs a node with an output
+        QVERIFY(fits.contains(QStringLiteral("Clip: run")));
+        auto* filter = view->palette()->findChild<QLineEdit*>();
+        QTest::keyClicks(filter, QStringLiteral("run"));
+        QTest::keyClick(filter, Qt::Key_Return);
+        const QPointF p = view->mapToScene(at(empty));
+        Document expected = addGraphNode(original, 0, placed(0, clipNode("run"), p.x(), p.y()));
+        expected = kinema::connect(expected, 0, {6, 0, 3, 1});
+        QCOMPARE(model->document(), expected);
+        QCOMPARE(model->history().size(), std::size_t(2));
+        // From an output, only kinds with an input fit: no clips.
+        drag(at(view->portPos(2, true, 0)), at({120, 560}));
+        QVERIFY(view->palette());
+        const QStringList fromOutput = view->paletteEntries({});
+        QVERIFY(fromOutput.contains(QStringLiteral("Output")));
+        QVERIFY(!fromOutput.filter(QStringLiteral("Clip")).size());
+    }
+    void aClipDraggedFromTheOutlinerAddsAClipNode()
+    {
+        Outliner outliner(*model);
+        const ClipId run = model->document().clips[1]->id;
+        QTreeWidgetItem* item = outliner.itemFor(Outliner::ClipItem, run);
+        QVERIFY(item);
+        QTreeWidget* tree = outliner.tree();
+        const QModelIndex section = tree->model()->index(tree->indexOfTopLevelItem(item->parent()), 0);
+        const QModelIndex index = tree->model()->index(item->parent()->indexOfChild(item), 0, section);
+        std::unique_ptr<QMimeData> mime(tree->model()->mimeData({index}));
+        QVERIFY(mime && mime->hasFormat(QString::fromLatin1(kClipIdMime)));
+        const QPoint drop(200, 450);
+        QDragEnterEvent enter(drop, Qt::CopyAction, mime.get(), Qt::LeftButton, {});
+        QApplication::sendEvent(view->viewport(), &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent dropEvent(QPointF(drop), Qt::CopyAction, mime.get(), Qt::LeftButton, {});
+        QApplication::sendEvent(view->viewport(), &dropEvent);
+        const QPointF p = view->mapToScene(drop);
+        QCOMPARE(model->document(), addGraphNode(original, 0, placed(0, clipNode("run"), p.x(), p.y())));
+    }
+    void fFramesTheSelectionAndLLaysTheGraphOut()
+    {
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(view->nodePos(1)));
+        QTest::keyClick(view, Qt::Key_F);
+        QVERIFY(view->transform().m11() > 1.5);
+        QVERIFY(view->viewport()->rect().contains(at(view->portPos(1, true, 0))));
+        QVERIFY(!view->viewport()->rect().contains(at(view->portPos(4, false, 0))));
+        QCOMPARE(model->history().size(), std::size_t(1));
+        QTest::keyClick(view, Qt::Key_L);
+        std::vector<GraphNodePosition> laid;
+        for (const LaidOutNode& l : layeredLayout(*original.graphs[0])) laid.push_back({l.node, l.x + 40, l.y + 40});
+        QCOMPARE(model->document(), moveGraphNodes(original, 0, laid));
+        QCOMPARE(model->history().size(), std::size_t(2));
+    }
+    void aWeightSliderDragIsOneStep()
+    {
+        // The fade's parameter row spans scene x 266 .. 424 (node at 260, 6 in, 158 wide).
+        const QPoint from = at({266 + 158 * 0.25, 94}), to = at({266 + 158 * 0.8, 94});
+        drag(from, to);
+        const double fraction = (view->mapToScene(to).x() - 266) / 158;
+        CrossfadeNode expected;
+        expected.weight = std::round(fraction * 100) / 100;
+        QCOMPARE(expected.weight, 0.8);
+        QCOMPARE(model->document(), setGraphNodeParams(original, 0, 3, expected));
+        QCOMPARE(model->history().size(), std::size_t(2));
+        // A clip's speed: 0.01 per scene unit dragged.
+        const QPoint speedFrom = at({60, 44 + 10});
+        drag(speedFrom, speedFrom + (at({110, 54}) - at({60, 54})));
+        ClipNode faster = clipNode("walk");
+        faster.speed = 1.5;
+        QCOMPARE(model->document(), setGraphNodeParams(setGraphNodeParams(original, 0, 3, expected), 0, 1, faster));
+        QCOMPARE(model->history().size(), std::size_t(3));
     }
 };
 
