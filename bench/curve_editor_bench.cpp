@@ -9,7 +9,7 @@
 // Run: build/bin/kinema-editor-bench (docs/PERFORMANCE.md has the figures and flags).
 #include <benchmark/benchmark.h>
 
-#include <QGuiApplication>
+#include <QApplication>
 #include <QImage>
 #include <QPainter>
 
@@ -141,9 +141,10 @@ BENCHMARK(BM_CurveEditorDrag)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv)
 {
-    // Painting text needs a QGuiApplication; offscreen, so the benchmark needs no display.
+    // Painting text needs a QGuiApplication, the graph editor's widget a QApplication;
+    // offscreen, so the benchmark needs no display.
     if (!std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
-    QGuiApplication app(argc, argv);
+    QApplication app(argc, argv);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();

@@ -128,6 +128,9 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
     const QRectF body(QPointF(0, 0), size(*n));
     const bool selected = option->state & QStyle::State_Selected;
     const bool problem = overlay_.hasProblem(node_);
+    // Zoomed out far enough that text is a few pixels high, it is skipped: shapes, colours
+    // and bars still tell the nodes apart, and a large graph pans and zooms smoothly.
+    const bool text = option->levelOfDetailFromTransform(painter->worldTransform()) >= 0.45;
     painter->setRenderHint(QPainter::Antialiasing);
     // Nodes no path reaches at this time carry no weight: dimmed while live.
     if (const auto w = overlay_.nodeWeight(node_); w && *w == 0) painter->setOpacity(0.55);
@@ -141,7 +144,7 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
     painter->setPen(Qt::white);
     QString title = kindTitle(n->params);
     if (!n->name.empty()) title += QStringLiteral(": ") + QString::fromStdString(n->name);
-    painter->drawText(QRectF(6, 0, kWidth - 16 - kBadge, kTitle), Qt::AlignVCenter | Qt::AlignLeft, title);
+    if (text) painter->drawText(QRectF(6, 0, kWidth - 16 - kBadge, kTitle), Qt::AlignVCenter | Qt::AlignLeft, title);
     const GraphOverlay::Three three = overlay_.threeStatus(node_);
     if (three != GraphOverlay::Three::Unknown) {
         const bool live = three == GraphOverlay::Three::Live;
@@ -149,7 +152,7 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
         painter->setBrush(live ? QColor(40, 150, 70) : three == GraphOverlay::Three::BakeNode ? QColor(210, 110, 30) : QColor(120, 110, 60));
         painter->drawRoundedRect(badge(), 3, 3);
         painter->setPen(Qt::white);
-        painter->drawText(badge(), Qt::AlignCenter, live ? QStringLiteral("3js") : QStringLiteral("bake"));
+        if (text) painter->drawText(badge(), Qt::AlignCenter, live ? QStringLiteral("3js") : QStringLiteral("bake"));
     }
     std::optional<double> slider;
     if (const auto* f = std::get_if<CrossfadeNode>(&n->params); f && f->mode == CrossfadeMode::Constant) slider = f->weight;
@@ -163,19 +166,20 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
         painter->drawRect(QRectF(row.topLeft(), QSizeF(row.width() * std::clamp(*slider, 0.0, 1.0), row.height())));
     }
     painter->setPen(QColor(210, 210, 210));
-    painter->drawText(parameterRow(), Qt::AlignVCenter | Qt::AlignLeft, mainParameter(n->params));
+    if (text) painter->drawText(parameterRow(), Qt::AlignVCenter | Qt::AlignLeft, mainParameter(n->params));
     const auto ports = inputPorts(n->params);
     for (std::size_t i = 0; i < ports.size(); ++i) {
         const QPointF p = inputPort(static_cast<int>(i));
         painter->setPen(QColor(210, 210, 210));
-        painter->drawText(QRectF(p.x() + 10, p.y() - kPortRow / 2, kWidth / 2, kPortRow), Qt::AlignVCenter | Qt::AlignLeft,
-                          QString::fromUtf8(ports[i].data(), static_cast<int>(ports[i].size())));
+        if (text)
+            painter->drawText(QRectF(p.x() + 10, p.y() - kPortRow / 2, kWidth / 2, kPortRow), Qt::AlignVCenter | Qt::AlignLeft,
+                              QString::fromUtf8(ports[i].data(), static_cast<int>(ports[i].size())));
         const bool bad = !overlay_.problemsOn(node_, static_cast<int>(i)).empty();
         painter->setPen(bad ? QPen(QColor(230, 50, 50), 2.5) : QPen(Qt::black));
         painter->setBrush(bad ? QColor(240, 120, 120) : QColor(230, 230, 120));
         painter->drawEllipse(p, kPortRadius, kPortRadius);
     }
-    paintLive(painter, *n);
+    paintLive(painter, *n, text);
     if (hasOutput(n->params)) {
         painter->setPen(Qt::black);
         painter->setBrush(QColor(120, 230, 230));
@@ -183,7 +187,7 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
     }
 }
 
-void NodeItem::paintLive(QPainter* painter, const GraphNode& n) const
+void NodeItem::paintLive(QPainter* painter, const GraphNode& n, bool withText) const
 {
     using namespace node_geometry;
     const QRectF row = liveRow(n);
@@ -195,9 +199,7 @@ void NodeItem::paintLive(QPainter* painter, const GraphNode& n) const
     } else if (const auto p = overlay_.fadeProgress(node_)) {
         fraction = *p;
         text = QStringLiteral("fade %1%").arg(number(*p * 100, 0));
-    } else if (const auto w = overlay_.nodeWeight(node_)) {
-        text = QStringLiteral("weight %1").arg(number(*w, 2));
-    }
+    }  // other nodes: their wires say what flows (a sum over a mask's two sides would mislead)
     if (fraction) {
         painter->setPen(Qt::NoPen);
         painter->setBrush(QColor(30, 30, 34));
@@ -205,7 +207,7 @@ void NodeItem::paintLive(QPainter* painter, const GraphNode& n) const
         painter->setBrush(QColor(90, 170, 230));
         painter->drawRect(QRectF(row.topLeft(), QSizeF(row.width() * std::clamp(*fraction, 0.0, 1.0), row.height())));
     }
-    if (!text.isEmpty()) {
+    if (withText && !text.isEmpty()) {
         QFont f = painter->font();
         f.setPointSizeF(f.pointSizeF() * 0.85);
         painter->setFont(f);

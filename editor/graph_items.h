@@ -56,7 +56,7 @@ public:
 
 private:
     const GraphNode* find() const;
-    void paintLive(QPainter* painter, const GraphNode& n) const;
+    void paintLive(QPainter* painter, const GraphNode& n, bool withText) const;
     const DocumentModel& model_;
     const GraphOverlay& overlay_;
     GraphNodeId node_;

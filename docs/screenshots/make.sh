@@ -20,7 +20,22 @@ shot guide-import "$cube" --raise problemsDock --select-finding 0
 shot guide-fix "$cube" --raise problemsDock --select-finding 0 --fix-finding 0
 shot guide-dope-sheet resources/demo.kinema --clip look_around --raise dopeSheetDock
 shot guide-graph resources/demo.kinema --graph lamp_performance --raise graphDock
+# graphshot NAME GRAPH TIME: the Graph Editor floated to 1500x520 over the window, framed
+# (Home), with the playhead at TIME so the live weights show.
+graphshot() {
+    xvfb-run -a -s "-screen 0 1600x1000x24" bash -c "
+        $bin --no-recovery resources/demo.kinema --graph $2 --raise graphDock & sleep 4
+        xdotool mousemove 900 940 click 1; sleep 0.3
+        xdotool mousemove 343 867 click --repeat 3 --delay 60 1; xdotool type --delay 20 '$3'; xdotool key Return; sleep 0.3
+        xdotool mousemove 60 674 click --repeat 2 --delay 80 1; sleep 1  # double-click the dock title: float it
+        for w in \$(xdotool search --name '^Graph Editor\$'); do xdotool windowsize \$w 1500 520 windowmove \$w 40 60; done; sleep 1
+        xdotool mousemove 700 520 click 1; xdotool key Home; sleep 0.5
+        import -window root $shots/$1.png
+        kill \$!"
+}
 if command -v xdotool >/dev/null; then
+    graphshot graph-editor-lamp lamp_performance 1.4
+    graphshot graph-editor-recipe nod_look_recipe 1.4
     xvfb-run -a -s "-screen 0 1600x1000x24" bash -c "
         $bin --no-recovery resources/demo.kinema & sleep 4
         xdotool mousemove 900 940 click 1; sleep 0.5  # no window manager: a click on the status bar activates the window
