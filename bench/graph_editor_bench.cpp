@@ -105,13 +105,17 @@ void BM_GraphEditorPan(benchmark::State& state)
     f.zoomTo(static_cast<double>(state.range(0)) / 100);
     QScrollBar* h = f.view->horizontalScrollBar();
     QScrollBar* v = f.view->verticalScrollBar();
+    const int h0 = h->value(), v0 = v->value();
     int step = 0;
     for (auto _ : state) {
-        const int d = (step++ / 20) % 2 ? -24 : 24;  // back and forth, 20 steps each way
-        h->setValue(h->value() + d);
-        v->setValue(v->value() + d / 2);
+        // Back and forth about the start, 20 steps of 24 pixels each way (12 down).
+        const int k = step++ % 40, at = k < 20 ? k : 40 - k;
+        h->setValue(h0 + 24 * at);
+        v->setValue(v0 + 12 * at);
         f.paint();
     }
+    h->setValue(h0);
+    v->setValue(v0);
     state.counters["nodes"] = static_cast<double>(f.model.graph()->nodes.size());
     state.counters["visible"] = static_cast<double>(f.view->items(f.view->viewport()->rect()).size());
 }
@@ -123,7 +127,7 @@ void BM_GraphEditorZoom(benchmark::State& state)
     f.zoomTo(0.5);
     int step = 0;
     for (auto _ : state) {
-        const double factor = std::pow(1.0015, (step++ / 8) % 2 ? -120 : 120);  // 8 wheel steps in, 8 out
+        const double factor = std::pow(1.0015, (step++ / 8) % 2 ? -120 : 120);  // 8 wheel steps in, 8 out (about the centre)
         f.view->scale(factor, factor);
         f.paint();
     }

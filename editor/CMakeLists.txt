@@ -39,6 +39,7 @@ add_library(kinema_editor STATIC
   keying.cpp keying.h
   number_field.cpp number_field.h
   graph_node_properties.cpp graph_node_properties.h
+  mask_editor.cpp mask_editor.h
   graph_layout.cpp graph_layout.h
   graph_items.cpp graph_items.h
   graph_overlay.cpp graph_overlay.h

@@ -1,5 +1,7 @@
 #include "editor/graph_node_properties.h"
 
+#include "editor/mask_editor.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
@@ -36,7 +38,8 @@ GraphNodeProperties::GraphNodeProperties(DocumentModel& model, QWidget* parent)
     warp_ = new QCheckBox(tr("Warp (both inputs clips)"), this);
     reference_ = new NumberField(this);
     scale_ = new NumberField(this);
-    mask_ = new QLabel(this);
+    mask_ = new MaskEditor(model_, this);
+    connect(mask_, &MaskEditor::edited, this, &GraphNodeProperties::edited);
     status_ = new QLabel(this);
     status_->setWordWrap(true);
     form_->addRow(tr("Node"), node_);
@@ -190,7 +193,6 @@ void GraphNodeProperties::refresh()
         reference_->setValue(a->referenceTime);
     }
     if (t) scale_->setValue(t->scale);
-    if (m) mask_->setText(tr("%n scene nodes (edited in the graph editor)", nullptr, static_cast<int>(m->entries.size())));
 }
 
 }  // namespace kinema::editor

@@ -2,7 +2,8 @@
 // The Properties panel's graph-node group: a node of the current graph (the document's
 // current graph node, chosen here or, later, in the graph editor) and its parameters by
 // kind: a clip node's clip, start, speed and loop; a crossfade's mode, weight, start,
-// duration and warp; an additive layer's weight and reference time; a time scale's factor.
+// duration and warp; an additive layer's weight and reference time; a time scale's factor;
+// a mask's scene nodes (editor/mask_editor.h).
 // Each committed change is one undo step (model/blend_graph_edits.h setGraphNodeParams);
 // a value graph/ would refuse is shown with its reason and the field shows the document.
 #include <QGroupBox>
@@ -18,6 +19,7 @@ class QLineEdit;
 namespace kinema::editor {
 
 class DocumentModel;
+class MaskEditor;
 class NumberField;
 
 class GraphNodeProperties : public QGroupBox {
@@ -38,6 +40,7 @@ public:
     NumberField* referenceTimeField() const { return reference_; }
     NumberField* scaleField() const { return scale_; }
     QLabel* status() const { return status_; }
+    MaskEditor* maskEditor() const { return mask_; }
 
 signals:
     void edited(const QString& label);
@@ -64,7 +67,7 @@ private:
     QCheckBox* warp_ = nullptr;
     NumberField* reference_ = nullptr;
     NumberField* scale_ = nullptr;
-    QLabel* mask_ = nullptr;
+    MaskEditor* mask_ = nullptr;
     QLabel* status_ = nullptr;
 };
 

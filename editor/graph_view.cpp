@@ -147,6 +147,9 @@ void GraphView::rebuild()
         scene()->addItem(item);
         edgeItems_.push_back(item);
     }
+    // Room to pan around the whole graph however far it spreads (a 500-node layout is
+    // 30,000 units tall), and never less than the initial ±5000.
+    scene()->setSceneRect(QRectF(-5000, -5000, 10000, 10000) | scene()->itemsBoundingRect().adjusted(-2000, -2000, 2000, 2000));
     applyOverlay();
 }
 
