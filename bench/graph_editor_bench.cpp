@@ -4,12 +4,17 @@
 // step does and paints the viewport's content into a 1600x1000 QImage with
 // QGraphicsView::render (background, items, the same paint code paintEvent runs; without
 // the platform's backing-store flush, which differs per platform).
-//   BM_GraphEditorPan/z   a 24-pixel pan step at zoom z/100 (100: 1:1, 35: framed out)
-//   BM_GraphEditorZoom    a wheel step (x1.0015^120 in, then out) about the centre
-//   BM_GraphEditorLive    a timeline tick: the live trace at a new time and the repaint
+//   BM_GraphEditorPan/z/l   a 24-pixel pan step at zoom z/100 (100: 1:1, 35: zoomed out)
+//   BM_GraphEditorZoom/l    a wheel step (x1.0015^120 in, then out)
+//   BM_GraphEditorLive/l    a timeline tick: the live trace at a new time and the repaint
 // The graph: 250 Clip nodes into a balanced tree of 249 constant crossfades into the
-// Output (500 nodes, 499 wires), laid out by graph_layout (never placed), every node valid
-// so the live weights and three.js badges are drawn.
+// Output (500 nodes, 499 wires), every node valid, so the live weights and three.js
+// badges are drawn. Layout l = 0: as the editor's auto-layout (L) places it, columns by
+// depth, the view at the top left where the clips and first crossfades crowd; l = 1: a
+// stress case, the nodes on a 25 x 20 grid in creation order (5,500 x 2,400 units), every
+// part of the view full of nodes and long crossing wires.
+// CPU time is the process's (all threads): Qt's raster engine hands large fills to
+// worker threads.
 // Run: build/bin/kinema-editor-bench --benchmark_filter=GraphEditor (docs/PERFORMANCE.md).
 #include <benchmark/benchmark.h>
 
@@ -22,6 +27,7 @@
 
 #include "bench/fixtures.h"
 #include "editor/document_model.h"
+#include "editor/graph_layout.h"
 #include "editor/graph_view.h"
 
 namespace kinema::bench {
@@ -31,7 +37,7 @@ using namespace kinema::editor;
 
 constexpr int kWidth = 1600, kHeight = 1000;
 
-Document makeGraphDocument()
+Document makeGraphDocument(bool grid)
 {
     Document doc = makeDocument(10, 20, 30, 11);  // 10 clips of 20 nodes' TRS, 30 keys per curve
     BlendGraph g;
@@ -60,6 +66,17 @@ Document makeGraphDocument()
     const GraphNodeId out = g.nextFreeId();
     g.nodes.push_back({out, "", OutputNode{}});
     g.edges.push_back({layer[0], 0, out, 0});
+    if (!grid) {
+        for (const LaidOutNode& l : layeredLayout(g)) {
+            GraphNode& n = g.nodes[static_cast<std::size_t>(g.indexOf(l.node))];
+            n.x = l.x + 40;  // what autoLayout (L) writes
+            n.y = l.y + 40;
+        }
+    }
+    for (std::size_t i = 0; grid && i < g.nodes.size(); ++i) {
+        g.nodes[i].x = 40 + 220.0 * static_cast<double>(i % 25);
+        g.nodes[i].y = 40 + 120.0 * static_cast<double>(i / 25);
+    }
     doc.graphs.emplace_back(g);
     return doc;
 }
@@ -67,9 +84,10 @@ Document makeGraphDocument()
 struct Fixture {
     DocumentModel model;
     GraphView* view = nullptr;
-    Fixture()
+    bool grid;
+    explicit Fixture(bool g) : grid(g)
     {
-        model.reset(makeGraphDocument());
+        model.reset(makeGraphDocument(g));
         model.setCurrentGraph(model.document().graphs[0]->id);
         view = new GraphView(model);
         view->resize(kWidth, kHeight);
@@ -88,20 +106,24 @@ struct Fixture {
     {
         view->resetTransform();
         view->scale(z, z);
-        view->centerOn(view->scene()->itemsBoundingRect().center());
+        const QRectF all = view->scene()->itemsBoundingRect();
+        const QSizeF shown = view->mapToScene(view->viewport()->rect()).boundingRect().size();
+        view->centerOn(grid ? all.center() : all.topLeft() + QPointF(shown.width() / 2, shown.height() / 2));
         paint();  // warm: glyphs rasterised, as in a window that has painted before
     }
 };
 
-Fixture& fixture()
+Fixture& fixture(bool grid)
 {
-    static Fixture* f = new Fixture;  // never destroyed: its widget must not outlive QApplication
-    return *f;
+    // Never destroyed: their widgets must not outlive QApplication.
+    static Fixture* laidOut = new Fixture(false);
+    static Fixture* spread = new Fixture(true);
+    return grid ? *spread : *laidOut;
 }
 
 void BM_GraphEditorPan(benchmark::State& state)
 {
-    Fixture& f = fixture();
+    Fixture& f = fixture(state.range(1) != 0);
     f.zoomTo(static_cast<double>(state.range(0)) / 100);
     QScrollBar* h = f.view->horizontalScrollBar();
     QScrollBar* v = f.view->verticalScrollBar();
@@ -119,11 +141,11 @@ void BM_GraphEditorPan(benchmark::State& state)
     state.counters["nodes"] = static_cast<double>(f.model.graph()->nodes.size());
     state.counters["visible"] = static_cast<double>(f.view->items(f.view->viewport()->rect()).size());
 }
-BENCHMARK(BM_GraphEditorPan)->Arg(100)->Arg(35)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GraphEditorPan)->Args({100, 0})->Args({35, 0})->Args({100, 1})->Args({35, 1})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 void BM_GraphEditorZoom(benchmark::State& state)
 {
-    Fixture& f = fixture();
+    Fixture& f = fixture(state.range(0) != 0);
     f.zoomTo(0.5);
     int step = 0;
     for (auto _ : state) {
@@ -133,11 +155,11 @@ void BM_GraphEditorZoom(benchmark::State& state)
     }
     state.counters["nodes"] = static_cast<double>(f.model.graph()->nodes.size());
 }
-BENCHMARK(BM_GraphEditorZoom)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GraphEditorZoom)->Arg(0)->Arg(1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 void BM_GraphEditorLive(benchmark::State& state)
 {
-    Fixture& f = fixture();
+    Fixture& f = fixture(state.range(0) != 0);
     f.zoomTo(0.35);
     double t = 0;
     for (auto _ : state) {
@@ -146,7 +168,7 @@ void BM_GraphEditorLive(benchmark::State& state)
         f.paint();
     }
 }
-BENCHMARK(BM_GraphEditorLive)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GraphEditorLive)->Arg(0)->Arg(1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace kinema::bench

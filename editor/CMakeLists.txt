@@ -45,6 +45,7 @@ add_library(kinema_editor STATIC
   graph_overlay.cpp graph_overlay.h
   graph_bake.cpp graph_bake.h
   graph_clipboard.cpp graph_clipboard.h
+  graph_minimap.cpp graph_minimap.h
   graph_view.cpp graph_view_edit.cpp graph_view.h
   properties_panel.cpp properties_panel.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)

@@ -1,11 +1,14 @@
 #include "editor/graph_items.h"
 
 #include <QPainter>
+#include <QFontMetrics>
 #include <QPainterPathStroker>
+#include <QStaticText>
 #include <QStyleOptionGraphicsItem>
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "editor/document_model.h"
 #include "editor/graph_overlay.h"
@@ -51,6 +54,37 @@ QString kindTitle(const GraphNodeParams& params)
 }
 
 namespace {
+// drawText lays out and shapes its text on every call, which dominated a 500-node repaint;
+// QStaticText keeps the layout. Texts are elided to their row once, when first cached;
+// the cache is small (titles, parameters, port names, live figures) and is emptied when
+// it grows past a few thousand entries.
+void drawCachedText(QPainter* painter, const QRectF& row, const QString& text, bool centred)
+{
+    struct Key {
+        QString text;
+        int width;
+        QFont font;
+        bool operator==(const Key&) const = default;
+    };
+    struct KeyHash {
+        std::size_t operator()(const Key& k) const { return qHash(k.text) ^ (static_cast<std::size_t>(k.width) << 1) ^ qHash(k.font.key()); }
+    };
+    static std::unordered_map<Key, QStaticText, KeyHash> cache;
+    const QFont font = painter->font();
+    Key key{text, static_cast<int>(row.width()), font};
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+        if (cache.size() > 4000) cache.clear();
+        QStaticText st(QFontMetrics(font).elidedText(text, Qt::ElideRight, key.width));
+        st.setTextFormat(Qt::PlainText);
+        st.prepare(QTransform(), font);
+        it = cache.emplace(std::move(key), std::move(st)).first;
+    }
+    const QSizeF size = it->second.size();
+    const double x = centred ? row.center().x() - size.width() / 2 : row.left();
+    painter->drawStaticText(QPointF(x, row.center().y() - size.height() / 2), it->second);
+}
+
 QString number(double v, int decimals) { return QString::number(v, 'f', decimals); }
 QString lines(const std::vector<std::string>& texts)
 {
@@ -97,14 +131,12 @@ QString wireToolTip(std::optional<double> weight)
     return weight ? QStringLiteral("weight %1").arg(number(*weight, 3)) : QString();
 }
 
-namespace {
 QColor kindColor(const GraphNodeParams& params)
 {
     static const QColor colors[] = {QColor(70, 120, 190), QColor(190, 130, 50), QColor(90, 160, 90),
                                     QColor(150, 90, 170), QColor(60, 150, 160), QColor(170, 70, 70)};
     return colors[params.index()];
 }
-}  // namespace
 
 const GraphNode* NodeItem::find() const
 {
@@ -144,7 +176,7 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
     painter->setPen(Qt::white);
     QString title = kindTitle(n->params);
     if (!n->name.empty()) title += QStringLiteral(": ") + QString::fromStdString(n->name);
-    if (text) painter->drawText(QRectF(6, 0, kWidth - 16 - kBadge, kTitle), Qt::AlignVCenter | Qt::AlignLeft, title);
+    if (text) drawCachedText(painter, QRectF(6, 0, kWidth - 16 - kBadge, kTitle), title, false);
     const GraphOverlay::Three three = overlay_.threeStatus(node_);
     if (three != GraphOverlay::Three::Unknown) {
         const bool live = three == GraphOverlay::Three::Live;
@@ -152,7 +184,7 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
         painter->setBrush(live ? QColor(40, 150, 70) : three == GraphOverlay::Three::BakeNode ? QColor(210, 110, 30) : QColor(120, 110, 60));
         painter->drawRoundedRect(badge(), 3, 3);
         painter->setPen(Qt::white);
-        if (text) painter->drawText(badge(), Qt::AlignCenter, live ? QStringLiteral("3js") : QStringLiteral("bake"));
+        if (text) drawCachedText(painter, badge(), live ? QStringLiteral("3js") : QStringLiteral("bake"), true);
     }
     std::optional<double> slider;
     if (const auto* f = std::get_if<CrossfadeNode>(&n->params); f && f->mode == CrossfadeMode::Constant) slider = f->weight;
@@ -166,14 +198,14 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
         painter->drawRect(QRectF(row.topLeft(), QSizeF(row.width() * std::clamp(*slider, 0.0, 1.0), row.height())));
     }
     painter->setPen(QColor(210, 210, 210));
-    if (text) painter->drawText(parameterRow(), Qt::AlignVCenter | Qt::AlignLeft, mainParameter(n->params));
+    if (text) drawCachedText(painter, parameterRow(), mainParameter(n->params), false);
     const auto ports = inputPorts(n->params);
     for (std::size_t i = 0; i < ports.size(); ++i) {
         const QPointF p = inputPort(static_cast<int>(i));
         painter->setPen(QColor(210, 210, 210));
         if (text)
-            painter->drawText(QRectF(p.x() + 10, p.y() - kPortRow / 2, kWidth / 2, kPortRow), Qt::AlignVCenter | Qt::AlignLeft,
-                              QString::fromUtf8(ports[i].data(), static_cast<int>(ports[i].size())));
+            drawCachedText(painter, QRectF(p.x() + 10, p.y() - kPortRow / 2, kWidth / 2, kPortRow),
+                           QString::fromUtf8(ports[i].data(), static_cast<int>(ports[i].size())), false);
         const bool bad = !overlay_.problemsOn(node_, static_cast<int>(i)).empty();
         painter->setPen(bad ? QPen(QColor(230, 50, 50), 2.5) : QPen(Qt::black));
         painter->setBrush(bad ? QColor(240, 120, 120) : QColor(230, 230, 120));
@@ -212,7 +244,7 @@ void NodeItem::paintLive(QPainter* painter, const GraphNode& n, bool withText) c
         f.setPointSizeF(f.pointSizeF() * 0.85);
         painter->setFont(f);
         painter->setPen(QColor(235, 235, 235));
-        painter->drawText(row, Qt::AlignCenter, text);
+        drawCachedText(painter, row, text, true);
     }
 }
 

@@ -45,6 +45,7 @@ QString wireToolTip(std::optional<double> weight);
 QString mainParameter(const GraphNodeParams& params);
 // "Clip", "Crossfade", "Additive", "Mask", "Time scale", "Output".
 QString kindTitle(const GraphNodeParams& params);
+QColor kindColor(const GraphNodeParams& params);
 
 class NodeItem : public QGraphicsItem {
 public:

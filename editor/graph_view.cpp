@@ -24,6 +24,7 @@
 #include "editor/graph_bake.h"
 #include "editor/graph_items.h"
 #include "editor/graph_layout.h"
+#include "editor/graph_minimap.h"
 #include "editor/outliner.h"
 #include "model/blend_graph_edits.h"
 #include "model/edits.h"
@@ -242,6 +243,10 @@ void GraphView::mousePressEvent(QMouseEvent* event)
         return;
     }
     if (event->button() != Qt::LeftButton || !model_.graph()) return QGraphicsView::mousePressEvent(event);
+    if (minimapRect().contains(QPointF(pos))) {
+        gesture_ = Gesture::Minimap;
+        return centerFromMinimap(QPointF(pos));
+    }
     if (const auto port = portAt(pos)) {
         gesture_ = Gesture::Wire;
         wireFrom_ = *port;
@@ -295,6 +300,8 @@ void GraphView::mouseMoveEvent(QMouseEvent* event)
     } else if (gesture_ == Gesture::Wire && wire_) {
         const QPointF from = portPos(wireFrom_.node, wireFrom_.output, wireFrom_.port);
         wire_->setPath(wireFrom_.output ? EdgeItem::wire(from, scenePos) : EdgeItem::wire(scenePos, from));
+    } else if (gesture_ == Gesture::Minimap) {
+        centerFromMinimap(QPointF(pos));
     } else if (gesture_ == Gesture::Slider) {
         slideTo(scenePos);
     } else if (gesture_ == Gesture::Band && band_) {
@@ -561,6 +568,61 @@ void GraphView::dropEvent(QDropEvent* event)
     node.params.emplace<ClipNode>().clip = model_.document().clips[static_cast<std::size_t>(clip)]->name;
     model_.push(addGraphNode(model_.document(), static_cast<std::size_t>(index), std::move(node)), "Add graph node");
     event->acceptProposedAction();
+}
+
+}  // namespace kinema::editor
+
+namespace kinema::editor {
+
+QRectF GraphView::graphBounds() const
+{
+    QRectF all;
+    for (NodeItem* n : nodeItems_) all |= n->sceneBoundingRect();
+    return all;
+}
+
+QRectF GraphView::minimapRect() const
+{
+    const QRectF all = graphBounds();
+    if (all.isEmpty() || mapToScene(viewport()->rect()).boundingRect().contains(all)) return {};
+    return minimap::rect(all, QRectF(viewport()->rect()));
+}
+
+void GraphView::centerFromMinimap(QPointF viewPos)
+{
+    const QTransform map = minimap::toMap(graphBounds(), QRectF(viewport()->rect()));
+    centerOn(map.inverted().map(viewPos));
+}
+
+void GraphView::scrollContentsBy(int dx, int dy)
+{
+    QGraphicsView::scrollContentsBy(dx, dy);
+    if (!minimapRect().isEmpty()) viewport()->update();  // the map stays put while the scene scrolls
+}
+
+void GraphView::drawForeground(QPainter* painter, const QRectF&)
+{
+    const QRectF map = minimapRect();
+    if (map.isEmpty()) return;
+    const QRectF all = graphBounds();
+    const QTransform toMap = minimap::toMap(all, QRectF(viewport()->rect()));
+    painter->save();
+    painter->resetTransform();  // viewport pixels
+    painter->setRenderHint(QPainter::Antialiasing, false);
+    painter->setPen(QColor(90, 90, 100));
+    painter->setBrush(QColor(20, 20, 24, 220));
+    painter->drawRect(map.adjusted(-3, -3, 3, 3));
+    painter->setPen(Qt::NoPen);
+    const BlendGraph* g = model_.graph();
+    for (NodeItem* n : nodeItems_) {
+        const GraphNode* node = g ? g->find(n->node()) : nullptr;
+        painter->setBrush(node ? kindColor(node->params) : QColor(120, 120, 120));
+        painter->drawRect(toMap.mapRect(n->sceneBoundingRect()));
+    }
+    painter->setPen(QPen(QColor(255, 200, 60), 1));
+    painter->setBrush(Qt::NoBrush);
+    painter->drawRect(toMap.mapRect(mapToScene(viewport()->rect()).boundingRect()).intersected(map.adjusted(-3, -3, 3, 3)));
+    painter->restore();
 }
 
 }  // namespace kinema::editor

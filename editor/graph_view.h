@@ -15,6 +15,7 @@
 //   drop a node onto a wire: inserted there (input 0 and output), in the move's one step;
 //   drag from a port into empty space: the palette, filtered to kinds that fit the port,
 //     adds the node there already connected;
+//   a minimap (graph_minimap.h) when some node is out of view: click or drag in it to go there;
 //   drop a clip from the Outliner (kClipIdMime): a Clip node for it;
 //   drag across a node's parameter row: its weight (Crossfade constant, Additive) or speed
 //     (Clip) as a slider, one undo step per drag.
@@ -70,6 +71,8 @@ public:
     EdgeItem* edgeItem(const Edge& edge) const;
     NodeItem* nodeItem(GraphNodeId node) const;
 
+    // The minimap's rectangle in viewport pixels; empty while every node is in view.
+    QRectF minimapRect() const;
     // The palette's entries matching `filter` as a subsequence, case-insensitively (opened
     // from a port: only kinds that fit it).
     QStringList paletteEntries(const QString& filter) const;
@@ -100,6 +103,8 @@ protected:
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dragMoveEvent(QDragMoveEvent* event) override;
     void dropEvent(QDropEvent* event) override;
+    void drawForeground(QPainter* painter, const QRectF& rect) override;
+    void scrollContentsBy(int dx, int dy) override;
     bool focusNextPrevChild(bool next) override;
 
 private:
@@ -138,7 +143,9 @@ private:
     std::optional<Edge> selectedEdge_;
     QString lastRefusal_;
 
-    enum class Gesture { None, Move, Wire, Pan, Band, Slider };
+    enum class Gesture { None, Move, Wire, Pan, Band, Slider, Minimap };
+    QRectF graphBounds() const;
+    void centerFromMinimap(QPointF viewPos);
     Gesture gesture_ = Gesture::None;
     QPointF pressScene_;
     QPoint pressView_;

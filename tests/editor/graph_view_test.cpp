@@ -435,6 +435,32 @@ private slots:
         QCOMPARE(model->document(), setGraphNodeParams(setGraphNodeParams(original, 0, 3, expected), 0, 1, faster));
         QCOMPARE(model->history().size(), std::size_t(3));
     }
+    void theMinimapShowsWhenNodesAreOutOfViewAndAClickGoesThere()
+    {
+        QVERIFY(view->minimapRect().isEmpty());  // 1100 x 600 shows the whole graph at 1:1
+        for (int i = 0; i < 3; ++i) {
+            const QPoint c(100, 100);
+            QWheelEvent wheel(c, view->viewport()->mapToGlobal(c), QPoint(), QPoint(0, 240), Qt::NoButton, Qt::NoModifier,
+                              Qt::NoScrollPhase, false);
+            QApplication::sendEvent(view->viewport(), &wheel);
+        }
+        QVERIFY(!view->viewport()->rect().contains(at(view->nodePos(4))));
+        const QRectF map = view->minimapRect();
+        QVERIFY(!map.isEmpty());
+        QVERIFY(QRectF(view->viewport()->rect()).contains(map));
+        // The map spans the nodes' bounds (walk's corner to out's far corner, each item
+        // 6 units bigger for its ports): out's title centre lies at that fraction of it.
+        const QRectF all(QPointF(10 - 6, 10 - 6), QPointF(740 + 170 + 6, 160 + 88 + 6));
+        const QPointF out = view->nodePos(4);
+        const QPoint click(static_cast<int>(map.left() + map.width() * (out.x() - all.left()) / all.width()),
+                           static_cast<int>(map.top() + map.height() * (out.y() - all.top()) / all.height()));
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, click);
+        const QPoint now = at(out);
+        const QPoint centre = view->viewport()->rect().center();
+        QVERIFY2(std::abs(now.x() - centre.x()) < 30 && std::abs(now.y() - centre.y()) < 30, "out is not centred");
+        QCOMPARE(model->history().size(), std::size_t(1));
+        QCOMPARE(view->selectedNodes(), std::set<GraphNodeId>{});
+    }
 };
 
 QTEST_MAIN(GraphViewTest)
