@@ -300,6 +300,16 @@ void GraphView::mouseMoveEvent(QMouseEvent* event)
     } else if (gesture_ == Gesture::Wire && wire_) {
         const QPointF from = portPos(wireFrom_.node, wireFrom_.output, wireFrom_.port);
         wire_->setPath(wireFrom_.output ? EdgeItem::wire(from, scenePos) : EdgeItem::wire(scenePos, from));
+        // Checked while dragging: over a port the wire turns green or red, and red says why.
+        const auto to = portAt(pos);
+        const bool self = to && to->node == wireFrom_.node && to->output == wireFrom_.output && to->port == wireFrom_.port;
+        const QString why = to && !self ? wireCheck(*to, nullptr) : QString();
+        if (why != wireHint_) {
+            wireHint_ = why;
+            if (why.isEmpty()) QToolTip::hideText();
+            else QToolTip::showText(mapToGlobal(pos), why, this);
+        }
+        wire_->setPen(QPen(!to || self ? QColor(255, 255, 255) : why.isEmpty() ? QColor(90, 220, 120) : QColor(240, 70, 70), 2, Qt::DashLine));
     } else if (gesture_ == Gesture::Minimap) {
         centerFromMinimap(QPointF(pos));
     } else if (gesture_ == Gesture::Slider) {
@@ -351,7 +361,10 @@ void GraphView::mouseReleaseEvent(QMouseEvent* event)
         delete band_;
         band_ = nullptr;
     }
-    if (g == Gesture::Wire) finishWire(event->position().toPoint());
+    if (g == Gesture::Wire) {
+        wireHint_.clear();
+        finishWire(event->position().toPoint());
+    }
     if (g == Gesture::None) QGraphicsView::mouseReleaseEvent(event);
 }
 
@@ -375,30 +388,39 @@ void GraphView::finishWire(QPoint viewPos)
     }
     if (!to || index < 0 || (to->node == wireFrom_.node && to->output == wireFrom_.output && to->port == wireFrom_.port))
         return;
-    const auto refuse = [&](const QString& why) {
+    Document next;
+    const QString why = wireCheck(*to, &next);
+    if (!why.isEmpty()) {
         lastRefusal_ = why;
         QToolTip::showText(mapToGlobal(viewPos), why, this);
-    };
-    if (to->output == wireFrom_.output)
-        return refuse(to->output ? tr("Cannot connect an output to an output") : tr("Cannot connect an input to an input"));
-    const PortHit& out = to->output ? *to : wireFrom_;
-    const PortHit& in = to->output ? wireFrom_ : *to;
+        return;
+    }
+    lastRefusal_.clear();
+    model_.push(std::move(next), "Connect graph nodes");
+}
+
+QString GraphView::wireCheck(const PortHit& to, Document* result) const
+{
+    if (to.output == wireFrom_.output)
+        return to.output ? tr("Cannot connect an output to an output") : tr("Cannot connect an input to an input");
+    const PortHit& out = to.output ? to : wireFrom_;
+    const PortHit& in = to.output ? wireFrom_ : to;
     const Edge edge{out.node, out.port, in.node, in.port};
     const BlendGraph& graph = *model_.graph();
     if (const Edge* existing = graph.inputEdge(in.node, in.port)) {
         const auto ports = inputPorts(graph.find(in.node)->params);
-        return refuse(tr("Input \"%1\" of %2 is connected already (to node %3): disconnect it first")
-                          .arg(QString::fromUtf8(ports[static_cast<std::size_t>(in.port)].data(),
-                                                 static_cast<int>(ports[static_cast<std::size_t>(in.port)].size())),
-                               QString::fromStdString(describe(*graph.find(in.node))))
-                          .arg(existing->fromNode));
+        return tr("Input \"%1\" of %2 is connected already (to node %3): disconnect it first")
+            .arg(QString::fromUtf8(ports[static_cast<std::size_t>(in.port)].data(),
+                                   static_cast<int>(ports[static_cast<std::size_t>(in.port)].size())),
+                 QString::fromStdString(describe(*graph.find(in.node))))
+            .arg(existing->fromNode);
     }
     try {
-        Document next = kinema::connect(model_.document(), static_cast<std::size_t>(index), edge);
-        lastRefusal_.clear();
-        model_.push(std::move(next), "Connect graph nodes");
+        Document next = kinema::connect(model_.document(), static_cast<std::size_t>(model_.currentGraphIndex()), edge);
+        if (result) *result = std::move(next);
+        return {};
     } catch (const EditError& e) {
-        refuse(QString::fromStdString(e.what()));
+        return QString::fromStdString(e.what());
     }
 }
 
@@ -625,4 +647,8 @@ void GraphView::drawForeground(QPainter* painter, const QRectF&)
     painter->restore();
 }
 
+}  // namespace kinema::editor
+
+namespace kinema::editor {
+QPen GraphView::draggedWirePen() const { return wire_ ? wire_->pen() : QPen(); }
 }  // namespace kinema::editor

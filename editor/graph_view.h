@@ -5,6 +5,7 @@
 //   drag nodes: one undo step "Move graph nodes" (merged while dragging, committed on release);
 //   drag from a port to a port: connect, refused (nothing changes, lastRefusal() says why)
 //     for a cycle, an input to an input, an output to an output, or an input already fed;
+//     checked while dragging: over a port the wire is green or red with the reason;
 //   Tab / right click > Add node: a search palette of node kinds and "Clip: <name>";
 //   Delete: the selected nodes (and their edges) or the selected edge; Home frames all;
 //   wheel zooms about the cursor, middle-drag pans;
@@ -22,6 +23,7 @@
 // Nodes never placed (at (0, 0), from older files) are shown where graph_layout.h puts
 // them; the first move stores the positions shown.
 #include <QGraphicsView>
+#include <QPen>
 #include <QPointF>
 #include <QString>
 #include <QStringList>
@@ -58,6 +60,9 @@ public:
     QPointF nodePos(GraphNodeId node) const;
     // Why the last connection was refused ("" when the last one was made).
     const QString& lastRefusal() const { return lastRefusal_; }
+    // While a wire is dragged over a port it may not join: why (shown at the cursor).
+    const QString& wireHint() const { return wireHint_; }
+    QPen draggedWirePen() const;
     const std::set<GraphNodeId>& selectedNodes() const { return selected_; }
     const std::optional<Edge>& selectedEdge() const { return selectedEdge_; }
     // The Add palette (nullptr unless open): a QLineEdit and a QListWidget.
@@ -121,6 +126,9 @@ private:
     std::optional<PortHit> portAt(QPoint viewPos) const;
     GraphNodeId nodeAt(QPointF scenePos) const;
     void finishWire(QPoint viewPos);
+    // "" when the dragged wire may join `to` (then *result, if given, is the connected
+    // document), else why not.
+    QString wireCheck(const PortHit& to, Document* result) const;
     void addFromPalette(const QString& entry);
     void closePalette();
     // Edits of graph_view_edit.cpp.
@@ -142,6 +150,7 @@ private:
     std::set<GraphNodeId> selected_;
     std::optional<Edge> selectedEdge_;
     QString lastRefusal_;
+    QString wireHint_;
 
     enum class Gesture { None, Move, Wire, Pan, Band, Slider, Minimap };
     QRectF graphBounds() const;

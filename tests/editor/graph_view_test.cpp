@@ -461,6 +461,30 @@ private slots:
         QCOMPARE(model->history().size(), std::size_t(1));
         QCOMPARE(view->selectedNodes(), std::set<GraphNodeId>{});
     }
+    void aLinkIsCheckedWhileDragging()
+    {
+        // Over fade's input b (free): green, no reason; over its input a (taken): red, why.
+        const QPoint from = at(view->portPos(5, true, 0));
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, from);
+        QTest::mouseMove(view->viewport(), from + QPoint(20, 20));
+        QTest::mouseMove(view->viewport(), at(view->portPos(3, false, 1)));  // slow feeds... a cycle
+        QVERIFY2(view->wireHint().contains("cycle"), qPrintable(view->wireHint()));
+        QCOMPARE(view->draggedWirePen().color(), QColor(240, 70, 70));
+        QTest::mouseMove(view->viewport(), at({600, 450}));
+        QCOMPARE(view->wireHint(), QString());
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, at(view->portPos(3, false, 1)));
+        expectRefused("cycle");
+        const QPoint run = at(view->portPos(2, true, 0));
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, run);
+        QTest::mouseMove(view->viewport(), run + QPoint(20, 0));
+        QTest::mouseMove(view->viewport(), at(view->portPos(3, false, 0)));
+        QVERIFY2(view->wireHint().contains("connected already"), qPrintable(view->wireHint()));
+        QTest::mouseMove(view->viewport(), at(view->portPos(3, false, 1)));
+        QCOMPARE(view->wireHint(), QString());
+        QCOMPARE(view->draggedWirePen().color(), QColor(90, 220, 120));
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, at(view->portPos(3, false, 1)));
+        QCOMPARE(model->document(), kinema::connect(original, 0, {2, 0, 3, 1}));
+    }
 };
 
 QTEST_MAIN(GraphViewTest)
