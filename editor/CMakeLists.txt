@@ -46,7 +46,7 @@ add_library(kinema_editor STATIC
   graph_bake.cpp graph_bake.h
   graph_clipboard.cpp graph_clipboard.h
   graph_minimap.cpp graph_minimap.h
-  graph_view.cpp graph_view_edit.cpp graph_view.h
+  graph_view.cpp graph_view_add.cpp graph_view_edit.cpp graph_view.h
   properties_panel.cpp properties_panel.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
 # Help > User Guide opens the guide of the tree the editor was built from.
