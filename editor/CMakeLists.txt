@@ -40,9 +40,14 @@ add_library(kinema_editor STATIC
   reduce_dialog.cpp reduce_dialog.h
   number_field.cpp number_field.h
   graph_node_properties.cpp graph_node_properties.h
+  mask_editor.cpp mask_editor.h
   graph_layout.cpp graph_layout.h
   graph_items.cpp graph_items.h
-  graph_view.cpp graph_view.h
+  graph_overlay.cpp graph_overlay.h
+  graph_bake.cpp graph_bake.h
+  graph_clipboard.cpp graph_clipboard.h
+  graph_minimap.cpp graph_minimap.h
+  graph_view.cpp graph_view_add.cpp graph_view_edit.cpp graph_view.h
   properties_panel.cpp properties_panel.h)
 # The 3D viewport (docs/VIEWPORT.md).
 target_sources(kinema_editor PRIVATE viewport.cpp viewport_input.cpp viewport.h viewport_camera.cpp viewport_camera.h

@@ -1,6 +1,10 @@
 #include "editor/graph_view.h"
 
 #include <QContextMenuEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QGraphicsRectItem>
+#include <QMimeData>
 #include <QCursor>
 #include <QGraphicsPathItem>
 #include <QKeyEvent>
@@ -17,8 +21,11 @@
 #include <cmath>
 
 #include "editor/document_model.h"
+#include "editor/graph_bake.h"
 #include "editor/graph_items.h"
 #include "editor/graph_layout.h"
+#include "editor/graph_minimap.h"
+#include "editor/outliner.h"
 #include "model/blend_graph_edits.h"
 #include "model/edits.h"
 
@@ -27,19 +34,6 @@ namespace kinema::editor {
 namespace {
 constexpr double kPortPickPixels = 9;
 const char* const kMoveKey = "graph-view-move";
-const QStringList kKinds = {QStringLiteral("Crossfade"), QStringLiteral("Additive"), QStringLiteral("Mask"),
-                            QStringLiteral("Time scale"), QStringLiteral("Output")};
-
-bool isSubsequence(const QString& needle, const QString& hay)
-{
-    qsizetype at = 0;
-    for (const QChar c : needle) {
-        at = hay.indexOf(c, at, Qt::CaseInsensitive);
-        if (at < 0) return false;
-        ++at;
-    }
-    return true;
-}
 }  // namespace
 
 GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(parent), model_(model), actions_(this)
@@ -59,11 +53,31 @@ GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(pare
     });
     actions_.add(tr("Delete"), {Qt::Key_Delete, Qt::Key_Backspace}, [this] { deleteSelection(); });
     actions_.add(tr("Frame all"), {Qt::Key_Home}, [this] { frameAll(); });
+    actions_.add(tr("Frame selected"), {Qt::Key_F}, [this] { frameSelected(); });
+    actions_.add(tr("Cut"), {QKeySequence::Cut}, [this] { cutSelection(); });
+    actions_.add(tr("Copy"), {QKeySequence::Copy}, [this] { copySelection(); });
+    actions_.add(tr("Paste"), {QKeySequence::Paste}, [this] { paste(); });
+    actions_.add(tr("Duplicate"), {QKeySequence(Qt::CTRL | Qt::Key_D)}, [this] { duplicateSelection(); });
+    actions_.add(tr("Auto-layout"), {Qt::Key_L}, [this] { autoLayout(); });
+    setAcceptDrops(true);
+    bake_ = actions_.add(tr("Bake graph to clip"), {QKeySequence(Qt::CTRL | Qt::Key_B)}, [this] {
+        const GraphBakeOutcome& o = lastBake_ = bakeCurrentGraph(model_, this);
+        if (o.baked) emit edited(o.report);
+        else emit reported(o.report);
+    });
     // Only when the shown graph's value changed: a key drag in the curve editor shares it.
     connect(&model_, &DocumentModel::documentChanged, this, [this] {
         const int g = model_.currentGraphIndex();
-        if (g >= 0 ? model_.document().graphs[static_cast<std::size_t>(g)].sharesWith(shownGraph_) : nodeItems_.empty()) return;
+        if (g >= 0 ? model_.document().graphs[static_cast<std::size_t>(g)].sharesWith(shownGraph_) : nodeItems_.empty()) {
+            // The graph is the same, but clips it plays may have changed.
+            overlay_.setGraph(model_.document(), g);
+            return applyOverlay();
+        }
         rebuild();
+    });
+    connect(&model_, &DocumentModel::timeChanged, this, [this](double t) {
+        overlay_.setTime(t);
+        applyOverlay();
     });
     connect(&model_, &DocumentModel::documentReset, this, [this] {
         selected_.clear();
@@ -99,13 +113,15 @@ void GraphView::rebuild()
     layout_.clear();
     const int index = model_.currentGraphIndex();
     shownGraph_ = index >= 0 ? model_.document().graphs[static_cast<std::size_t>(index)] : Cow<BlendGraph>();
+    overlay_.setTime(model_.time());
+    overlay_.setGraph(model_.document(), index);
     const BlendGraph* g = model_.graph();
     if (!g) return;
     std::erase_if(selected_, [&](GraphNodeId id) { return !g->find(id); });
     if (selectedEdge_ && std::find(g->edges.begin(), g->edges.end(), *selectedEdge_) == g->edges.end()) selectedEdge_.reset();
     for (const LaidOutNode& l : layeredLayout(*g)) layout_.emplace_back(l.node, QPointF(l.x, l.y));
     for (const GraphNode& n : g->nodes) {
-        auto* item = new NodeItem(model_, n.id);
+        auto* item = new NodeItem(model_, overlay_, n.id);
         item->setFlag(QGraphicsItem::ItemIsSelectable);
         item->setPos(shownPos(n));
         item->setSelected(selected_.count(n.id) > 0);
@@ -116,11 +132,41 @@ void GraphView::rebuild()
     for (const Edge& e : g->edges) {
         auto* item = new EdgeItem(e);
         item->setPath(EdgeItem::wire(portPos(e.fromNode, true, e.fromPort), portPos(e.toNode, false, e.toPort)));
-        const bool selected = selectedEdge_ && *selectedEdge_ == e;
-        item->setPen(QPen(selected ? QColor(255, 200, 60) : QColor(200, 200, 200), selected ? 3 : 2));
         scene()->addItem(item);
         edgeItems_.push_back(item);
     }
+    // Room to pan around the whole graph however far it spreads (a 500-node layout is
+    // 30,000 units tall), and never less than the initial ±5000.
+    scene()->setSceneRect(QRectF(-5000, -5000, 10000, 10000) | scene()->itemsBoundingRect().adjusted(-2000, -2000, 2000, 2000));
+    applyOverlay();
+}
+
+void GraphView::applyOverlay()
+{
+    const BlendGraph* g = model_.graph();
+    for (EdgeItem* e : edgeItems_) {
+        const auto w = overlay_.edgeWeight(e->edge());
+        e->setPen(wirePen(w, selectedEdge_ && *selectedEdge_ == e->edge()));
+        e->setToolTip(wireToolTip(w));
+    }
+    for (NodeItem* n : nodeItems_) {
+        if (const GraphNode* node = g ? g->find(n->node()) : nullptr) n->setToolTip(nodeToolTip(overlay_, *node));
+        n->update();
+    }
+}
+
+EdgeItem* GraphView::edgeItem(const Edge& edge) const
+{
+    for (EdgeItem* e : edgeItems_)
+        if (e->edge() == edge) return e;
+    return nullptr;
+}
+
+NodeItem* GraphView::nodeItem(GraphNodeId node) const
+{
+    for (NodeItem* n : nodeItems_)
+        if (n->node() == node) return n;
+    return nullptr;
 }
 
 QPointF GraphView::portPos(GraphNodeId node, bool output, int port) const
@@ -170,10 +216,7 @@ void GraphView::select(std::set<GraphNodeId> nodes, std::optional<Edge> edge)
     selected_ = std::move(nodes);
     selectedEdge_ = edge;
     for (NodeItem* n : nodeItems_) n->setSelected(selected_.count(n->node()) > 0);
-    for (EdgeItem* e : edgeItems_) {
-        const bool on = selectedEdge_ && *selectedEdge_ == e->edge();
-        e->setPen(QPen(on ? QColor(255, 200, 60) : QColor(200, 200, 200), on ? 3 : 2));
-    }
+    for (EdgeItem* e : edgeItems_) e->setPen(wirePen(overlay_.edgeWeight(e->edge()), selectedEdge_ && *selectedEdge_ == e->edge()));
     if (selected_.size() == 1) model_.setCurrentGraphNode(*selected_.begin());
 }
 
@@ -187,11 +230,23 @@ void GraphView::mousePressEvent(QMouseEvent* event)
         return;
     }
     if (event->button() != Qt::LeftButton || !model_.graph()) return QGraphicsView::mousePressEvent(event);
+    if (minimapRect().contains(QPointF(pos))) {
+        gesture_ = Gesture::Minimap;
+        return centerFromMinimap(QPointF(pos));
+    }
     if (const auto port = portAt(pos)) {
         gesture_ = Gesture::Wire;
         wireFrom_ = *port;
         wire_ = scene()->addPath(QPainterPath(), QPen(QColor(255, 255, 255), 2, Qt::DashLine));
         wire_->setZValue(2);
+        return;
+    }
+    if (GraphNodeId slider = 0; sliderAt(pressScene_, slider)) {
+        select({slider}, std::nullopt);
+        gesture_ = Gesture::Slider;
+        sliderNode_ = slider;
+        gestureStart_ = model_.document();
+        moved_ = false;
         return;
     }
     if (const GraphNodeId node = nodeAt(pressScene_)) {
@@ -211,7 +266,12 @@ void GraphView::mousePressEvent(QMouseEvent* event)
     }
     for (EdgeItem* e : edgeItems_)
         if (e->shape().contains(pressScene_)) return select({}, e->edge());
-    select({}, std::nullopt);
+    // Empty space: a box select, adding to the selection with Ctrl or Shift.
+    bandBase_ = (event->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier)) ? selected_ : std::set<GraphNodeId>{};
+    select(bandBase_, std::nullopt);
+    gesture_ = Gesture::Band;
+    band_ = scene()->addRect(QRectF(pressScene_, pressScene_), QPen(QColor(255, 200, 60), 0, Qt::DashLine), QColor(255, 200, 60, 30));
+    band_->setZValue(3);
 }
 
 void GraphView::mouseMoveEvent(QMouseEvent* event)
@@ -227,6 +287,28 @@ void GraphView::mouseMoveEvent(QMouseEvent* event)
     } else if (gesture_ == Gesture::Wire && wire_) {
         const QPointF from = portPos(wireFrom_.node, wireFrom_.output, wireFrom_.port);
         wire_->setPath(wireFrom_.output ? EdgeItem::wire(from, scenePos) : EdgeItem::wire(scenePos, from));
+        // Checked while dragging: over a port the wire turns green or red, and red says why.
+        const auto to = portAt(pos);
+        const bool self = to && to->node == wireFrom_.node && to->output == wireFrom_.output && to->port == wireFrom_.port;
+        const QString why = to && !self ? wireCheck(*to, nullptr) : QString();
+        if (why != wireHint_) {
+            wireHint_ = why;
+            if (why.isEmpty()) QToolTip::hideText();
+            else QToolTip::showText(mapToGlobal(pos), why, this);
+        }
+        wire_->setPen(QPen(!to || self ? QColor(255, 255, 255) : why.isEmpty() ? QColor(90, 220, 120) : QColor(240, 70, 70), 2, Qt::DashLine));
+    } else if (gesture_ == Gesture::Minimap) {
+        centerFromMinimap(QPointF(pos));
+    } else if (gesture_ == Gesture::Slider) {
+        slideTo(scenePos);
+    } else if (gesture_ == Gesture::Band && band_) {
+        const QRectF box = QRectF(pressScene_, scenePos).normalized();
+        band_->setRect(box);
+        std::set<GraphNodeId> nodes = bandBase_;
+        if (const BlendGraph* g = model_.graph())
+            for (const GraphNode& n : g->nodes)
+                if (box.intersects(QRectF(shownPos(n), node_geometry::size(n)))) nodes.insert(n.id);
+        if (nodes != selected_) select(nodes, std::nullopt);
     } else if (gesture_ == Gesture::Move) {
         const int index = model_.currentGraphIndex();
         if (index < 0) return;
@@ -249,8 +331,27 @@ void GraphView::mouseReleaseEvent(QMouseEvent* event)
 {
     const Gesture g = gesture_;
     gesture_ = Gesture::None;
-    if (g == Gesture::Move && moved_) model_.commit();
-    if (g == Gesture::Wire) finishWire(event->position().toPoint());
+    if (g == Gesture::Move && moved_) {
+        // One node dropped onto a wire goes into it, within the move's undo step.
+        if (selected_.size() == 1)
+            if (const auto wire = wireUnder(*selected_.begin())) {
+                try {
+                    model_.push(insertOnWire(model_.document(), *selected_.begin(), *wire), "Move graph nodes", {kMoveKey, false});
+                } catch (const EditError& e) {
+                    emit reported(QString::fromStdString(e.what()));
+                }
+            }
+        model_.commit();
+    }
+    if (g == Gesture::Slider && moved_) model_.commit();
+    if (g == Gesture::Band) {
+        delete band_;
+        band_ = nullptr;
+    }
+    if (g == Gesture::Wire) {
+        wireHint_.clear();
+        finishWire(event->position().toPoint());
+    }
     if (g == Gesture::None) QGraphicsView::mouseReleaseEvent(event);
 }
 
@@ -260,32 +361,53 @@ void GraphView::finishWire(QPoint viewPos)
     wire_ = nullptr;
     const auto to = portAt(viewPos);
     const int index = model_.currentGraphIndex();
+    if (!to && index >= 0 && nodeAt(mapToScene(viewPos)) == 0 && (viewPos - pressView_).manhattanLength() > 8) {
+        // Into empty space: add a node that fits the port, connected to it.
+        const PortHit from = wireFrom_;
+        openPalette(mapToScene(viewPos));
+        paletteFor_ = from;
+        if (paletteList_) {
+            paletteList_->clear();
+            paletteList_->addItems(paletteEntries({}));
+            paletteList_->setCurrentRow(0);
+        }
+        return;
+    }
     if (!to || index < 0 || (to->node == wireFrom_.node && to->output == wireFrom_.output && to->port == wireFrom_.port))
         return;
-    const auto refuse = [&](const QString& why) {
+    Document next;
+    const QString why = wireCheck(*to, &next);
+    if (!why.isEmpty()) {
         lastRefusal_ = why;
         QToolTip::showText(mapToGlobal(viewPos), why, this);
-    };
-    if (to->output == wireFrom_.output)
-        return refuse(to->output ? tr("Cannot connect an output to an output") : tr("Cannot connect an input to an input"));
-    const PortHit& out = to->output ? *to : wireFrom_;
-    const PortHit& in = to->output ? wireFrom_ : *to;
+        return;
+    }
+    lastRefusal_.clear();
+    model_.push(std::move(next), "Connect graph nodes");
+}
+
+QString GraphView::wireCheck(const PortHit& to, Document* result) const
+{
+    if (to.output == wireFrom_.output)
+        return to.output ? tr("Cannot connect an output to an output") : tr("Cannot connect an input to an input");
+    const PortHit& out = to.output ? to : wireFrom_;
+    const PortHit& in = to.output ? wireFrom_ : to;
     const Edge edge{out.node, out.port, in.node, in.port};
     const BlendGraph& graph = *model_.graph();
     if (const Edge* existing = graph.inputEdge(in.node, in.port)) {
         const auto ports = inputPorts(graph.find(in.node)->params);
-        return refuse(tr("Input \"%1\" of %2 is connected already (to node %3): disconnect it first")
-                          .arg(QString::fromUtf8(ports[static_cast<std::size_t>(in.port)].data(),
-                                                 static_cast<int>(ports[static_cast<std::size_t>(in.port)].size())),
-                               QString::fromStdString(describe(*graph.find(in.node))))
-                          .arg(existing->fromNode));
+        return tr("Input \"%1\" of %2 is connected already (to node %3): disconnect it first")
+            .arg(QString::fromUtf8(ports[static_cast<std::size_t>(in.port)].data(),
+                                   static_cast<int>(ports[static_cast<std::size_t>(in.port)].size())),
+                 QString::fromStdString(describe(*graph.find(in.node))))
+            .arg(existing->fromNode);
     }
     try {
-        Document next = kinema::connect(model_.document(), static_cast<std::size_t>(index), edge);
-        lastRefusal_.clear();
-        model_.push(std::move(next), "Connect graph nodes");
+        Document next = kinema::connect(model_.document(), static_cast<std::size_t>(model_.currentGraphIndex()), edge);
+        if (result) *result = std::move(next);
+        return {};
     } catch (const EditError& e) {
-        refuse(QString::fromStdString(e.what()));
+        return QString::fromStdString(e.what());
     }
 }
 
@@ -337,79 +459,60 @@ void GraphView::contextMenuEvent(QContextMenuEvent* event)
     menuAt_.reset();
 }
 
-QStringList GraphView::paletteEntries(const QString& filter) const
+
+
+
+
+QRectF GraphView::graphBounds() const
 {
-    QStringList all = kKinds;
-    for (const auto& clip : model_.document().clips) all << QStringLiteral("Clip: ") + QString::fromStdString(clip->name);
-    QStringList out;
-    for (const QString& e : all)
-        if (isSubsequence(filter, e)) out << e;
-    return out;
+    QRectF all;
+    for (NodeItem* n : nodeItems_) all |= n->sceneBoundingRect();
+    return all;
 }
 
-void GraphView::openPalette(QPointF scenePos)
+QRectF GraphView::minimapRect() const
 {
-    if (!model_.graph()) return;
-    closePalette();
-    paletteAt_ = scenePos;
-    palette_ = new QFrame(this, Qt::Popup);
-    palette_->setAttribute(Qt::WA_DeleteOnClose);
-    auto* layout = new QVBoxLayout(palette_);
-    paletteFilter_ = new QLineEdit(palette_);
-    paletteFilter_->setPlaceholderText(tr("Add node..."));
-    paletteList_ = new QListWidget(palette_);
-    layout->addWidget(paletteFilter_);
-    layout->addWidget(paletteList_);
-    const auto refill = [this](const QString& text) {
-        paletteList_->clear();
-        paletteList_->addItems(paletteEntries(text));
-        paletteList_->setCurrentRow(0);
-    };
-    refill({});
-    connect(paletteFilter_, &QLineEdit::textChanged, palette_, refill);
-    connect(paletteFilter_, &QLineEdit::returnPressed, palette_, [this] {
-        if (QListWidgetItem* item = paletteList_->currentItem()) addFromPalette(item->text());
-        closePalette();
-    });
-    connect(paletteList_, &QListWidget::itemActivated, palette_, [this](QListWidgetItem* item) {
-        addFromPalette(item->text());
-        closePalette();
-    });
-    connect(palette_, &QObject::destroyed, this, [this] {
-        palette_ = nullptr;
-        paletteFilter_ = nullptr;
-        paletteList_ = nullptr;
-    });
-    palette_->move(mapToGlobal(mapFromScene(scenePos)));
-    palette_->resize(220, 240);
-    palette_->show();
-    paletteFilter_->setFocus();
+    const QRectF all = graphBounds();
+    if (all.isEmpty() || mapToScene(viewport()->rect()).boundingRect().contains(all)) return {};
+    return minimap::rect(all, QRectF(viewport()->rect()));
 }
 
-void GraphView::closePalette()
+void GraphView::centerFromMinimap(QPointF viewPos)
 {
-    if (palette_) palette_->close();
+    const QTransform map = minimap::toMap(graphBounds(), QRectF(viewport()->rect()));
+    centerOn(map.inverted().map(viewPos));
 }
 
-void GraphView::addFromPalette(const QString& entry)
+void GraphView::scrollContentsBy(int dx, int dy)
 {
-    const int index = model_.currentGraphIndex();
-    if (index < 0) return;
-    GraphNode node;
-    node.x = paletteAt_.x();
-    node.y = paletteAt_.y();
-    const QString clipPrefix = QStringLiteral("Clip: ");
-    if (entry.startsWith(clipPrefix)) node.params.emplace<ClipNode>().clip = entry.mid(clipPrefix.size()).toStdString();
-    else if (entry == kKinds[0]) node.params.emplace<CrossfadeNode>();
-    else if (entry == kKinds[1]) node.params.emplace<AdditiveNode>();
-    else if (entry == kKinds[2]) node.params.emplace<MaskNode>();
-    else if (entry == kKinds[3]) node.params.emplace<TimeScaleNode>();
-    else node.params.emplace<OutputNode>();
-    try {
-        model_.push(addGraphNode(model_.document(), static_cast<std::size_t>(index), std::move(node)), "Add graph node");
-    } catch (const EditError& e) {
-        lastRefusal_ = QString::fromStdString(e.what());
+    QGraphicsView::scrollContentsBy(dx, dy);
+    if (!minimapRect().isEmpty()) viewport()->update();  // the map stays put while the scene scrolls
+}
+
+void GraphView::drawForeground(QPainter* painter, const QRectF&)
+{
+    const QRectF map = minimapRect();
+    if (map.isEmpty()) return;
+    const QRectF all = graphBounds();
+    const QTransform toMap = minimap::toMap(all, QRectF(viewport()->rect()));
+    painter->save();
+    painter->resetTransform();  // viewport pixels
+    painter->setRenderHint(QPainter::Antialiasing, false);
+    painter->setPen(QColor(90, 90, 100));
+    painter->setBrush(QColor(20, 20, 24, 220));
+    painter->drawRect(map.adjusted(-3, -3, 3, 3));
+    painter->setPen(Qt::NoPen);
+    const BlendGraph* g = model_.graph();
+    for (NodeItem* n : nodeItems_) {
+        const GraphNode* node = g ? g->find(n->node()) : nullptr;
+        painter->setBrush(node ? kindColor(node->params) : QColor(120, 120, 120));
+        painter->drawRect(toMap.mapRect(n->sceneBoundingRect()));
     }
+    painter->setPen(QPen(QColor(255, 200, 60), 1));
+    painter->setBrush(Qt::NoBrush);
+    painter->drawRect(toMap.mapRect(mapToScene(viewport()->rect()).boundingRect()).intersected(map.adjusted(-3, -3, 3, 3)));
+    painter->restore();
 }
 
+QPen GraphView::draggedWirePen() const { return wire_ ? wire_->pen() : QPen(); }
 }  // namespace kinema::editor

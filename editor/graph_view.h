@@ -5,12 +5,25 @@
 //   drag nodes: one undo step "Move graph nodes" (merged while dragging, committed on release);
 //   drag from a port to a port: connect, refused (nothing changes, lastRefusal() says why)
 //     for a cycle, an input to an input, an output to an output, or an input already fed;
+//     checked while dragging: over a port the wire is green or red with the reason;
 //   Tab / right click > Add node: a search palette of node kinds and "Clip: <name>";
 //   Delete: the selected nodes (and their edges) or the selected edge; Home frames all;
-//   wheel zooms about the cursor, middle-drag pans.
+//   wheel zooms about the cursor, middle-drag pans;
+//   Ctrl+B: bake the graph into a new clip (editor/graph_bake.h);
+//   drag on empty space: box select (Ctrl/Shift adds); Ctrl+X/C/V/D: cut, copy, paste at the
+//     cursor, duplicate (editor/graph_clipboard.h); F frames the selection; L lays the
+//     graph out left to right (graph_layout.h), one step;
+//   drop a node onto a wire: inserted there (input 0 and output), in the move's one step;
+//   drag from a port into empty space: the palette, filtered to kinds that fit the port,
+//     adds the node there already connected;
+//   a minimap (graph_minimap.h) when some node is out of view: click or drag in it to go there;
+//   drop a clip from the Outliner (kClipIdMime): a Clip node for it;
+//   drag across a node's parameter row: its weight (Crossfade constant, Additive) or speed
+//     (Clip) as a slider, one undo step per drag.
 // Nodes never placed (at (0, 0), from older files) are shown where graph_layout.h puts
 // them; the first move stores the positions shown.
 #include <QGraphicsView>
+#include <QPen>
 #include <QPointF>
 #include <QString>
 #include <QStringList>
@@ -19,11 +32,15 @@
 #include <set>
 #include <vector>
 
+#include "editor/graph_bake.h"
+#include "editor/graph_overlay.h"
 #include "editor/view_actions.h"
 #include "model/blend_graph.h"
 #include "model/document.h"
 
+class QAction;
 class QGraphicsPathItem;
+class QGraphicsRectItem;
 class QLineEdit;
 class QListWidget;
 
@@ -43,18 +60,42 @@ public:
     QPointF nodePos(GraphNodeId node) const;
     // Why the last connection was refused ("" when the last one was made).
     const QString& lastRefusal() const { return lastRefusal_; }
+    // While a wire is dragged over a port it may not join: why (shown at the cursor).
+    const QString& wireHint() const { return wireHint_; }
+    QPen draggedWirePen() const;
     const std::set<GraphNodeId>& selectedNodes() const { return selected_; }
     const std::optional<Edge>& selectedEdge() const { return selectedEdge_; }
     // The Add palette (nullptr unless open): a QLineEdit and a QListWidget.
     QWidget* palette() const { return palette_; }
     const ViewActions& actions() const { return actions_; }
+    // Bake graph to clip (editor/graph_bake.h), for the Animation menu too.
+    QAction* bakeAction() const { return bake_; }
+    const GraphBakeOutcome& lastBake() const { return lastBake_; }
+    // Problems, three.js status and the live trace the items show.
+    const GraphOverlay& overlay() const { return overlay_; }
+    EdgeItem* edgeItem(const Edge& edge) const;
+    NodeItem* nodeItem(GraphNodeId node) const;
 
-    // The palette's entries matching `filter` as a subsequence, case-insensitively.
+    // The minimap's rectangle in viewport pixels; empty while every node is in view.
+    QRectF minimapRect() const;
+    // The palette's entries matching `filter` as a subsequence, case-insensitively (opened
+    // from a port: only kinds that fit it).
     QStringList paletteEntries(const QString& filter) const;
+
+signals:
+    // An edit made here, or a command that changed nothing, for the status bar.
+    void edited(const QString& report);
+    void reported(const QString& report);
 
 public slots:
     void deleteSelection();
     void frameAll();
+    void frameSelected();
+    void copySelection();
+    void cutSelection();
+    void paste();
+    void duplicateSelection();
+    void autoLayout();
     void openPalette(QPointF scenePos);
 
 protected:
@@ -64,6 +105,11 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dragMoveEvent(QDragMoveEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+    void drawForeground(QPainter* painter, const QRectF& rect) override;
+    void scrollContentsBy(int dx, int dy) override;
     bool focusNextPrevChild(bool next) override;
 
 private:
@@ -73,16 +119,30 @@ private:
         int port = 0;
     };
     void rebuild();
+    // The overlay's figures onto the items: wire pens and tooltips, node tooltips, repaint.
+    void applyOverlay();
     void select(std::set<GraphNodeId> nodes, std::optional<Edge> edge);
     QPointF shownPos(const GraphNode& node) const;
     std::optional<PortHit> portAt(QPoint viewPos) const;
     GraphNodeId nodeAt(QPointF scenePos) const;
     void finishWire(QPoint viewPos);
+    // "" when the dragged wire may join `to` (then *result, if given, is the connected
+    // document), else why not.
+    QString wireCheck(const PortHit& to, Document* result) const;
     void addFromPalette(const QString& entry);
     void closePalette();
+    // Edits of graph_view_edit.cpp.
+    std::optional<Edge> wireUnder(GraphNodeId node) const;
+    Document insertOnWire(Document doc, GraphNodeId node, const Edge& wire) const;
+    void pasteFragment(const BlendGraph& fragment, QPointF at, const std::string& label);
+    bool sliderAt(QPointF scenePos, GraphNodeId& node) const;
+    void slideTo(QPointF scenePos);
 
     DocumentModel& model_;
     ViewActions actions_;
+    GraphOverlay overlay_;
+    QAction* bake_ = nullptr;
+    GraphBakeOutcome lastBake_;
     std::vector<NodeItem*> nodeItems_;
     Cow<BlendGraph> shownGraph_;  // the value the items show
     std::vector<EdgeItem*> edgeItems_;
@@ -90,8 +150,11 @@ private:
     std::set<GraphNodeId> selected_;
     std::optional<Edge> selectedEdge_;
     QString lastRefusal_;
+    QString wireHint_;
 
-    enum class Gesture { None, Move, Wire, Pan };
+    enum class Gesture { None, Move, Wire, Pan, Band, Slider, Minimap };
+    QRectF graphBounds() const;
+    void centerFromMinimap(QPointF viewPos);
     Gesture gesture_ = Gesture::None;
     QPointF pressScene_;
     QPoint pressView_;
@@ -99,6 +162,10 @@ private:
     bool moved_ = false;
     PortHit wireFrom_;
     QGraphicsPathItem* wire_ = nullptr;
+    QGraphicsRectItem* band_ = nullptr;
+    std::set<GraphNodeId> bandBase_;  // selected before a Ctrl/Shift box select
+    GraphNodeId sliderNode_ = 0;
+    std::optional<PortHit> paletteFor_;  // the palette adds a node connected to this port
     QPoint lastMouse_;
     std::optional<QPointF> menuAt_;
 

@@ -102,6 +102,8 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
         viewportPanel = viewport_;
     }
     QDockWidget* viewportDock = addDock(viewportPanel, tr("Viewport"), QStringLiteral("viewportDock"), Qt::TopDockWidgetArea);
+    connect(graphView_, &GraphView::edited, this, say);
+    connect(graphView_, &GraphView::reported, this, say);
 
     // The default layout: the bottom area spans the window, with the dope sheet and the
     // Problems list as tabs above the timeline.
@@ -176,6 +178,8 @@ void MainWindow::buildMenus()
     animation->addAction(keying_->autoKeyAction());
     animation->addSeparator();
     animation->addAction(tr("&Reduce Keys…"), this, &MainWindow::reduceKeysDialog)->setObjectName(QStringLiteral("reduceKeysAction"));
+    animation->addSeparator();
+    animation->addAction(graphView_->bakeAction());
     QMenu* playback = menuBar()->addMenu(tr("&Playback"));
     for (QAction* a : {timeline_->playAction(), timeline_->loopAction(), timeline_->goToStartAction(), timeline_->goToEndAction(),
                        timeline_->stepBackAction(), timeline_->stepForwardAction()})
