@@ -11,3 +11,5 @@ target_link_libraries(kinema_io PUBLIC kinema_graph kinema_model
 target_sources(kinema_io PRIVATE three_json_export.cpp)
 # Blend-graph recipe for three.js's AnimationMixer (docs/threejs-recipe.md).
 target_sources(kinema_io PRIVATE three_recipe.cpp)
+# Limits checked before any parser sees an input (docs/IMPORT.md, "Limits").
+target_sources(kinema_io PRIVATE input_limits.cpp detail/json_limits.cpp)

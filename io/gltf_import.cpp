@@ -17,6 +17,7 @@
 #include "io/detail/gltf_accessor.h"
 #include "io/detail/gltf_check.h"
 #include "io/detail/gltf_uri.h"
+#include "io/detail/json_limits.h"
 #include "model/rotation.h"
 #include "model/tangents.h"
 
@@ -47,6 +48,7 @@ std::string samePath(const std::string& path) { return std::filesystem::path(pat
 // and only the files our URI check allowed.
 struct FileAccess {
     std::set<std::string> allowed;
+    std::size_t maxBytes = 0;
 };
 
 bool fileExists(const std::string& path, void*)
@@ -82,6 +84,10 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     }
     // One read of the whole file (istreambuf_iterator went byte by byte).
     const std::streamoff size = in.tellg();
+    if (size > 0 && static_cast<std::uint64_t>(size) > access->maxBytes) {
+        if (err) *err += fileTooLargeMessage(path, static_cast<std::size_t>(size), access->maxBytes) + "\n";
+        return false;
+    }
     in.seekg(0);
     out->resize(size > 0 ? static_cast<std::size_t>(size) : 0);
     if (size > 0 && !in.read(reinterpret_cast<char*>(out->data()), size)) {
@@ -118,7 +124,7 @@ public:
     {
         std::string bytes;
         try {
-            bytes = readFile(path_);
+            bytes = readInputFile(path_, options_.limits.maxFileBytes);
         } catch (const IoError& e) {
             throw ImportError(e.what());
         }
@@ -136,6 +142,11 @@ public:
         }
         // JSON forbids a byte order mark; three.js's JSON.parse would reject the file.
         if (jsonText.size() >= 3 && jsonText.substr(0, 3) == "\xEF\xBB\xBF") fail("the JSON starts with a byte order mark, which glTF forbids");
+        // Before any parser: nlohmann and tinygltf recurse on nesting (20,000 levels of
+        // `extras` overflowed the stack) and allocate per value.
+        JsonLimits jsonLimits = options_.limits.json;
+        jsonLimits.maxBytes = std::min(jsonLimits.maxBytes, options_.limits.maxFileBytes);
+        if (const auto problem = scanJsonLimits(jsonText, jsonLimits)) fail(problem->message());
         nlohmann::json j;
         try {
             j = nlohmann::json::parse(jsonText);
@@ -146,7 +157,7 @@ public:
         for (const std::string& p : gltf::checkStructure(j, glb, hasBin)) warn(p);
         checkUris(j);
         loadWithTinygltf(bytes, glb);
-        for (const std::string& p : gltf::checkData(j, model_)) warn(p);
+        for (const std::string& p : gltf::checkData(j, model_, options_.limits.maxUnbackedElements)) warn(p);
         buildScene();
         buildClips();
         SourceAsset source;
@@ -171,15 +182,18 @@ private:
     void checkUris(const nlohmann::json& j)
     {
         const std::string base = folderOf(path_);
+        access_.maxBytes = options_.limits.maxFileBytes;
         for (const char* kind : {"buffers", "images"}) {
             auto it = j.find(kind);
             if (it == j.end() || !it->is_array()) continue;
             for (std::size_t i = 0; i < it->size(); ++i) {
                 const auto& item = (*it)[i];
                 if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
-                const std::string uri = item["uri"].get<std::string>();
+                const std::string& full = item["uri"].get_ref<const std::string&>();
+                // A data: URI can be megabytes long: name it by its beginning.
+                const std::string uri = full.size() > 80 ? full.substr(0, 60) + "..." : full;
                 const std::string who = std::string(kind) + "[" + std::to_string(i) + "].uri";
-                const gltf::UriCheck check = gltf::checkUri(uri);
+                const gltf::UriCheck check = gltf::checkUri(full);
                 switch (check.kind) {
                 case gltf::UriKind::Data: continue;
                 case gltf::UriKind::Remote: fail(who + ": \"" + uri + "\" is not a local file; Kinema reads no network addresses");
@@ -313,7 +327,7 @@ private:
     AccessorData accessor(int index, const std::string& who, const char* role)
     {
         try {
-            return gltf::readAccessor(model_, index);
+            return gltf::readAccessor(model_, index, options_.limits.maxUnbackedElements);
         } catch (const gltf::AccessorError& e) {
             fail(who + ": " + role + " " + e.what());
         }

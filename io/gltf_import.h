@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "io/input_limits.h"
 #include "model/document.h"
 
 namespace kinema {
@@ -31,6 +32,9 @@ struct GltfImportOptions {
     // Buffer and image URIs that leave the file's folder ("../x.bin", "/abs/x.bin") are
     // refused unless this is set.
     bool allowOutsideUris = false;
+    // File size (the .gltf/.glb and each external buffer), JSON depth and value count,
+    // elements of accessors without a bufferView (docs/IMPORT.md, "Limits").
+    InputLimits limits = defaultInputLimits();
 };
 
 struct GltfImport {

@@ -513,9 +513,10 @@ json writeVec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
 }  // namespace
 
-Document parseKinema(const std::string& text, const std::string& source)
+Document parseKinema(const std::string& text, const std::string& source, const JsonLimits& limits)
 {
     const Reader r(source);
+    if (const auto problem = scanJsonLimits(text, limits)) r.fail(problem->where, problem->what);
     json doc;
     try {
         doc = json::parse(text);
@@ -734,15 +735,17 @@ std::string toKinemaJson(const Document& doc)
     return std::move(w.text);
 }
 
-Document loadKinema(const std::string& path)
+Document loadKinema(const std::string& path, const InputLimits& limits)
 {
     std::string text;
     try {
-        text = readFile(path);
+        text = readInputFile(path, limits.maxFileBytes);
     } catch (const IoError& e) {
         throw LoadError(e.what());
     }
-    return parseKinema(text, path);
+    JsonLimits jsonLimits = limits.json;
+    jsonLimits.maxBytes = std::min(jsonLimits.maxBytes, limits.maxFileBytes);
+    return parseKinema(text, path, jsonLimits);
 }
 
 void saveKinema(const Document& doc, const std::string& path) { writeFileAtomically(path, toKinemaJson(doc)); }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/input_limits.h"
 #include "model/document.h"
 
 namespace kinema {
@@ -16,11 +17,13 @@ struct LoadError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// `source` names the input in messages (usually its path).
-Document parseKinema(const std::string& text, const std::string& source);
+// `source` names the input in messages (usually its path). The text is checked against
+// `limits` (JSON depth, value count, size) before it is parsed.
+Document parseKinema(const std::string& text, const std::string& source, const JsonLimits& limits = defaultInputLimits().json);
 std::string toKinemaJson(const Document& doc);
 
-Document loadKinema(const std::string& path);
+// Files larger than limits.maxFileBytes are refused before they are read.
+Document loadKinema(const std::string& path, const InputLimits& limits = defaultInputLimits());
 // Atomic: on failure the file on disk is as it was. Throws IoError.
 void saveKinema(const Document& doc, const std::string& path);
 

@@ -113,7 +113,7 @@ const char* componentTypeName(int componentType)
     }
 }
 
-AccessorData readAccessor(const tinygltf::Model& model, int index)
+AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements)
 {
     const std::string who = "accessor " + std::to_string(index);
     if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size())
@@ -134,12 +134,15 @@ AccessorData readAccessor(const tinygltf::Model& model, int index)
     if (a.count > kMaxElements) throw AccessorError(who + ": count " + std::to_string(a.count) + " is too large");
     out.count = a.count;
     const std::size_t elementSize = csize * static_cast<std::size_t>(out.components);
-    out.values.assign(out.count * static_cast<std::size_t>(out.components), 0.0);
 
+    // What the count claims is checked against the bytes that hold it before anything is
+    // allocated: a count of 750 million over a 96-byte view is refused at once.
+    Span span;
+    std::size_t stride = elementSize;
     if (a.bufferView >= 0) {
-        const Span span = viewSpan(model, a.bufferView, who);
+        span = viewSpan(model, a.bufferView, who);
         const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
-        const std::size_t stride = bv.byteStride == 0 ? elementSize : bv.byteStride;
+        stride = bv.byteStride == 0 ? elementSize : bv.byteStride;
         if (stride < elementSize)
             throw AccessorError(who + ": byteStride " + std::to_string(stride) + " of bufferView " + std::to_string(a.bufferView) +
                                 " is smaller than one element (" + std::to_string(elementSize) + " bytes)");
@@ -148,6 +151,13 @@ AccessorData readAccessor(const tinygltf::Model& model, int index)
             throw AccessorError(who + ": " + std::to_string(out.count) + " elements from byte " + std::to_string(a.byteOffset) +
                                 " need " + std::to_string(end) + " bytes; bufferView " + std::to_string(a.bufferView) +
                                 " has " + std::to_string(span.size));
+    } else if (out.count > maxUnbackedElements) {
+        throw AccessorError(who + ": count " + std::to_string(out.count) + " with no bufferView (zeros" +
+                            (a.sparse.isSparse ? std::string(", sparse") : std::string()) + ") is more than the " +
+                            std::to_string(maxUnbackedElements) + " elements Kinema reads without data behind them");
+    }
+    out.values.assign(out.count * static_cast<std::size_t>(out.components), 0.0);
+    if (a.bufferView >= 0) {
         for (std::size_t e = 0; e < out.count; ++e) {
             const unsigned char* p = span.data + a.byteOffset + e * stride;
             for (int c = 0; c < out.components; ++c)

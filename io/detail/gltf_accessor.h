@@ -35,7 +35,9 @@ const char* componentTypeName(int componentType);
 // three.js's GLTFLoader gives an animation: float32 as stored; normalised integers times
 // 1/127, 1/255, 1/32767 or 1/65535 (getNormalizedComponentScale, no clamp at -1) and
 // rounded to float32 as its Float32Array does; other integers as they are. Non-finite
-// floats are refused.
-AccessorData readAccessor(const tinygltf::Model& model, int index);
+// floats are refused. The count is checked against the bytes of the bufferView before
+// anything is allocated; an accessor without one (zeros, or sparse over zeros) may have
+// at most `maxUnbackedElements` elements.
+AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements = std::size_t(1) << 24);
 
 }  // namespace kinema::gltf

@@ -19,6 +19,6 @@ namespace kinema::gltf {
 std::vector<std::string> checkStructure(const nlohmann::json& gltf, bool glb, bool glbHasBin);
 
 // Rules that need the loaded buffers: buffer lengths, accessor ranges, min/max and values.
-std::vector<std::string> checkData(const nlohmann::json& gltf, const tinygltf::Model& model);
+std::vector<std::string> checkData(const nlohmann::json& gltf, const tinygltf::Model& model, std::size_t maxUnbackedElements = std::size_t(1) << 24);
 
 }  // namespace kinema::gltf

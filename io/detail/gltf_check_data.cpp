@@ -10,7 +10,7 @@ namespace kinema::gltf {
 
 using nlohmann::json;
 
-std::vector<std::string> checkData(const json& gltf, const tinygltf::Model& model)
+std::vector<std::string> checkData(const json& gltf, const tinygltf::Model& model, std::size_t maxUnbackedElements)
 {
     std::vector<std::string> out;
     for (std::size_t i = 0; i < model.buffers.size(); ++i)
@@ -25,7 +25,7 @@ std::vector<std::string> checkData(const json& gltf, const tinygltf::Model& mode
         const std::string w = "accessors[" + std::to_string(i) + "]";
         AccessorData data;
         try {
-            data = readAccessor(model, static_cast<int>(i));
+            data = readAccessor(model, static_cast<int>(i), maxUnbackedElements);
         } catch (const AccessorError& e) {
             const std::string what = e.what();
             const auto colon = what.find(": ");

@@ -30,11 +30,40 @@ bool percentDecode(const std::string& in, std::string& out)
 }
 }  // namespace
 
+// RFC 2397: "data:" [mediatype] [";base64"] "," data. glTF buffers and images are base64;
+// checked character by character here, so a broken payload is refused before tinygltf
+// (whose decoder stops quietly at the first bad character) reads a short buffer.
+std::string dataUriProblem(const std::string& uri)
+{
+    const auto comma = uri.find(',');
+    if (comma == std::string::npos) return "a data: URI without a ',' before its data";
+    const std::string header = uri.substr(0, comma);
+    if (header.size() < 12 || header.compare(header.size() - 7, 7, ";base64") != 0) return "a data: URI that is not base64 (glTF needs \";base64,\")";
+    std::size_t end = uri.size();
+    std::size_t padding = 0;
+    while (end > comma + 1 && uri[end - 1] == '=' && padding < 2) {
+        --end;
+        ++padding;
+    }
+    for (std::size_t i = comma + 1; i < end; ++i) {
+        const unsigned char c = static_cast<unsigned char>(uri[i]);
+        if (!(std::isalnum(c) || c == '+' || c == '/'))
+            return "its base64 data has " + (std::isprint(c) ? "'" + std::string(1, static_cast<char>(c)) + "'" : "byte " + std::to_string(c)) +
+                   " at character " + std::to_string(i - comma - 1) + ", which is not base64";
+    }
+    const std::size_t digits = end - comma - 1;
+    if (digits % 4 == 1 || (padding && (digits + padding) % 4 != 0))
+        return "its base64 data has " + std::to_string(digits) + " characters, which is no whole number of bytes";
+    return "";
+}
+
 UriCheck checkUri(const std::string& uri)
 {
     UriCheck r;
     if (uri.rfind("data:", 0) == 0) {
         r.kind = UriKind::Data;
+        r.why = dataUriProblem(uri);
+        if (!r.why.empty()) r.kind = UriKind::Invalid;
         return r;
     }
     // A scheme is letters, digits, + - . before the first ':' (RFC 3986).

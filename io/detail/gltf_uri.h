@@ -15,6 +15,11 @@ struct UriCheck {
 
 // data: URIs; http(s) and other schemes (Remote); relative paths that stay inside the
 // file's folder (Inside); "../" escapes, absolute paths and file: URIs (Outside).
+// data: URIs must be base64 and decode (their kind is Invalid otherwise, with the reason).
 UriCheck checkUri(const std::string& uri);
+
+// Why a data: URI cannot be read ("" when it can): no ";base64,", or a character or length
+// that is not base64.
+std::string dataUriProblem(const std::string& uri);
 
 }  // namespace kinema::gltf

@@ -6,3 +6,6 @@ kinema_test(repair_cli_test SOURCES repair_cli_test.cpp LIBS kinema_io nlohmann_
 add_dependencies(repair_cli_test kinema-cli)
 kinema_test(graph_cli_test SOURCES graph_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(graph_cli_test kinema-cli)
+# kinema-cli on inputs made to be bad (docs/IMPORT.md, "Limits").
+kinema_test(bad_input_cli_test SOURCES bad_input_cli_test.cpp LIBS kinema_io)
+add_dependencies(bad_input_cli_test kinema-cli)

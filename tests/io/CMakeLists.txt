@@ -20,3 +20,5 @@ kinema_test(gltf_bad_input_test WHOLE SOURCES gltf_bad_input_test.cpp ${kinema_s
 target_compile_options(gltf_bad_input_test PRIVATE ${kinema_sanitize} -Wno-maybe-uninitialized)
 target_link_options(gltf_bad_input_test PRIVATE ${kinema_sanitize})
 kinema_test(gltf_uri_test SOURCES gltf_uri_test.cpp LIBS kinema_io)
+# Inputs made to be bad: depth, size, counts, data: URIs, GLB chunks (docs/IMPORT.md, "Limits").
+kinema_test(input_limits_test SOURCES input_limits_test.cpp LIBS kinema_io)
