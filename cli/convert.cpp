@@ -13,8 +13,14 @@
 #include "io/gltf_import.h"
 #include "io/kinema_file.h"
 #include "io/three_json_export.h"
+#include "model/repair_plan.h"
 
 namespace kinema::cli {
+
+// cli/fix.cpp and cli/diagnose.cpp
+nlohmann::json changesJson(const Document& doc, const std::vector<RepairChange>& changes);
+void printChanges(const nlohmann::json& changes);
+nlohmann::json findingsJson(const Document& doc, const std::vector<Finding>& findings);
 
 namespace {
 const char* kImportHelp = R"(usage: kinema-cli import IN.gltf|IN.glb -o DOC.kinema [--allow-outside-uris] [--json]
@@ -26,7 +32,7 @@ Warnings (problems three.js plays through) go to stderr, or into the JSON with -
 )";
 
 const char* kExportHelp = R"(usage: kinema-cli export IN(.kinema|.gltf|.glb) -o OUT(.glb|.gltf|.json) [--mode cubic|linear|step]
-           [--fps N] [--tolerance DEG] [--clip NAME] [--format gltf|three-json] [--json]
+           [--fps N] [--tolerance DEG] [--clip NAME] [--format gltf|three-json] [--repair] [--json]
 
 Writes glTF that three.js plays as Kinema shows it, and reports per track the keys written
 and the largest deviation from the document (units; degrees for rotations).
@@ -35,6 +41,9 @@ and the largest deviation from the document (units; degrees for rotations).
   --mode step      the key times, STEP
   --tolerance DEG  Euler -> quaternion bound in cubic mode (default 0.01)
   --clip NAME      only this clip
+  --repair         run kinema-cli fix's plan first (the repairs diagnose suggests) and report
+                   what it changed; without it the motion is written as the document plays
+                   it, and what diagnose calls an error is a warning naming its repair
   --json           print the report as JSON
   --format three-json  the clips as three.js AnimationClip JSON (the default for OUT.json):
                    an array for json.map((c) => THREE.AnimationClip.parse(c)), with the
@@ -71,6 +80,7 @@ int exportThreeJsonCommand(const Args& args)
     if (auto mode = args.value("mode"))
         options.mode = *mode == "cubic" ? gltf::ExportMode::Cubic : *mode == "step" ? gltf::ExportMode::Step : gltf::ExportMode::Linear;
     if (args.has("tolerance")) throw UsageError("--tolerance is for --mode cubic glTF export; three-json has no cubic mode");
+    if (args.has("repair")) throw UsageError("--repair is for glTF export; run kinema-cli fix first for three-json");
     if (auto fps = args.value("fps")) options.fps = parseNumber(*fps, "fps");
     if (auto clip = args.value("clip")) options.clip = *clip;
     try {
@@ -122,7 +132,7 @@ int runImport(const std::vector<std::string>& argv)
 
 int runExport(const std::vector<std::string>& argv)
 {
-    Args args(argv, {"output", "mode", "fps", "tolerance", "clip", "format", "graph"}, {"json", "help", "allow-outside-uris"});
+    Args args(argv, {"output", "mode", "fps", "tolerance", "clip", "format", "graph"}, {"json", "help", "allow-outside-uris", "repair"});
     if (args.has("help")) {
         std::cout << kExportHelp;
         return 0;
@@ -158,13 +168,34 @@ int runExport(const std::vector<std::string>& argv)
     LoadOptions load;
     load.allowOutsideUris = args.has("allow-outside-uris");
     load.quiet = args.has("json");
-    const Document doc = loadAnyDocument(args.positional()[0], load);
+    Document doc = loadAnyDocument(args.positional()[0], load);
     const std::string out = *args.value("output");
+    // --repair: fix's plan (model/repair_plan.h) on the clips exported, then the export.
+    nlohmann::json repair = nullptr;
+    if (args.has("repair")) {
+        RepairPlanOptions plan;
+        if (!options.clip.empty()) {
+            const int c = doc.clipIndex(options.clip);
+            if (c < 0) throw UsageError("--clip: no clip named \"" + options.clip + "\"");
+            for (std::size_t t = 0; t < doc.clips[static_cast<std::size_t>(c)]->tracks.size(); ++t)
+                plan.repair.tracks.push_back({static_cast<std::size_t>(c), t});
+        }
+        RepairPlanResult result = repairDocument(std::move(doc), plan);
+        doc = std::move(result.doc);
+        repair = {{"changes", changesJson(doc, result.changes)}, {"findingsAfter", findingsJson(doc, result.after)}};
+    }
     const GltfExportReport report = exportGltf(doc, out, options);
-    if (args.has("json"))
-        std::cout << reportJson(report).dump(2) << "\n";
-    else
+    if (args.has("json")) {
+        nlohmann::json j = reportJson(report);
+        if (!repair.is_null()) j["repair"] = repair;
+        std::cout << j.dump(2) << "\n";
+    } else {
+        if (!repair.is_null()) {
+            std::cout << "repaired before export:\n";
+            printChanges(repair["changes"]);
+        }
         printReport(report, out);
+    }
     return 0;
 }
 

@@ -56,6 +56,30 @@ bool endsWith(const std::string& s, const std::string& suffix)
 }
 }  // namespace
 
+// Shared with convert.cpp (export --repair).
+nlohmann::json changesJson(const Document& doc, const std::vector<RepairChange>& changes)
+{
+    nlohmann::json out = nlohmann::json::array();
+    for (const RepairChange& c : changes) {
+        const Clip& clip = *doc.clips[c.track.clip];
+        const Track& track = *clip.tracks[c.track.track];
+        const bool rotation = track.kind == TrackKind::EulerRotation || track.kind == TrackKind::QuatRotation ||
+                              c.operation == "to-quaternion" || c.operation == "to-euler";
+        out.push_back({{"clip", clip.name}, {"node", doc.scene->indexOf(track.node)}, {"track", c.track.track},
+                       {"operation", c.operation}, {"keys", c.keys}, {"keysAdded", c.keysAdded}, {"maxDeviation", c.maxDeviation},
+                       {"unit", rotation ? "deg" : ""}, {"message", c.message}});
+    }
+    return out;
+}
+
+void printChanges(const nlohmann::json& changes)
+{
+    for (const auto& c : changes)
+        std::cout << "  clip \"" << c["clip"].get<std::string>() << "\" track " << c["track"] << " " << c["operation"].get<std::string>() << ": "
+                  << c["message"].get<std::string>() << " (motion moved up to " << c["maxDeviation"] << (c["unit"] == "deg" ? " deg" : "") << ")\n";
+    if (changes.empty()) std::cout << "  nothing to change\n";
+}
+
 int runFix(const std::vector<std::string>& argv)
 {
     Args args(argv, {"output", "only", "order", "max-angle", "tolerance", "clip", "track", "mode"}, {"json", "help", "allow-outside-uris"});
@@ -119,16 +143,7 @@ int runFix(const std::vector<std::string>& argv)
         saveKinema(result.doc, out);
     }
 
-    nlohmann::json changes = nlohmann::json::array();
-    for (const RepairChange& c : result.changes) {
-        const Clip& clip = *result.doc.clips[c.track.clip];
-        const Track& track = *clip.tracks[c.track.track];
-        const bool rotation = track.kind == TrackKind::EulerRotation || track.kind == TrackKind::QuatRotation ||
-                              c.operation == "to-quaternion" || c.operation == "to-euler";
-        changes.push_back({{"clip", clip.name}, {"node", result.doc.scene->indexOf(track.node)}, {"track", c.track.track},
-                           {"operation", c.operation}, {"keys", c.keys}, {"keysAdded", c.keysAdded}, {"maxDeviation", c.maxDeviation},
-                           {"unit", rotation ? "deg" : ""}, {"message", c.message}});
-    }
+    const nlohmann::json changes = changesJson(result.doc, result.changes);
     if (args.has("json")) {
         std::cout << nlohmann::json({{"output", out},
                                      {"changes", changes},
@@ -140,10 +155,7 @@ int runFix(const std::vector<std::string>& argv)
         return 0;
     }
     std::cout << "wrote " << out << "\n";
-    for (const auto& c : changes)
-        std::cout << "  clip \"" << c["clip"].get<std::string>() << "\" track " << c["track"] << " " << c["operation"].get<std::string>() << ": "
-                  << c["message"].get<std::string>() << " (motion moved up to " << c["maxDeviation"] << (c["unit"] == "deg" ? " deg" : "") << ")\n";
-    if (result.changes.empty()) std::cout << "  nothing to change\n";
+    printChanges(changes);
     if (!result.after.empty()) {
         std::cout << "left:\n";
         printFindings(result.doc, result.after);

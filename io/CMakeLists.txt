@@ -13,3 +13,5 @@ target_sources(kinema_io PRIVATE three_json_export.cpp)
 target_sources(kinema_io PRIVATE three_recipe.cpp)
 # Limits checked before any parser sees an input (docs/IMPORT.md, "Limits").
 target_sources(kinema_io PRIVATE input_limits.cpp detail/json_limits.cpp)
+# Export warnings from diagnose (docs/EXPORT.md, "Warnings").
+target_sources(kinema_io PRIVATE export_findings.cpp)

@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
+#include <set>
 
 #include "io/atomic_file.h"
 #include "io/detail/gltf_rewrite.h"
 #include "io/detail/node_names.h"
+#include "io/export_findings.h"
 #include "model/clip.h"
 
 namespace kinema {
@@ -210,21 +213,29 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
             j["nodes"][i]["name"] = unique.names[i];
     }
 
+    // diagnose's errors in what is written: warnings naming the fix (io/export_findings.h).
+    // Tracks whose numbers are not finite or whose times do not increase cannot be
+    // written as glTF at all (the validator refuses both; three.js plays NaN): skipped.
+    const std::vector<Finding> findings = exportFindings(doc, options.clip);
+    std::set<std::pair<std::size_t, std::size_t>> unwritable;
+    for (const Finding& f : findings)
+        if (f.kind == "non-finite" || f.kind == "non-increasing-times") unwritable.insert({f.track.clip, f.track.track});
+
     BufferWriter writer(j, bin);
     json animations = json::array();
     gltf::SamplerOptions sopt{options.mode, options.fps, options.toleranceDegrees};
     bool anyClip = false;
     const NodeLookup nodes(scene);
-    for (const auto& clipPtr : doc.clips) {
-        const Clip& clip = *clipPtr;
+    for (std::size_t clipIndex = 0; clipIndex < doc.clips.size(); ++clipIndex) {
+        const Clip& clip = *doc.clips[clipIndex];
         if (!options.clip.empty() && clip.name != options.clip) continue;
         anyClip = true;
         json samplers = json::array(), channels = json::array();
         std::vector<gltf::SamplerData> datas;
         datas.reserve(clip.tracks.size());
         std::vector<std::size_t> reportIndex;
-        for (const auto& trackPtr : clip.tracks) {
-            const Track& track = *trackPtr;
+        for (std::size_t trackIndex = 0; trackIndex < clip.tracks.size(); ++trackIndex) {
+            const Track& track = *clip.tracks[trackIndex];
             const int index = nodes.indexOf(track.node);
             TrackExport te = trackReport(clip, track, scene, index);
             auto skip = [&](const std::string& why) {
@@ -236,6 +247,10 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
                 skip("its node is not in the scene");
                 continue;
             }
+            if (unwritable.count({clipIndex, trackIndex})) {
+                skip("holds NaN or infinite numbers, or key times that do not increase: not written (glTF cannot carry them; see the warning)");
+                continue;
+            }
             if (track.kind == TrackKind::Property) {
                 skip("glTF cannot carry a " + track.property + " track for three.js (three.js's GLTFLoader reads no KHR_animation_pointer); export it with --format three-json");
                 continue;
@@ -244,11 +259,21 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
                 skip("node " + std::to_string(index) + " has no mesh with " + std::to_string(track.curves.size()) + " morph targets to carry the weights");
                 continue;
             }
-            gltf::SamplerData data = gltf::buildSampler(track, scene.nodes[static_cast<std::size_t>(index)], sopt);
+            const std::string who = "clip \"" + clip.name + "\", node " + std::to_string(index) + " \"" + te.nodeName + "\", " + te.property;
+            gltf::SamplerData data;
+            try {
+                data = gltf::buildSampler(track, scene.nodes[static_cast<std::size_t>(index)], sopt);
+            } catch (const gltf::SamplerError& e) {
+                throw GltfExportError(path + ": " + who + ": " + e.what());
+            }
             if (data.times.empty()) {
                 skip("no keys");
                 continue;
             }
+            // glTF holds float32: a value or time beyond 3.4e38 would be written as infinity.
+            auto finite = [](const std::vector<float>& v) { return std::all_of(v.begin(), v.end(), [](float f) { return std::isfinite(f); }); };
+            if (!finite(data.times) || !finite(data.values))
+                throw GltfExportError(path + ": " + who + ": a key time or value is too large for float32 (beyond 3.4e38)");
             te.notes.insert(te.notes.end(), data.notes.begin(), data.notes.end());
             datas.push_back(std::move(data));
             reportIndex.push_back(report.tracks.size());
@@ -294,6 +319,7 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
         animations.push_back({{"name", clip.name}, {"samplers", samplers}, {"channels", channels}});
     }
     if (!options.clip.empty() && !anyClip) throw GltfExportError("no clip named \"" + options.clip + "\"");
+    for (const Finding& f : findings) report.warnings.push_back(exportFindingWarning(doc, f));
     if (!animations.empty()) j["animations"] = std::move(animations);
 
     while (bin.size() % 4) bin.push_back('\0');

@@ -13,7 +13,8 @@
 //   two consecutive keys are 90 degrees or more apart.
 // - Linear: every track sampled at `fps` plus at every key time, written as LINEAR.
 // - Step: the merged key times, written as STEP.
-// Quaternion keys are written on one hemisphere with their tangents negated with them.
+// LINEAR and STEP quaternion keys are written on one hemisphere (three.js plays them the
+// same); CUBICSPLINE keys exactly as the document has them, never negated.
 // Node i of the file is scene node i; node names are made unique as three.js needs.
 #include <string>
 #include <vector>

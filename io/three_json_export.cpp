@@ -368,7 +368,12 @@ ThreeJsonClips toThreeJson(const Document& doc, const ThreeJsonExportOptions& op
             // A track of steps only is exact as InterpolateDiscrete, with far fewer keys.
             const bool discrete = options.mode == gltf::ExportMode::Step || allConstant(view);
             const gltf::SamplerOptions sopt{discrete ? gltf::ExportMode::Step : gltf::ExportMode::Linear, options.fps, 0.01};
-            gltf::SamplerData d = gltf::buildSampler(view, node, sopt);
+            gltf::SamplerData d;
+            try {
+                d = gltf::buildSampler(view, node, sopt);
+            } catch (const gltf::SamplerError& e) {
+                throw ThreeJsonExportError("clip \"" + clip.name + "\", node " + std::to_string(index) + ": " + e.what());
+            }
             if (d.times.empty()) {
                 skip("no keys");
                 continue;

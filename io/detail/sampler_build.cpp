@@ -68,6 +68,12 @@ std::vector<char> rampEnds(const std::vector<K>& keys, const Timeline& tl)
 
 std::vector<double> fpsGrid(double t0, double t1, double fps, const std::vector<double>& keep)
 {
+    // Huge key times (1e30 s) would ask for more keys than any player wants, and for a
+    // loop counter beyond `long`: refused, with the numbers.
+    if (!((t1 - t0) * fps <= kMaxSampledKeys))
+        throw SamplerError("sampling " + std::to_string(t1 - t0) + " s (keys from " + std::to_string(t0) + " to " + std::to_string(t1) +
+                           " s) at " + std::to_string(fps) + " fps would write more than " + std::to_string(static_cast<long>(kMaxSampledKeys)) +
+                           " keys; export it with --mode cubic or step, or fix the key times");
     std::vector<double> times(keep.begin(), keep.end());
     const long first = static_cast<long>(std::ceil(t0 * fps)), last = static_cast<long>(std::floor(t1 * fps));
     for (long i = first; i <= last; ++i) times.push_back(static_cast<double>(i) / fps);
@@ -259,10 +265,12 @@ SamplerData buildQuat(const Track& track, const SamplerOptions& options)
     std::vector<RotKey> keys;
     for (const QuatKey& k : curve.keys) keys.push_back({k.time, k.value, k.inTangent, k.outTangent});
     const Interpolation interpolation = options.mode == ExportMode::Step ? Interpolation::Constant : curve.interpolation;
-    const int flips = hemisphere(keys);
-    if (flips && interpolation == Interpolation::Cubic)
-        notes.push_back(std::to_string(flips) + " keys negated (with their tangents) to keep consecutive keys on one hemisphere; "
-                                                "the document's cubic segments across those keys swung the long way");
+    // One hemisphere only where three.js plays it the same: slerpFlat (LINEAR) takes the
+    // short way whatever the signs, and STEP holds q, which is -q. CUBICSPLINE is
+    // componentwise Hermite, so a negated key changes the path (up to 166 degrees for a
+    // sign-canonicalised Blender file): its keys are written as the document has them, and
+    // a swing across a sign flip is a warning with its repair (docs/EXPORT.md).
+    if (interpolation != Interpolation::Cubic) hemisphere(keys);
     SamplerData out = writeRotation(keys, interpolation);
     out.notes = std::move(notes);
     return out;

@@ -2,6 +2,7 @@
 // Turns a document track into glTF sampler data (key times, output values, interpolation)
 // for each export mode, and measures how far the written data plays from the document.
 // Pure functions of the track: no file format here beyond glTF's sampler layout.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,16 @@ struct SamplerOptions {
     double toleranceDegrees = 0.01;  // Euler -> quaternion conversion bound
 };
 
-// Empty when the track has nothing glTF can carry (no keys at all).
+// What cannot be written at all (the exporters add the clip and track to the message).
+struct SamplerError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Most keys one track's sampling may write (linear mode: duration times fps).
+inline constexpr double kMaxSampledKeys = 1e7;
+
+// Empty when the track has nothing glTF can carry (no keys at all). Throws SamplerError
+// when linear sampling would write more than kMaxSampledKeys keys (key times of 1e30 s).
 SamplerData buildSampler(const Track& track, const Node& node, const SamplerOptions& options);
 
 // The track exactly as an importer (and three.js) reads `data` back.

@@ -37,3 +37,6 @@ add_dependencies(conformance_repair_test kinema-cli)
 kinema_test(conformance_graph_recipe_test SOURCES graph_recipe_test.cpp LIBS ${conformance_libs} kinema_io)
 kinema_test(conformance_graph_bake_test SOURCES graph_bake_test.cpp LIBS kinema_sample_compare)
 add_dependencies(conformance_graph_bake_test kinema-cli)
+# Cubic export is exact: no hemisphere negation of CUBICSPLINE keys (docs/EXPORT.md).
+kinema_test(conformance_cubic_exact_test SOURCES cubic_exact_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
+add_dependencies(conformance_cubic_exact_test kinema-cli)

@@ -921,29 +921,29 @@ void checkSpins(const Document& doc, const json& kinema, const json& three, cons
     }
 }
 
-// CUBICSPLINE across a sign flip swings the long way in the document; the export's
-// hemisphere fix changes that and must say so, and the track without flips stays exact.
+// CUBICSPLINE across a sign flip swings the long way in the document, and the export plays
+// it so too (docs/EXPORT.md: CUBICSPLINE keys are never negated): both tracks are exact,
+// and the flips are a warning naming the repair.
 void checkQuatCubicFlips(const Document& doc, const json&, const json&, const json& exportReport, const Mode& mode)
 {
     if (std::string(mode.name) != "cubic") return;
     const json* flipped = reportTrack(exportReport, 0);
     const json* unflipped = reportTrack(exportReport, 1);
     ASSERT_TRUE(flipped && unflipped);
-    EXPECT_TRUE(mentions(*flipped, "negated")) << flipped->dump();
-    // The document has segments between two keys that the export negates both, where the
-    // motion must not change (checked with every negated track).
     const auto& keys = doc.clips[0]->tracks[0]->rotation->keys;
-    int flips = 0, bothNegated = 0;
-    for (std::size_t k = 1; k < keys.size(); ++k) {
-        const bool flip = dot(keys[k - 1].value, keys[k].value) < 0;
-        if (!flip && flips % 2 == 1) ++bothNegated;
-        flips += flip;
+    int flips = 0;
+    for (std::size_t k = 1; k < keys.size(); ++k) flips += dot(keys[k - 1].value, keys[k].value) < 0;
+    EXPECT_GT(flips, 0);
+    for (const json* t : {flipped, unflipped}) {
+        EXPECT_FALSE(mentions(*t, "negated")) << t->dump();
+        EXPECT_LE((*t)["deviation"].get<double>(), 1e-4) << "cubic export changed the motion: " << t->dump();
+        EXPECT_EQ((*t)["interpolation"], "CUBICSPLINE");
     }
-    EXPECT_GT(bothNegated, 0);
-    EXPECT_GT((*flipped)["deviation"].get<double>(), 1.0) << "the flips changed the motion: " << flipped->dump();
-    EXPECT_EQ((*flipped)["interpolation"], "CUBICSPLINE");
-    EXPECT_TRUE((*unflipped)["notes"].empty()) << unflipped->dump();
-    EXPECT_EQ((*unflipped)["interpolation"], "CUBICSPLINE");
+    bool warned = false;
+    for (const auto& w : exportReport["warnings"])
+        warned |= w.get<std::string>().find("track 0 (rotation): quaternion-sign-flip") != std::string::npos &&
+                  w.get<std::string>().find("fix --only hemisphere") != std::string::npos;
+    EXPECT_TRUE(warned) << exportReport["warnings"].dump(1);
 }
 
 // LINEAR (and STEP) play the same whichever sign a key has: nothing to negate or report.

@@ -116,13 +116,13 @@ TEST_P(GltfPlayback, EveryExportPlaysAsTheSourceAndValidates)
             }
 
         if (std::string(mode) == "cubic") {
-            // Cubic is exact: only a step among cubic segments or a hemisphere fix may deviate,
-            // and the report must say which.
+            // Cubic is exact: only a step among cubic segments may deviate (CUBICSPLINE keys
+            // are never negated), and the report must say so.
             for (const auto& t : exportReport["tracks"]) {
                 bool explained = false;
                 for (const auto& n : t["notes"]) {
                     const std::string note = n.get<std::string>();
-                    explained |= note.find("ramps") != std::string::npos || note.find("negated") != std::string::npos;
+                    explained |= note.find("ramps") != std::string::npos;
                 }
                 if (!t["skipped"].get<bool>() && !explained) {
                     EXPECT_LE(t["deviation"].get<double>(), t["unit"] == "deg" ? 1e-4 : 1e-6) << t.dump();
