@@ -15,6 +15,8 @@
 #include <QSettings>
 #include <QVBoxLayout>
 
+#include "io/export_findings.h"
+
 namespace kinema::editor {
 
 namespace {
@@ -70,6 +72,12 @@ ExportDialog::ExportDialog(const Document& doc, const QString& suggested, QWidge
     why_ = new QLabel(this);
     why_->setWordWrap(true);
     why_->setObjectName(QStringLiteral("exportWhy"));
+    findings_ = new QLabel(this);
+    findings_->setWordWrap(true);
+    findings_->setObjectName(QStringLiteral("exportFindings"));
+    findings_->setTextFormat(Qt::PlainText);
+    for (const Finding& f : exportFindings(doc))
+        findingLines_.emplace_back(QString::fromStdString(doc.clips[f.track.clip]->name), QString::fromStdString(exportFindingWarning(doc, f)));
 
     auto* form = new QFormLayout;
     form->addRow(tr("Format"), format_);
@@ -88,6 +96,7 @@ ExportDialog::ExportDialog(const Document& doc, const QString& suggested, QWidge
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(why_);
+    layout->addWidget(findings_);
     layout->addWidget(buttons_);
 
     // The last choices (Settings' default export options).
@@ -142,6 +151,21 @@ void ExportDialog::refresh()
     const bool ok = !output_->text().trimmed().isEmpty() && (bakeGraph_->isChecked() ? graph_->count() > 0 : anyClip);
     if (!anyClip && exportClips_->isChecked()) why = tr("Choose at least one clip.");
     why_->setText(why);
+    // The findings of the clips chosen (a baked graph is new motion: none to show).
+    QStringList lines;
+    for (const auto& [clip, line] : findingLines_) {
+        bool chosen = false;
+        for (int i = 0; i < clips_->count(); ++i)
+            chosen |= clips_->item(i)->text() == clip && clips_->item(i)->checkState() == Qt::Checked;
+        if (chosen && !bakeGraph_->isChecked()) lines << line;
+    }
+    constexpr int kShown = 6;
+    const int more = static_cast<int>(lines.size()) - kShown;
+    if (more > 0) lines = lines.mid(0, kShown) << tr("… and %1 more (kinema-cli diagnose lists them all)").arg(more);
+    findings_->setText(lines.isEmpty() ? QString()
+                                       : tr("Exported as the document plays them, these are errors three.js will show too:") +
+                                             QStringLiteral("\n• ") + lines.join(QStringLiteral("\n• ")));
+    findings_->setVisible(!lines.isEmpty());
     buttons_->button(QDialogButtonBox::Ok)->setEnabled(ok);
 }
 

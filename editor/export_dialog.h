@@ -2,8 +2,15 @@
 // Export…: format (.glb, .gltf, three.js clip JSON, three.js recipe), mode (cubic, linear
 // at an fps, step), the Euler fit tolerance, which clips or which graph to bake, and the
 // file. The choices are remembered in QSettings ("export/..."), as the Settings' default
-// export options. The dialog only asks; editor/export_job.h does the export.
+// export options. The dialog only asks; editor/export_job.h does the export. Before it
+// does, the dialog lists what diagnose calls an error in the clips chosen (a CUBICSPLINE
+// swing across a sign flip, a norm dip, NaN), each with the repair that fixes it: the
+// export writes the motion as it plays, and the Rotation menu or the Problems panel repairs it.
 #include <QDialog>
+#include <QString>
+
+#include <utility>
+#include <vector>
 
 #include "editor/export_job.h"
 
@@ -34,6 +41,7 @@ public:
     QRadioButton* bakeGraphButton() const { return bakeGraph_; }
     QComboBox* graphBox() const { return graph_; }
     QLineEdit* outputField() const { return output_; }
+    QLabel* findingsLabel() const { return findings_; }
 
     void accept() override;
 
@@ -52,6 +60,8 @@ private:
     QComboBox* graph_ = nullptr;
     QLineEdit* output_ = nullptr;
     QLabel* why_ = nullptr;
+    QLabel* findings_ = nullptr;
+    std::vector<std::pair<QString, QString>> findingLines_;  // clip name, warning (io/export_findings.h)
     QDialogButtonBox* buttons_ = nullptr;
 };
 

@@ -19,3 +19,5 @@ foreach(unit main_window view_transform channels curve_geometry curve_edits curv
     graph_layout graph_view)
   kinema_editor_test(${unit}_test)
 endforeach()
+# The Export dialog lists what diagnose calls an error in the clips chosen (docs/EXPORT.md).
+kinema_editor_test(export_dialog_test)
