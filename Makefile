@@ -76,3 +76,22 @@ bench: build
 
 clean:
 	rm -rf $(BUILD_DIR)
+
+# libFuzzer targets for the readers (docs/FUZZING.md), each run for FUZZ_SECONDS. Not part
+# of `make test`. Installs clang-14 and its runtime only here, when missing.
+FUZZ_SECONDS ?= 60
+FUZZ_DIR ?= build-fuzz
+FUZZ_TARGETS ?= gltf glb kinema
+FUZZ_APT := clang-14 libclang-rt-14-dev llvm-14
+.PHONY: fuzz fuzz-build
+fuzz-build:
+	@missing=""; for p in $(FUZZ_APT); do \
+	  dpkg-query -W -f='$${Status}' "$$p" 2>/dev/null | grep -q "ok installed" || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  $(SUDO) apt-get -o DPkg::Lock::Timeout=600 update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get -o DPkg::Lock::Timeout=600 install -y --no-install-recommends $$missing; fi
+	CC=clang-14 CXX=clang++-14 cmake -S fuzz -B $(FUZZ_DIR) -G Ninja
+	cmake --build $(FUZZ_DIR) -j $(JOBS)
+
+fuzz: fuzz-build
+	fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)

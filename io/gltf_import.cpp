@@ -278,6 +278,14 @@ private:
         finite(g.scale, "scale");
         if (g.matrix.size() == 16) {
             decompose(g.matrix, node);
+            // A zero column (scale 0) leaves no rotation: three.js's decompose divides by
+            // it and gets NaN. Kinema keeps the scale and takes the identity, so that the
+            // document stays finite and can be saved and loaded (found by fuzz_gltf).
+            const Quat& q = node.rotation;
+            if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) {
+                node.rotation = Quat{};
+                warn(who + ".matrix: a column of zero length (scale 0) has no rotation to decompose; the rotation is taken as the identity");
+            }
             return;
         }
         if (g.translation.size() == 3) node.translation = {g.translation[0], g.translation[1], g.translation[2]};

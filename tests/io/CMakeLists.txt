@@ -23,3 +23,5 @@ kinema_test(gltf_uri_test SOURCES gltf_uri_test.cpp LIBS kinema_io)
 # Inputs made to be bad: depth, size, counts, data: URIs, GLB chunks (docs/IMPORT.md, "Limits").
 kinema_test(input_limits_test SOURCES input_limits_test.cpp LIBS kinema_io)
 kinema_test(numbers_test SOURCES numbers_test.cpp LIBS kinema_io)
+# Inputs the fuzzers found (fuzz/regressions, docs/FUZZING.md), under the same sanitizers.
+target_sources(gltf_bad_input_test PRIVATE fuzz_regression_test.cpp)

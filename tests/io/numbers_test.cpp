@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -133,6 +134,23 @@ TEST(Numbers, GltfCubicWithOneKeyIsWarnedAndPlaysAsAConstant)
     ASSERT_EQ(y.keys.size(), 1u);
     EXPECT_EQ(y.keys[0].time, 0.5);
     EXPECT_EQ(y.keys[0].value, 2.0);
+}
+
+TEST(Numbers, AMatrixWithAZeroColumnImportsWithTheIdentityRotationAndSavesAndLoads)
+{
+    // Found by fuzz_gltf (fuzz/regressions/gltf/zero-scale-matrix.gltf): scale x = 0 made
+    // the decomposed rotation NaN, saved as null, and the saved document did not load.
+    const std::string path = temp("zero.gltf");
+    write(path, R"({"asset":{"version":"2.0"},"nodes":[{"matrix":[0,0,0,0, 0,1,0,0, 0,0,1,0, 4,5,6,1]}]})");
+    const GltfImport imported = importGltf(path);
+    const Node& node = imported.doc.scene->nodes.at(0);
+    EXPECT_EQ(node.rotation, Quat{});
+    EXPECT_EQ(node.scale, glm::dvec3(0, 1, 1));
+    EXPECT_EQ(node.translation, glm::dvec3(4, 5, 6));
+    const std::string expected = path + ": nodes[0].matrix: a column of zero length (scale 0) has no rotation to decompose; the rotation is taken as the identity";
+    EXPECT_NE(std::find(imported.warnings.begin(), imported.warnings.end(), expected), imported.warnings.end());
+    const Document again = parseKinema(toKinemaJson(imported.doc), "saved.kinema");
+    EXPECT_EQ(again.scene->nodes.at(0).rotation, Quat{});
 }
 
 // --- in documents (from edits): export warns, and skips what glTF cannot carry ---
