@@ -17,3 +17,7 @@ target_sources(kinema_io PRIVATE three_json_import.cpp bvh_import.cpp
   detail/three_clip.cpp detail/three_object.cpp detail/bvh_parse.cpp)
 # What the viewport draws of an imported glTF (docs/VIEWPORT.md).
 target_sources(kinema_io PRIVATE render_asset.cpp)
+# Limits checked before any parser sees an input (docs/IMPORT.md, "Limits").
+target_sources(kinema_io PRIVATE input_limits.cpp detail/json_limits.cpp)
+# Export warnings from diagnose (docs/EXPORT.md, "Warnings").
+target_sources(kinema_io PRIVATE export_findings.cpp)

@@ -8,3 +8,6 @@ kinema_test(graph_cli_test SOURCES graph_cli_test.cpp LIBS nlohmann_json::nlohma
 add_dependencies(graph_cli_test kinema-cli)
 kinema_test(import_cli_test SOURCES import_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(import_cli_test kinema-cli)
+# kinema-cli on inputs made to be bad (docs/IMPORT.md, "Limits").
+kinema_test(bad_input_cli_test SOURCES bad_input_cli_test.cpp LIBS kinema_io)
+add_dependencies(bad_input_cli_test kinema-cli)

@@ -33,3 +33,5 @@ if(KINEMA_XVFB_RUN)
 else()
   message(WARNING "xvfb-run not found: viewport_test is not built (make deps installs xvfb)")
 endif()
+# The Export dialog lists what diagnose calls an error in the clips chosen (docs/EXPORT.md).
+kinema_editor_test(export_dialog_test)

@@ -25,3 +25,8 @@ kinema_test(three_json_import_test SOURCES three_json_import_test.cpp LIBS kinem
 kinema_test(bvh_import_test SOURCES bvh_import_test.cpp LIBS kinema_io)
 # What the viewport draws of a glTF (io/render_asset.h).
 kinema_test(render_asset_test SOURCES render_asset_test.cpp LIBS kinema_io TinyGLTF::TinyGLTF)
+# Inputs made to be bad: depth, size, counts, data: URIs, GLB chunks (docs/IMPORT.md, "Limits").
+kinema_test(input_limits_test SOURCES input_limits_test.cpp LIBS kinema_io)
+kinema_test(numbers_test SOURCES numbers_test.cpp LIBS kinema_io)
+# Inputs the fuzzers found (fuzz/regressions, docs/FUZZING.md), under the same sanitizers.
+target_sources(gltf_bad_input_test PRIVATE fuzz_regression_test.cpp)
