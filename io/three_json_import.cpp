@@ -8,7 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "io/detail/json_depth.h"
+#include "io/detail/json_limits.h"
+#include "io/input_limits.h"
 #include "io/detail/node_names.h"
 #include "io/detail/three_clip.h"
 #include "io/detail/three_object.h"
@@ -77,8 +78,8 @@ ThreeJsonImport importParsed(const json& file, const std::string& name, const Th
 
 ThreeJsonImport importThreeJsonText(const std::string& text, const std::string& name, const ThreeJsonImportOptions& options)
 {
-    if (auto deep = detail::findJsonTooDeep(text, 256))
-        throw ImportError(name + ": line " + std::to_string(deep->line) + ": JSON nested deeper than 256 levels");
+    // The limits every JSON reader checks first (io/detail/json_limits.h): depth, values, size.
+    if (auto problem = scanJsonLimits(text, defaultInputLimits().json)) throw ImportError(name + ": " + problem->message());
     json file;
     try {
         file = json::parse(text);

@@ -29,7 +29,7 @@ TEST(ImportCli, BadInputExits2AndWritesNothing)
         {"channel.bvh", std::string(kBvh).replace(bvh.find("Xrotation"), 9, "Qrotation"), "channel.bvh: line 5: unknown channel \"Qrotation\""},
         {"mismatch.json", R"([{"name":"c","tracks":[{"name":"a.position","type":"vector","times":[0,1,2],"values":[1,2,3,4,5,6,7]}]}])",
          "mismatch.json: $[0].tracks[0] (\"a.position\"): 7 values for 3 times"},
-        {"deep.json", std::string(300, '[') + std::string(300, ']'), "deep.json: line 1: JSON nested deeper than 256 levels"},
+        {"deep.json", std::string(300, '[') + std::string(300, ']'), "JSON nested deeper than 256 levels"},
     };
     for (const Case& c : cases) {
         const std::string in = temp("import", c.name), out = temp("import", std::string(c.name) + ".kinema");
