@@ -18,6 +18,7 @@
 #include "io/detail/gltf_check.h"
 #include "io/detail/gltf_uri.h"
 #include "io/detail/json_limits.h"
+#include "io/detail/matrix_decompose.h"
 #include "model/rotation.h"
 #include "model/tangents.h"
 
@@ -277,39 +278,13 @@ private:
         finite(g.rotation, "rotation");
         finite(g.scale, "scale");
         if (g.matrix.size() == 16) {
-            decompose(g.matrix, node);
-            // A zero column (scale 0) leaves no rotation: three.js's decompose divides by
-            // it and gets NaN. Kinema keeps the scale and takes the identity, so that the
-            // document stays finite and can be saved and loaded (found by fuzz_gltf).
-            const Quat& q = node.rotation;
-            if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) {
-                node.rotation = Quat{};
+            if (!detail::decomposeMatrix(g.matrix, node))
                 warn(who + ".matrix: a column of zero length (scale 0) has no rotation to decompose; the rotation is taken as the identity");
-            }
             return;
         }
         if (g.translation.size() == 3) node.translation = {g.translation[0], g.translation[1], g.translation[2]};
         if (g.rotation.size() == 4) node.rotation = {g.rotation[0], g.rotation[1], g.rotation[2], g.rotation[3]};
         if (g.scale.size() == 3) node.scale = {g.scale[0], g.scale[1], g.scale[2]};
-    }
-
-    // three.js Matrix4.decompose (column-major te): column lengths are the scale, a
-    // negative determinant flips x, and the rotation comes from the normalised columns.
-    static void decompose(const std::vector<double>& te, Node& node)
-    {
-        auto len = [&](int c) { return std::sqrt(te[c * 4] * te[c * 4] + te[c * 4 + 1] * te[c * 4 + 1] + te[c * 4 + 2] * te[c * 4 + 2]); };
-        double sx = len(0);
-        const double sy = len(1), sz = len(2);
-        const double det = te[0] * (te[5] * te[10] - te[9] * te[6]) - te[4] * (te[1] * te[10] - te[9] * te[2]) +
-                           te[8] * (te[1] * te[6] - te[5] * te[2]);
-        if (det < 0) sx = -sx;
-        node.translation = {te[12], te[13], te[14]};
-        const double inv[3] = {1 / sx, 1 / sy, 1 / sz};
-        Mat3 m;
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) m.m[r][c] = te[c * 4 + r] * inv[c];
-        node.rotation = quatFromMatrix(m);
-        node.scale = {sx, sy, sz};
     }
 
     std::size_t morphTargetCount(const tinygltf::Node& g) const

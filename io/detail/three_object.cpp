@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "io/detail/matrix_decompose.h"
 #include "io/gltf_import.h"
 #include "model/rotation.h"
 
@@ -24,25 +25,6 @@ std::vector<double> numbers(const json& j, std::size_t count, const std::string&
         out.push_back(j[i].get<double>());
     }
     return out;
-}
-
-// three.js Matrix4.decompose (column-major te): column lengths are the scale, a negative
-// determinant flips x, the rotation comes from the normalised columns. (The same rule as
-// the glTF import's; io/gltf_import.cpp has its own copy.)
-void decompose(const std::vector<double>& te, Node& node)
-{
-    auto len = [&](int c) { return std::sqrt(te[c * 4] * te[c * 4] + te[c * 4 + 1] * te[c * 4 + 1] + te[c * 4 + 2] * te[c * 4 + 2]); };
-    double sx = len(0);
-    const double sy = len(1), sz = len(2);
-    const double det = te[0] * (te[5] * te[10] - te[9] * te[6]) - te[4] * (te[1] * te[10] - te[9] * te[2]) + te[8] * (te[1] * te[6] - te[5] * te[2]);
-    if (det < 0) sx = -sx;
-    node.translation = {te[12], te[13], te[14]};
-    const double inv[3] = {1 / sx, 1 / sy, 1 / sz};
-    Mat3 m;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) m.m[r][c] = te[c * 4 + r] * inv[c];
-    node.rotation = quatFromMatrix(m);
-    node.scale = {sx, sy, sz};
 }
 
 // Mesh.updateMorphTargets: the first morph attribute's entries, named by their `name`
@@ -105,7 +87,8 @@ ThreeObjectScene readThreeObjects(const json& file, const std::string& where)
         node.parent = p.parent;
         if (o.contains("name") && o["name"].is_string()) node.name = o["name"].get<std::string>();
         if (o.contains("matrix")) {
-            decompose(numbers(o["matrix"], 16, where + ": " + p.path + ".matrix"), node);
+            if (!decomposeMatrix(numbers(o["matrix"], 16, where + ": " + p.path + ".matrix"), node))
+                out.warnings.push_back(where + ": " + p.path + ".matrix: a column of zero length (scale 0) has no rotation to decompose; the rotation is taken as the identity");
             if (o.contains("matrixAutoUpdate") && o["matrixAutoUpdate"].is_boolean() && !o["matrixAutoUpdate"].get<bool>())
                 out.warnings.push_back(where + ": " + p.path + ": matrixAutoUpdate is false: three.js keeps the matrix and ignores animated position, rotation and scale; Kinema plays them");
         } else {

@@ -40,19 +40,16 @@ void fitValue(const FitInput& in, std::size_t a, std::size_t b, std::size_t m, d
 
 namespace {
 
-// The largest deviation of the model from samples a..b, or a value above the tolerance
-// as soon as one sample exceeds it.
-double segmentError(const FitInput& in, std::size_t a, std::size_t b, bool stopEarly)
+// Whether the model on samples a..b stays within the tolerance at every sample between.
+// (The caller measures the result itself, on the track it builds: model/reduce.cpp.)
+bool segmentFits(const FitInput& in, std::size_t a, std::size_t b)
 {
     std::vector<double> value(in.dim);
-    double worst = 0;
     for (std::size_t m = a + 1; m < b; ++m) {
         fitValue(in, a, b, m, value.data());
-        const double e = in.distance(value.data(), in.v.data() + m * in.dim);
-        if (!(e <= in.tolerance)) return stopEarly ? in.tolerance * 2 + 1 : std::max(worst, e);
-        worst = std::max(worst, e);
+        if (!(in.distance(value.data(), in.v.data() + m * in.dim) <= in.tolerance)) return false;
     }
-    return worst;
+    return true;
 }
 
 }  // namespace
@@ -64,7 +61,7 @@ FitResult fitGreedy(const FitInput& in)
     std::size_t i = 0;  // index into anchors
     r.keys.push_back(anchors[0]);
     while (i + 1 < anchors.size()) {
-        auto fits = [&](std::size_t j) { return segmentError(in, anchors[i], anchors[j], true) <= in.tolerance; };
+        auto fits = [&](std::size_t j) { return segmentFits(in, anchors[i], anchors[j]); };
         if (!fits(i + 1)) {
             r.kept.push_back(1);
             ++i;
@@ -89,7 +86,6 @@ FitResult fitGreedy(const FitInput& in)
             const std::size_t mid = good + (bad - good) / 2;
             (fits(mid) ? good : bad) = mid;
         }
-        r.largestError = std::max(r.largestError, segmentError(in, anchors[i], anchors[good], false));
         r.kept.push_back(0);
         i = good;
         r.keys.push_back(anchors[i]);

@@ -23,7 +23,6 @@ struct FitInput {
 struct FitResult {
     std::vector<std::size_t> keys;  // indices into t, first and last included
     std::vector<char> kept;         // per segment: 1 where even two neighbouring anchors did not fit
-    double largestError = 0;        // over the fitted segments (kept ones are the caller's)
 };
 
 FitResult fitGreedy(const FitInput& in);

@@ -174,3 +174,18 @@ TEST(ThreeJsonImportBadInput, EveryPrefixAndWrongTypes)
 
 }  // namespace
 }  // namespace kinema
+
+// A zero column in an ObjectLoader matrix: the same rule as the glTF import's
+// (io/detail/matrix_decompose.h): identity rotation and a warning, never NaN, which
+// would save as null and not load again.
+TEST(ThreeJsonImportBadInput, AZeroScaleMatrixGivesTheIdentityRotationAndAWarning)
+{
+    const auto imported = importThreeJsonText(
+        R"({"metadata":{"type":"Object"},"object":{"name":"a","matrix":[0,0,0,0, 0,1,0,0, 0,0,1,0, 1,2,3,1]}})", "zero.json");
+    ASSERT_EQ(imported.doc.scene->nodes.size(), 1u);
+    const Node& n = imported.doc.scene->nodes[0];
+    EXPECT_EQ(n.rotation, Quat{});
+    EXPECT_EQ(n.translation, glm::dvec3(1, 2, 3));
+    ASSERT_EQ(imported.warnings.size(), 1u);
+    EXPECT_NE(imported.warnings[0].find("zero.json: object.matrix: a column of zero length"), std::string::npos) << imported.warnings[0];
+}
