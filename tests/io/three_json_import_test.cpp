@@ -180,6 +180,7 @@ TEST(ThreeJsonImportBadInput, EveryPrefixAndWrongTypes)
 // would save as null and not load again.
 TEST(ThreeJsonImportBadInput, AZeroScaleMatrixGivesTheIdentityRotationAndAWarning)
 {
+    using namespace kinema;
     const auto imported = importThreeJsonText(
         R"({"metadata":{"type":"Object"},"object":{"name":"a","matrix":[0,0,0,0, 0,1,0,0, 0,0,1,0, 1,2,3,1]}})", "zero.json");
     ASSERT_EQ(imported.doc.scene->nodes.size(), 1u);
