@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QStandardPaths>
@@ -54,20 +55,31 @@ void Recovery::remove() const
 
 std::vector<RecoveryFile> Recovery::orphans() const
 {
+    // The documents are what matter: an editor killed between writing its first .kinema
+    // and the .json beside it leaves a document without meta, and that work is offered too
+    // (as untitled, dated by the file's time).
     std::vector<RecoveryFile> out;
     const QDir dir(folder_);
-    for (const QString& name : dir.entryList({QStringLiteral("recovery-*.json")}, QDir::Files)) {
+    const QString prefix = QStringLiteral("recovery-");
+    const QString suffix = QStringLiteral(".kinema");
+    for (const QString& name : dir.entryList({QStringLiteral("recovery-*.kinema")}, QDir::Files)) {
+        bool number = false;
+        const qint64 pid = name.mid(prefix.size(), name.size() - prefix.size() - suffix.size()).toLongLong(&number);
+        if (!number || pid == pid_ || running(pid)) continue;  // ours, or another editor's that is still open
         RecoveryFile f;
-        f.metaFile = dir.filePath(name);
+        f.pid = pid;
+        f.documentFile = dir.filePath(name);
+        f.metaFile = dir.filePath(QStringLiteral("recovery-%1.json").arg(pid));
+        f.saved = QFileInfo(f.documentFile).lastModified().toUTC();
         QFile file(f.metaFile);
-        if (!file.open(QIODevice::ReadOnly) || file.size() > (1 << 20)) continue;
-        const QJsonObject meta = QJsonDocument::fromJson(file.readAll()).object();
-        f.pid = meta.value(QStringLiteral("pid")).toInteger();
-        if (f.pid == pid_ || running(f.pid)) continue;  // ours, or another editor's that is still open
-        f.documentFile = dir.filePath(QStringLiteral("recovery-%1.kinema").arg(f.pid));
-        if (!QFile::exists(f.documentFile)) continue;
-        f.originalPath = meta.value(QStringLiteral("document")).toString();
-        f.saved = QDateTime::fromString(meta.value(QStringLiteral("saved")).toString(), Qt::ISODateWithMs);
+        if (file.open(QIODevice::ReadOnly) && file.size() <= (1 << 20)) {
+            const QJsonObject meta = QJsonDocument::fromJson(file.readAll()).object();
+            if (meta.value(QStringLiteral("pid")).toInteger() == pid) {
+                f.originalPath = meta.value(QStringLiteral("document")).toString();
+                const QDateTime saved = QDateTime::fromString(meta.value(QStringLiteral("saved")).toString(), Qt::ISODateWithMs);
+                if (saved.isValid()) f.saved = std::max(f.saved, saved);
+            }
+        }
         out.push_back(f);
     }
     std::sort(out.begin(), out.end(), [](const RecoveryFile& a, const RecoveryFile& b) { return a.saved > b.saved; });

@@ -8,7 +8,8 @@
 //
 // Files: recovery-<pid>.kinema (the document) and recovery-<pid>.json ({"document": the
 // path it belongs to, "pid", "saved": ISO time}). The .json is written after the .kinema,
-// so a .json always describes a complete document.
+// so a .json always describes a complete document; a .kinema without its .json (a kill
+// between the two writes) is still offered, as an untitled document.
 #include <QDateTime>
 #include <QString>
 

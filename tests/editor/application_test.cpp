@@ -190,7 +190,10 @@ private slots:
         // Autosave runs every 0.1 s: wait until it has written the edited document.
         const Document expected = editedDemo();
         const QString file = folder + QStringLiteral("/recovery-%1.kinema").arg(child.processId());
-        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(file) && [&] {
+        const QString meta = folder + QStringLiteral("/recovery-%1.json").arg(child.processId());
+        // The .json is written just after the .kinema: wait for both, or the kill may fall
+        // between the two writes (then the work is offered as untitled; see the next test).
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(file) && QFile::exists(meta) && [&] {
             try {
                 return loadKinema(file.toStdString()) == expected;
             } catch (const std::exception&) {
@@ -214,6 +217,24 @@ private slots:
         Answer<QMessageBox> discard([](QMessageBox* box) { click(box, QMessageBox::Discard); });
         QVERIFY(window.close());
         QVERIFY(!QFile::exists(window.recovery().documentFile()));  // a clean quit removes it
+    }
+
+    void aRecoveryDocumentWithoutItsMetaIsStillOffered()
+    {
+        // An editor killed between writing recovery-<pid>.kinema and its .json.
+        const QString folder = dir.filePath(QStringLiteral("rec-nometa"));
+        const Recovery dead(folder, 999999998);  // no such process
+        dead.write(toKinemaJson(editedDemo()), kDemo);
+        QVERIFY(QFile::remove(folder + QStringLiteral("/recovery-999999998.json")));
+        MainWindow window(nullptr, folder);
+        QCOMPARE(window.recovery().orphans().size(), std::size_t(1));
+        Answer<QMessageBox> restore([](QMessageBox* box) {
+            QTest::mouseClick(box->findChild<QPushButton*>(QStringLiteral("restore")), Qt::LeftButton);
+        });
+        QVERIFY(window.offerRecovery());
+        QVERIFY(window.model().document() == editedDemo());
+        QVERIFY(window.model().path().isEmpty());  // its own file is not known: Save asks
+        QVERIFY(window.model().isModified());
     }
 
     void discardingARecoveryRemovesIt()
