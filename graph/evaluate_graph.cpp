@@ -85,6 +85,11 @@ GraphEvaluator::GraphEvaluator(const Document& doc, const BlendGraph& graph) : d
             const std::size_t from = follow(root, i, 0);
             buildPaths(from, std::move(root));
         }
+    std::vector<char> on(rest_.nodes.size(), 0);
+    for (const GraphPath& p : paths_)
+        for (const MixOp& op : p.ops) on[op.node] = 1;
+    for (std::size_t i = 0; i < on.size(); ++i)
+        if (on[i]) touched_.push_back(static_cast<std::uint32_t>(i));
 }
 
 std::size_t GraphEvaluator::follow(GraphPath& path, std::size_t node, int port) const
@@ -170,6 +175,26 @@ void GraphEvaluator::buildPaths(std::size_t node, GraphPath context)
                 // Weights and a property: one reference per value.
                 p.refScalars.emplace_back(vector || rotation ? x + track.size : x, x + track.size);
             }
+        }
+        for (std::size_t k = 0; k < p.playback.tracks().size(); ++k) {
+            const PlaybackTrack& track = p.playback.tracks()[k];
+            if (track.node < 0 || track.size == 0) continue;
+            const auto i = static_cast<std::size_t>(track.node);
+            if (!p.mask.empty() && !p.mask[i]) continue;
+            MixOp op;
+            switch (track.kind) {
+            case TrackKind::Translation: op.kind = MixOp::Translation; break;
+            case TrackKind::Scale: op.kind = MixOp::Scale; break;
+            case TrackKind::EulerRotation:
+            case TrackKind::QuatRotation: op.kind = MixOp::Rotation; break;
+            case TrackKind::Weights: op.kind = MixOp::Weights; break;
+            case TrackKind::Property: op.kind = MixOp::Property; break;
+            }
+            op.node = static_cast<std::uint32_t>(i);
+            op.offset = track.offset;
+            op.size = track.size;
+            op.track = static_cast<std::uint32_t>(k);
+            p.ops.push_back(op);
         }
         paths_.push_back(std::move(p));
     }
@@ -264,71 +289,51 @@ Pose GraphEvaluator::evaluate(double t) const
 void GraphEvaluator::evaluate(double t, GraphScratch& s, Pose& out) const
 {
     const std::size_t n = rest_.nodes.size();
-    s.translation.assign(n, {});
-    s.scale.assign(n, {});
-    s.rotation.assign(n, {});
-    s.weights.resize(n);
-    s.properties.resize(n);
-    for (auto& w : s.weights) w.clear();
-    for (auto& p : s.properties) p.clear();
+    if (s.translation.size() != n) {
+        s.translation.assign(n, {});
+        s.scale.assign(n, {});
+        s.rotation.assign(n, {});
+        s.weights.assign(n, {});
+        s.properties.assign(n, {});
+    }
+    if (s.playback.size() != paths_.size()) {
+        s.playback.clear();
+        s.playback.resize(paths_.size());
+    }
+    // Only the nodes some path mixes are read, so only they are reset: a scratch used by
+    // another evaluator before may hold stale sums elsewhere, which nothing reads.
+    for (const std::uint32_t i : touched_) {
+        s.translation[i] = {};
+        s.scale[i] = {};
+        s.rotation[i] = {};
+        s.weights[i].clear();  // keeps its capacity
+        s.properties[i].clear();
+    }
 
-    if (s.playback.size() != paths_.size()) s.playback.resize(paths_.size());
     for (std::size_t pi = 0; pi < paths_.size(); ++pi) {
         const GraphPath& p = paths_[pi];
         const double w = pathWeight(p, t);
         if (w == 0) continue;  // the mixer skips actions of weight 0
         const double* values = samplePlayback(p.playback, pathClipTime(p, t), s.playback[pi]);
-        const auto& tracks = p.playback.tracks();
-        for (std::size_t k = 0; k < tracks.size(); ++k) {
-            const PlaybackTrack& track = tracks[k];
-            if (track.node < 0 || track.size == 0) continue;
-            const auto i = static_cast<std::size_t>(track.node);
-            if (!p.mask.empty() && !p.mask[i]) continue;
-            const double* x = values + track.offset;
-            switch (track.kind) {
-            case TrackKind::Translation:
-            case TrackKind::Scale: {
-                MixedVec3& m = track.kind == TrackKind::Scale ? s.scale[i] : s.translation[i];
-                if (p.additive)
-                    accumulateAdditive(m, vec3At(x) - p.refVec[k], w);
-                else
-                    accumulate(m, vec3At(x), w);
-                break;
-            }
-            case TrackKind::EulerRotation:
-            case TrackKind::QuatRotation:
-                if (p.additive)
-                    accumulateAdditive(s.rotation[i], multiply(p.refQuatInverse[k], quatAt(x)), w);
-                else
-                    accumulate(s.rotation[i], quatAt(x), w);
-                break;
-            case TrackKind::Weights: {
-                auto& ws = s.weights[i];
-                if (ws.size() < track.size) ws.resize(track.size);
-                for (std::size_t j = 0; j < track.size; ++j) {
-                    if (p.additive)
-                        accumulateAdditive(ws[j], x[j] - p.refScalars[k][j], w);
-                    else
-                        accumulate(ws[j], x[j], w);
-                }
-                break;
-            }
-            case TrackKind::Property: {
-                auto& props = s.properties[i];
-                auto it = std::find_if(props.begin(), props.end(), [&](const auto& e) { return e.first == track.property; });
-                if (it == props.end()) it = props.insert(props.end(), {track.property, MixedScalar{}});
-                if (p.additive)
-                    accumulateAdditive(it->second, x[0] - p.refScalars[k][0], w);
-                else
-                    accumulate(it->second, x[0], w);
-                break;
-            }
-            }
-        }
+        if (p.additive)
+            mixAdditive(p, values, w, s);
+        else
+            mix(p, values, w, s);
     }
 
-    out = rest_;
+    if (out.nodes.size() != n) out = rest_;
     for (std::size_t i = 0; i < n; ++i) {
+        // Untouched nodes are the rest pose: copy their TRS (cheap) and their weights and
+        // properties only when they differ, so that a reused pose costs no allocation.
+        NodePose& pose = out.nodes[i];
+        const NodePose& rest = rest_.nodes[i];
+        pose.translation = rest.translation;
+        pose.rotation = rest.rotation;
+        pose.scale = rest.scale;
+        if (pose.weights != rest.weights) pose.weights = rest.weights;
+        if (!pose.properties.empty() || !rest.properties.empty()) pose.properties = rest.properties;
+    }
+    for (const std::uint32_t i : touched_) {
         NodePose& pose = out.nodes[i];
         if (s.translation[i].weight > 0 || s.translation[i].additiveWeight > 0) pose.translation = result(s.translation[i], pose.translation);
         if (s.scale[i].weight > 0 || s.scale[i].additiveWeight > 0) pose.scale = result(s.scale[i], pose.scale);
@@ -338,6 +343,53 @@ void GraphEvaluator::evaluate(double t, GraphScratch& s, Pose& out) const
         for (std::size_t j = 0; j < ws.size(); ++j) pose.weights[j] = result(ws[j], pose.weights[j]);
         for (const auto& [path, m] : s.properties[i]) pose.properties.emplace_back(path, result(m, 0.0));
     }
+}
+
+void GraphEvaluator::mix(const GraphPath& p, const double* values, double w, GraphScratch& s) const
+{
+    for (const MixOp& op : p.ops) {
+        const double* x = values + op.offset;
+        switch (op.kind) {
+        case MixOp::Translation: accumulate(s.translation[op.node], vec3At(x), w); break;
+        case MixOp::Scale: accumulate(s.scale[op.node], vec3At(x), w); break;
+        case MixOp::Rotation: accumulate(s.rotation[op.node], quatAt(x), w); break;
+        case MixOp::Weights: {
+            auto& ws = s.weights[op.node];
+            if (ws.size() < op.size) ws.resize(op.size);
+            for (std::size_t j = 0; j < op.size; ++j) accumulate(ws[j], x[j], w);
+            break;
+        }
+        case MixOp::Property: accumulate(propertySlot(s, op, p), x[0], w); break;
+        }
+    }
+}
+
+void GraphEvaluator::mixAdditive(const GraphPath& p, const double* values, double w, GraphScratch& s) const
+{
+    for (const MixOp& op : p.ops) {
+        const double* x = values + op.offset;
+        switch (op.kind) {
+        case MixOp::Translation: accumulateAdditive(s.translation[op.node], vec3At(x) - p.refVec[op.track], w); break;
+        case MixOp::Scale: accumulateAdditive(s.scale[op.node], vec3At(x) - p.refVec[op.track], w); break;
+        case MixOp::Rotation: accumulateAdditive(s.rotation[op.node], multiply(p.refQuatInverse[op.track], quatAt(x)), w); break;
+        case MixOp::Weights: {
+            auto& ws = s.weights[op.node];
+            if (ws.size() < op.size) ws.resize(op.size);
+            for (std::size_t j = 0; j < op.size; ++j) accumulateAdditive(ws[j], x[j] - p.refScalars[op.track][j], w);
+            break;
+        }
+        case MixOp::Property: accumulateAdditive(propertySlot(s, op, p), x[0] - p.refScalars[op.track][0], w); break;
+        }
+    }
+}
+
+MixedScalar& GraphEvaluator::propertySlot(GraphScratch& s, const MixOp& op, const GraphPath& p)
+{
+    const std::string& name = p.playback.tracks()[op.track].property;
+    auto& props = s.properties[op.node];
+    auto it = std::find_if(props.begin(), props.end(), [&](const auto& e) { return e.first == name; });
+    if (it == props.end()) it = props.insert(props.end(), {name, MixedScalar{}});
+    return it->second;
 }
 
 std::vector<int> GraphEvaluator::animatedNodes() const

@@ -14,6 +14,7 @@
 // are the caller's GraphScratch. Tracks are sampled by the playback runtime
 // (model/playback.h), whose value for a curve without keys is the rest value.
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -34,6 +35,17 @@ struct GraphScratch {
     std::vector<MixedQuat> rotation;
     std::vector<std::vector<MixedScalar>> weights;
     std::vector<std::vector<std::pair<std::string, MixedScalar>>> properties;
+};
+
+// One value a path mixes each frame, resolved when the graph is built: the track's kind,
+// its scene node, where its values are in the sampled clip, and its track index (for an
+// additive reference). Tracks outside the scene, empty ones and masked-out nodes have none.
+struct MixOp {
+    enum Kind : unsigned char { Translation, Scale, Rotation, Weights, Property } kind = Translation;
+    std::uint32_t node = 0;
+    std::uint32_t offset = 0;
+    std::uint32_t size = 0;
+    std::uint32_t track = 0;
 };
 
 // One factor of a path's weight.
@@ -64,6 +76,7 @@ struct GraphPath {
     std::vector<glm::dvec3> refVec;           // per track, additive translation/scale reference
     std::vector<Quat> refQuatInverse;         // per track, conj(normalize(reference rotation))
     std::vector<std::vector<double>> refScalars;  // per track, weights/property reference
+    std::vector<MixOp> ops;
 };
 
 // A clip's length as three.js plays it from exported glTF: the later of its duration and
@@ -95,6 +108,10 @@ public:
 
 private:
     void buildPaths(std::size_t node, GraphPath context);
+    // One path's contribution to the frame, by its ops (normal or additive).
+    void mix(const GraphPath& p, const double* values, double w, GraphScratch& s) const;
+    void mixAdditive(const GraphPath& p, const double* values, double w, GraphScratch& s) const;
+    static MixedScalar& propertySlot(GraphScratch& s, const MixOp& op, const GraphPath& p);
     // Each clip's runtime form, built once however many paths play it.
     const PlaybackClip& playbackOf(std::size_t clip);
     // The node feeding input `port` of `node`; records the edge on the path.
@@ -104,6 +121,7 @@ private:
     BlendGraph graph_;
     Pose rest_;
     std::vector<GraphPath> paths_;
+    std::vector<std::uint32_t> touched_;  // scene nodes some path mixes, ascending
     std::map<std::size_t, PlaybackClip> playback_;
 };
 

@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "model/quat.h"
+#include "model/rotation.h"
 
 namespace kinema {
 
@@ -25,16 +26,103 @@ using MixedScalar = Mixed<double>;  // morph weights and scalar properties
 using MixedVec3 = Mixed<glm::dvec3>;
 using MixedQuat = Mixed<Quat>;
 
-// Contributions with weight 0 are skipped, as the mixer skips actions of weight 0.
-void accumulate(MixedScalar& m, double v, double w);
-void accumulateAdditive(MixedScalar& m, double v, double w);
-double result(const MixedScalar& m, double rest);
-void accumulate(MixedVec3& m, const glm::dvec3& v, double w);
-void accumulate(MixedQuat& m, const Quat& q, double w);
-void accumulateAdditive(MixedVec3& m, const glm::dvec3& v, double w);
-void accumulateAdditive(MixedQuat& m, const Quat& q, double w);
+// Contributions with weight 0 are skipped, as the mixer skips actions of weight 0. Inline:
+// the blend graph calls these for every value of every node of every frame.
+namespace detail {
+inline glm::dvec3 lerp(const glm::dvec3& a, const glm::dvec3& b, double t)
+{
+    const double s = 1 - t;
+    return a * s + b * t;  // PropertyMixer._lerp's operation order
+}
+inline double lerp(double a, double b, double t)
+{
+    const double s = 1 - t;
+    return a * s + b * t;
+}
+}  // namespace detail
 
-glm::dvec3 result(const MixedVec3& m, const glm::dvec3& rest);
-Quat result(const MixedQuat& m, const Quat& rest);
+inline void accumulate(MixedScalar& m, double v, double w)
+{
+    if (w == 0) return;
+    if (m.weight == 0) {
+        m.accu = v;
+        m.weight = w;
+        return;
+    }
+    m.weight += w;
+    m.accu = detail::lerp(m.accu, v, w / m.weight);
+}
+
+inline void accumulateAdditive(MixedScalar& m, double v, double w)
+{
+    if (w == 0) return;
+    if (m.additiveWeight == 0) m.add = 0;
+    m.add = m.add + v * w;
+    m.additiveWeight += w;
+}
+
+inline double result(const MixedScalar& m, double rest)
+{
+    double r = m.weight == 0 ? rest : m.accu;
+    if (m.weight > 0 && m.weight < 1) r = detail::lerp(r, rest, 1 - m.weight);
+    if (m.additiveWeight > 0) r = r + m.add;
+    return r;
+}
+
+inline void accumulate(MixedVec3& m, const glm::dvec3& v, double w)
+{
+    if (w == 0) return;
+    if (m.weight == 0) {
+        m.accu = v;
+        m.weight = w;
+        return;
+    }
+    m.weight += w;
+    m.accu = detail::lerp(m.accu, v, w / m.weight);
+}
+
+inline void accumulate(MixedQuat& m, const Quat& q, double w)
+{
+    if (w == 0) return;
+    if (m.weight == 0) {
+        m.accu = q;
+        m.weight = w;
+        return;
+    }
+    m.weight += w;
+    m.accu = slerpFlat(m.accu, q, w / m.weight);
+}
+
+inline void accumulateAdditive(MixedVec3& m, const glm::dvec3& v, double w)
+{
+    if (w == 0) return;
+    if (m.additiveWeight == 0) m.add = glm::dvec3(0.0);
+    m.add = m.add + v * w;
+    m.additiveWeight += w;
+}
+
+inline void accumulateAdditive(MixedQuat& m, const Quat& q, double w)
+{
+    if (w == 0) return;
+    if (m.additiveWeight == 0) m.add = Quat{};
+    m.add = slerpFlat(m.add, multiply(m.add, q), w);
+    m.additiveWeight += w;
+}
+
+inline glm::dvec3 result(const MixedVec3& m, const glm::dvec3& rest)
+{
+    glm::dvec3 r = m.weight == 0 ? rest : m.accu;
+    if (m.weight > 0 && m.weight < 1) r = detail::lerp(r, rest, 1 - m.weight);
+    if (m.additiveWeight > 0) r = r + m.add;
+    return r;
+}
+
+inline Quat result(const MixedQuat& m, const Quat& rest)
+{
+    Quat r = m.weight == 0 ? rest : m.accu;
+    if (m.weight > 0 && m.weight < 1) r = slerpFlat(r, rest, 1 - m.weight);
+    if (m.additiveWeight > 0) r = slerpFlat(r, multiply(r, m.add), 1);
+    return r;
+}
 
 }  // namespace kinema

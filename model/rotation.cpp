@@ -193,6 +193,16 @@ Quat slerpFlat(const Quat& a, const Quat& b, double t)
         cosine = -cosine;
     }
     double s = 1 - t;
+    if (t == 1 || t == 0) {
+        // The same result as the general branches below, without their acos and sines:
+        // sin(0) is 0 and sin(theta) / sin(theta) is 1, so the slerp branch returns the end
+        // quaternion exactly and the lerp branch returns it normalised. An additive layer's
+        // final step, base * add, is a slerpFlat at 1 on every node of every frame.
+        const Quat& end = t == 1 ? q1 : a;
+        if (cosine < 0.9995) return end;
+        const double f = 1 / std::sqrt(end.x * end.x + end.y * end.y + end.z * end.z + end.w * end.w);
+        return {end.x * f, end.y * f, end.z * f, end.w * f};
+    }
     if (cosine < 0.9995) {
         const double theta = std::acos(cosine);
         const double sine = std::sin(theta);

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 
 namespace kinema {
 namespace {
@@ -247,6 +248,46 @@ TEST(Rotation, SlerpFlatEndsAndConstantSpeed)
         EXPECT_NEAR(angleBetween(a, slerpFlat(a, b, t)), t * total, 1e-7);
     }
     EXPECT_EQ(slerpFlat(a, a, 0.3), a);
+}
+
+// Quaternion.slerpFlat as three.js r187 writes it (src/math/Quaternion.js), step by step,
+// with no shortcut for the ends.
+Quat threeSlerpFlat(Quat a, Quat b, double t)
+{
+    if (a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z) return a;
+    double d = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+    if (d < 0) {
+        b = {-b.x, -b.y, -b.z, -b.w};
+        d = -d;
+    }
+    double s = 1 - t;
+    if (d < 0.9995) {
+        const double theta = std::acos(d), sine = std::sin(theta);
+        s = std::sin(s * theta) / sine;
+        t = std::sin(t * theta) / sine;
+        return {a.x * s + b.x * t, a.y * s + b.y * t, a.z * s + b.z * t, a.w * s + b.w * t};
+    }
+    Quat r{a.x * s + b.x * t, a.y * s + b.y * t, a.z * s + b.z * t, a.w * s + b.w * t};
+    const double f = 1 / std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w);
+    return {r.x * f, r.y * f, r.z * f, r.w * f};
+}
+
+TEST(Rotation, SlerpFlatAtItsEndsIsThreeJsBitForBit)
+{
+    // slerpFlat skips the trigonometry at t = 0 and t = 1 (an additive layer applies
+    // base * add with a slerpFlat at 1 on every node); the result must stay the one
+    // three.js computes, to the last bit, in both branches, with non-unit keys and a
+    // negative dot.
+    const Quat far1{0.1, 0.7, -0.2, 0.68}, far2{-0.5, 0.1, 0.3, -0.79};
+    const Quat near1{0.001, 0.002, 0.003, 1.01}, near2{-0.0012, -0.0021, -0.0029, -0.999};
+    for (const auto& [a, b] : {std::pair{far1, far2}, std::pair{far2, far1}, std::pair{near1, near2}, std::pair{near2, near1}})
+        for (const double t : {0.0, 1.0}) {
+            const Quat mine = slerpFlat(a, b, t), three = threeSlerpFlat(a, b, t);
+            EXPECT_EQ(mine.x, three.x) << t;
+            EXPECT_EQ(mine.y, three.y) << t;
+            EXPECT_EQ(mine.z, three.z) << t;
+            EXPECT_EQ(mine.w, three.w) << t;
+        }
 }
 
 TEST(Rotation, SlerpFlatTakesTheShortestPathForNegativeDot)
