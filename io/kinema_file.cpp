@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <string_view>
 #include <set>
@@ -357,6 +359,42 @@ GraphNodeParams readGraphParams(const Reader& r, const json& j, const std::strin
     return OutputNode{};
 }
 
+// Comment frames (optional; files before them have none): {"id", "title", "rect": [x, y,
+// width, height], "colour": "#rrggbb"}.
+void readFrames(const Reader& r, const json& j, const std::string& path, const std::string& label, BlendGraph& g)
+{
+    const json* frames = r.optional(j, "frames");
+    if (!frames) return;
+    const std::string fp = Reader::join(path, "frames");
+    r.array(*frames, fp);
+    for (std::size_t i = 0; i < frames->size(); ++i) {
+        const std::string p = Reader::at(fp, i);
+        const json& jf = r.object((*frames)[i], p);
+        CommentFrame f;
+        f.id = r.id(r.field(jf, "id", p), Reader::join(p, "id"));
+        if (f.id == 0) r.fail(Reader::join(p, "id"), label + ": frame ids start at 1");
+        if (g.findFrame(f.id)) r.fail(Reader::join(p, "id"), label + ": frame id " + std::to_string(f.id) + " is used twice");
+        if (auto* v = r.optional(jf, "title")) f.title = r.string(*v, Reader::join(p, "title"));
+        const std::string rp = Reader::join(p, "rect");
+        const json& rect = r.field(jf, "rect", p);
+        if (!rect.is_array() || rect.size() != 4) r.fail(rp, "expected an array of 4 numbers (x, y, width, height)");
+        f.x = r.number(rect[0], rp + "[0]");
+        f.y = r.number(rect[1], rp + "[1]");
+        f.width = r.number(rect[2], rp + "[2]");
+        f.height = r.number(rect[3], rp + "[3]");
+        if (auto* v = r.optional(jf, "colour")) {
+            const std::string cp = Reader::join(p, "colour");
+            const std::string c = r.string(*v, cp);
+            const bool hex = c.size() == 7 && c[0] == '#' &&
+                             std::all_of(c.begin() + 1, c.end(), [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)) != 0; });
+            if (!hex) r.fail(cp, "expected a colour \"#rrggbb\", got \"" + c + "\"");
+            f.colour = static_cast<std::uint32_t>(std::stoul(c.substr(1), nullptr, 16));
+        }
+        if (const auto problems = frameProblems(f); !problems.empty()) r.fail(p, label + ", frame " + std::to_string(f.id) + ": " + problems.front());
+        g.frames.push_back(std::move(f));
+    }
+}
+
 BlendGraph readGraph(const Reader& r, const json& j, const std::string& path, const Document& doc)
 {
     r.object(j, path);
@@ -419,6 +457,7 @@ BlendGraph readGraph(const Reader& r, const json& j, const std::string& path, co
             r.fail(p, label + ", " + describe(*to) + ": input " + std::to_string(e.toPort) + " is connected twice");
         g.edges.push_back(e);
     }
+    readFrames(r, j, path, label, g);
     return g;
 }
 
@@ -458,6 +497,15 @@ json writeGraph(const BlendGraph& g)
     for (const Edge& e : g.edges)
         edges.push_back({{"from", e.fromNode}, {"fromPort", e.fromPort}, {"to", e.toNode}, {"toPort", e.toPort}});
     json out = {{"name", g.name}, {"nodes", nodes}, {"edges", edges}};
+    if (!g.frames.empty()) {
+        json frames = json::array();
+        for (const CommentFrame& f : g.frames) {
+            char colour[8];
+            std::snprintf(colour, sizeof colour, "#%06x", static_cast<unsigned>(f.colour));
+            frames.push_back({{"id", f.id}, {"title", f.title}, {"rect", json::array({f.x, f.y, f.width, f.height})}, {"colour", colour}});
+        }
+        out["frames"] = frames;
+    }
     if (g.id != 0) out["id"] = g.id;
     return out;
 }

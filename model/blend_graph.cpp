@@ -32,6 +32,30 @@ const Edge* BlendGraph::inputEdge(GraphNodeId node, int port) const
     return nullptr;
 }
 
+const CommentFrame* BlendGraph::findFrame(CommentFrameId frame) const
+{
+    for (const CommentFrame& f : frames)
+        if (f.id == frame) return &f;
+    return nullptr;
+}
+
+CommentFrameId BlendGraph::nextFreeFrameId() const
+{
+    CommentFrameId next = 1;
+    for (const CommentFrame& f : frames) next = std::max(next, f.id + 1);
+    return next;
+}
+
+std::vector<std::string> frameProblems(const CommentFrame& frame)
+{
+    std::vector<std::string> out;
+    if (!std::isfinite(frame.x) || !std::isfinite(frame.y)) out.push_back("position is not finite");
+    if (!std::isfinite(frame.width) || !std::isfinite(frame.height)) out.push_back("size is not finite");
+    else if (!(frame.width > 0) || !(frame.height > 0)) out.push_back("width and height must be positive");
+    if (frame.colour > 0xFFFFFFu) out.push_back("colour is not 0xRRGGBB");
+    return out;
+}
+
 namespace {
 struct KindNames {
     std::string_view operator()(const ClipNode&) const { return "clip"; }

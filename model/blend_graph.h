@@ -105,12 +105,26 @@ struct Edge {
 };
 
 using GraphId = std::uint32_t;  // unique in its document; 0: not assigned (model/ids.h)
+using CommentFrameId = std::uint32_t;  // ids start at 1 and are unique within a graph
+
+// A comment frame of the graph editor: a titled, coloured rectangle behind the nodes that
+// groups them. It has no part in evaluation. Which nodes it holds is not stored: the
+// editor takes the nodes lying wholly inside it when the frame is moved.
+struct CommentFrame {
+    CommentFrameId id = 0;
+    std::string title;
+    double x = 0, y = 0;            // top-left, scene units
+    double width = 300, height = 200;  // > 0
+    std::uint32_t colour = 0x5a7896;   // 0xRRGGBB
+    bool operator==(const CommentFrame&) const = default;
+};
 
 struct BlendGraph {
     GraphId id = 0;
     std::string name;
     std::vector<GraphNode> nodes;
     std::vector<Edge> edges;
+    std::vector<CommentFrame> frames;  // drawn in this order, the first at the back
     bool operator==(const BlendGraph&) const = default;
 
     // nullptr / -1 when no node has this id.
@@ -119,6 +133,8 @@ struct BlendGraph {
     GraphNodeId nextFreeId() const;
     // The edge into (node, port), or nullptr.
     const Edge* inputEdge(GraphNodeId node, int port) const;
+    const CommentFrame* findFrame(CommentFrameId frame) const;
+    CommentFrameId nextFreeFrameId() const;
 };
 
 // "clip", "crossfade", "additive", "mask", "time-scale", "output".
@@ -131,6 +147,9 @@ bool hasOutput(const GraphNodeParams& params);
 // trim range with 0 <= start < end; a clip name given. Whether the clip exists is the
 // graph's validation (graph/validate_graph.h).
 std::vector<std::string> parameterProblems(const GraphNodeParams& params);
+// What is wrong with a frame: a position or size not finite, a width or height not > 0,
+// a colour above 0xFFFFFF.
+std::vector<std::string> frameProblems(const CommentFrame& frame);
 // "node 3 \"fade\" (crossfade)" for messages.
 std::string describe(const GraphNode& node);
 

@@ -96,6 +96,10 @@ Document addGraph(Document doc, BlendGraph graph)
             throw EditError(where(*doc.graphs[index], e.toNode) + ": input " + std::to_string(e.toPort) + " has two edges");
         doc = connect(std::move(doc), index, e);
     }
+    for (CommentFrame& f : graph.frames) {
+        if (f.id == 0) throw EditError("graph \"" + graph.name + "\": frame ids start at 1");
+        doc = addGraphFrame(std::move(doc), index, std::move(f));
+    }
     return doc;
 }
 
@@ -170,6 +174,48 @@ Document moveGraphNodes(Document doc, std::size_t graph, const std::vector<Graph
         n.x = p.x;
         n.y = p.y;
     }
+    return doc;
+}
+
+namespace {
+void checkFrame(const BlendGraph& g, const CommentFrame& frame)
+{
+    if (const auto problems = frameProblems(frame); !problems.empty())
+        throw EditError("graph \"" + g.name + "\", frame " + std::to_string(frame.id) + ": " + problems.front());
+}
+std::size_t frameIndex(const BlendGraph& g, CommentFrameId frame)
+{
+    for (std::size_t i = 0; i < g.frames.size(); ++i)
+        if (g.frames[i].id == frame) return i;
+    throw EditError("graph \"" + g.name + "\": no frame " + std::to_string(frame));
+}
+}  // namespace
+
+Document addGraphFrame(Document doc, std::size_t graph, CommentFrame frame)
+{
+    const BlendGraph& g = graphAt(doc, graph);
+    if (frame.id == 0) frame.id = g.nextFreeFrameId();
+    if (g.findFrame(frame.id)) throw EditError("graph \"" + g.name + "\": frame id " + std::to_string(frame.id) + " is used already");
+    checkFrame(g, frame);
+    editGraph(doc, graph).frames.push_back(std::move(frame));
+    return doc;
+}
+
+Document setGraphFrame(Document doc, std::size_t graph, CommentFrame frame)
+{
+    const BlendGraph& g = graphAt(doc, graph);
+    const std::size_t i = frameIndex(g, frame.id);
+    checkFrame(g, frame);
+    if (g.frames[i] == frame) return doc;  // nothing changes, nothing is copied
+    editGraph(doc, graph).frames[i] = std::move(frame);
+    return doc;
+}
+
+Document removeGraphFrame(Document doc, std::size_t graph, CommentFrameId frame)
+{
+    const std::size_t i = frameIndex(graphAt(doc, graph), frame);
+    BlendGraph& g = editGraph(doc, graph);
+    g.frames.erase(g.frames.begin() + static_cast<long>(i));
     return doc;
 }
 

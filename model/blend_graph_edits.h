@@ -35,6 +35,14 @@ struct GraphNodePosition {
 // Sets each listed node's editor position; all finite, all nodes existing.
 Document moveGraphNodes(Document doc, std::size_t graph, const std::vector<GraphNodePosition>& positions);
 
+// Comment frames. A frame with id 0 gets the graph's next free frame id
+// (graph.frames.back().id afterwards); setGraphFrame replaces the frame of the same id
+// (moved, resized, renamed, recoloured). Moving the nodes a frame holds is the caller's
+// moveGraphNodes, pushed with it as one step.
+Document addGraphFrame(Document doc, std::size_t graph, CommentFrame frame);
+Document setGraphFrame(Document doc, std::size_t graph, CommentFrame frame);
+Document removeGraphFrame(Document doc, std::size_t graph, CommentFrameId frame);
+
 // An edge into an input that already has one replaces it.
 Document connect(Document doc, std::size_t graph, Edge edge);
 Document disconnect(Document doc, std::size_t graph, Edge edge);

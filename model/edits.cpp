@@ -15,6 +15,7 @@ namespace {
 
 std::string where(CurveRef r)
 {
+    if (r.isWeightCurve()) return "graph " + std::to_string(r.graph) + ", node " + std::to_string(r.fadeNode) + ", weight curve";
     return "clip " + std::to_string(r.clip) + ", track " + std::to_string(r.track) + ", curve " +
            std::to_string(r.curve);
 }
@@ -65,6 +66,10 @@ Track& editTrack(Document& doc, TrackRef ref)
 Curve& editCurve(Document& doc, CurveRef ref)
 {
     curveAt(doc, ref);
+    if (ref.isWeightCurve()) {
+        BlendGraph& g = doc.graphs[ref.graph].edit();
+        return std::get<CrossfadeNode>(g.nodes[static_cast<std::size_t>(g.indexOf(ref.fadeNode))].params).curve;
+    }
     return editTrack(doc, ref.trackRef()).curves[ref.curve].edit();
 }
 
@@ -183,10 +188,23 @@ void requireValid(const std::vector<Problem>& problems)
     if (!problems.empty()) throw EditError(problems.front().where + ": " + problems.front().what);
 }
 
+// After an edit of a weight curve: the node's own checks (parameterProblems), so an edit
+// never makes a crossfade the file reader or the graph would refuse.
+Document checked(Document doc, CurveRef ref)
+{
+    if (!ref.isWeightCurve()) return doc;
+    const BlendGraph& g = *doc.graphs[ref.graph];
+    const GraphNode& node = *g.find(ref.fadeNode);
+    if (const auto problems = parameterProblems(node.params); !problems.empty())
+        throw EditError("graph \"" + g.name + "\", " + describe(node) + ": " + problems.front());
+    return doc;
+}
+
 }  // namespace
 
 double restComponent(const Document& doc, CurveRef ref)
 {
+    if (ref.isWeightCurve()) return 0;  // a weight curve always has keys (parameterProblems)
     const Track& track = trackAt(doc, ref.trackRef());
     const int index = doc.scene->indexOf(track.node);
     if (index < 0) return 0;
@@ -219,6 +237,14 @@ const Track& trackAt(const Document& doc, TrackRef ref)
 
 const Curve& curveAt(const Document& doc, CurveRef ref)
 {
+    if (ref.isWeightCurve()) {
+        if (ref.graph >= doc.graphs.size()) throw EditError("no graph " + std::to_string(ref.graph));
+        const BlendGraph& g = *doc.graphs[ref.graph];
+        const GraphNode* n = g.find(ref.fadeNode);
+        const auto* fade = n ? std::get_if<CrossfadeNode>(&n->params) : nullptr;
+        if (!fade) throw EditError("graph \"" + g.name + "\": node " + std::to_string(ref.fadeNode) + " is not a crossfade");
+        return fade->curve;
+    }
     const Track& track = trackAt(doc, ref.trackRef());
     if (ref.curve >= track.curves.size()) throw EditError(where(ref.trackRef()) + ": no curve " + std::to_string(ref.curve));
     return *track.curves[ref.curve];
@@ -230,7 +256,7 @@ Document insertKey(Document doc, CurveRef ref, Key key)
     Curve& curve = editCurve(doc, ref);
     insertSorted(curve.keys, key);
     updateTangents(curve);
-    return doc;
+    return checked(std::move(doc), ref);
 }
 
 Document insertKeyOnCurve(Document doc, CurveRef ref, double t)
@@ -276,7 +302,7 @@ Document insertKeyOnCurve(Document doc, CurveRef ref, double t)
         freezeSlopes(ks[at + 1]);
     }
     updateTangents(curve);
-    return doc;
+    return checked(std::move(doc), ref);
 }
 
 Document deleteKeys(Document doc, CurveRef ref, std::vector<std::size_t> indices)
@@ -284,7 +310,7 @@ Document deleteKeys(Document doc, CurveRef ref, std::vector<std::size_t> indices
     Curve& curve = editCurve(doc, ref);
     deleteFrom(curve.keys, std::move(indices), where(ref));
     updateTangents(curve);
-    return doc;
+    return checked(std::move(doc), ref);
 }
 
 MoveResult moveKeys(Document doc, CurveRef ref, const std::vector<std::size_t>& indices, double dt, double dv)
@@ -306,7 +332,7 @@ MoveResult moveKeys(Document doc, CurveRef ref, const std::vector<std::size_t>& 
     Curve& curve = editCurve(doc, ref);
     std::vector<std::size_t> newIndices = placeKeys(curve.keys, indices, std::move(placed), at);
     updateTangents(curve);
-    return {std::move(doc), std::move(newIndices)};
+    return {checked(std::move(doc), ref), std::move(newIndices)};
 }
 
 Document setKey(Document doc, CurveRef ref, std::size_t index, Key key)
@@ -315,7 +341,7 @@ Document setKey(Document doc, CurveRef ref, std::size_t index, Key key)
     Curve& curve = editCurve(doc, ref);
     placeKeys(curve.keys, {index}, std::vector<Key>{key}, where(ref));
     updateTangents(curve);
-    return doc;
+    return checked(std::move(doc), ref);
 }
 
 Document setKeyValue(Document doc, CurveRef ref, std::size_t index, double value)
@@ -325,7 +351,7 @@ Document setKeyValue(Document doc, CurveRef ref, std::size_t index, double value
     checkIndex(curve.keys, index, where(ref));
     curve.keys[index].value = value;
     updateTangents(curve);
-    return doc;
+    return checked(std::move(doc), ref);
 }
 
 Document setKeySlopes(Document doc, CurveRef ref, std::size_t index, double inSlope, double outSlope)

@@ -30,12 +30,20 @@ struct TrackRef {
     bool operator==(const TrackRef&) const = default;
 };
 
+// A scalar curve: component `curve` of track `track` of clip `clip`, or, when `fadeNode` is
+// not 0, the weight curve of Crossfade node `fadeNode` in graph `graph` (clip, track and
+// curve unused). The key edits below serve both; on a weight curve they also refuse what
+// the graph would refuse (a key value outside [0, 1], no key left).
 struct CurveRef {
     std::size_t clip = 0;
     std::size_t track = 0;
     std::size_t curve = 0;
+    std::size_t graph = 0;
+    GraphNodeId fadeNode = 0;
     bool operator==(const CurveRef&) const = default;
     TrackRef trackRef() const { return {clip, track}; }
+    bool isWeightCurve() const { return fadeNode != 0; }
+    static CurveRef weightCurve(std::size_t graph, GraphNodeId node) { return {0, 0, 0, graph, node}; }
 };
 
 // Read access with the same checks the edits make.

@@ -113,5 +113,50 @@ TEST(KinemaGraphs, ABadPositionNamesItsPath)
     EXPECT_EQ(errorOf(j.dump()), "bad.kinema: graphs[0].nodes[1].position[1]: expected a number, got a string");
 }
 
+// The frame written by hand here is the independent source: the reader must give exactly
+// these numbers, title and colour, and writing it back must read the same again.
+TEST(KinemaGraphs, CommentFramesRoundTrip)
+{
+    nlohmann::json j = withGraph();
+    j["graphs"][0]["frames"] = nlohmann::json::parse(R"([
+        {"id": 4, "title": "Locomotion", "rect": [-40.5, 20, 360, 210.25], "colour": "#3366cc"},
+        {"id": 9, "rect": [500, 0, 100, 80]}])");
+    const Document doc = parseKinema(j.dump(), "g.kinema");
+    const BlendGraph& g = *doc.graphs[0];
+    ASSERT_EQ(g.frames.size(), 2u);
+    EXPECT_EQ(g.frames[0], (CommentFrame{4, "Locomotion", -40.5, 20, 360, 210.25, 0x3366cc}));
+    EXPECT_EQ(g.frames[1].title, "");
+    EXPECT_EQ(g.frames[1].colour, CommentFrame{}.colour);  // the default when none is written
+    const std::string text = toKinemaJson(doc);
+    EXPECT_NE(text.find("\"#3366cc\""), std::string::npos);
+    EXPECT_EQ(parseKinema(text, "again.kinema"), doc);
+}
+
+TEST(KinemaGraphs, GraphsWithoutFramesLoadAndWriteNoFramesField)
+{
+    const Document doc = parseKinema(withGraph().dump(), "g.kinema");
+    EXPECT_TRUE(doc.graphs[0]->frames.empty());
+    EXPECT_EQ(toKinemaJson(doc).find("\"frames\""), std::string::npos);
+}
+
+TEST(KinemaGraphs, BadFramesNameTheirPath)
+{
+    const auto with = [](const char* frame) {
+        nlohmann::json j = withGraph();
+        j["graphs"][0]["frames"] = nlohmann::json::array({nlohmann::json::parse(frame)});
+        return j.dump();
+    };
+    EXPECT_EQ(errorOf(with(R"({"id": 1, "rect": [0, 0, 0, 10]})")),
+              "bad.kinema: graphs[0].frames[0]: graph \"blend\", frame 1: width and height must be positive");
+    EXPECT_EQ(errorOf(with(R"({"id": 1, "rect": [0, 0, 10]})")),
+              "bad.kinema: graphs[0].frames[0].rect: expected an array of 4 numbers (x, y, width, height)");
+    EXPECT_EQ(errorOf(with(R"({"id": 1, "rect": [0, 0, 10, 10], "colour": "red"})")),
+              "bad.kinema: graphs[0].frames[0].colour: expected a colour \"#rrggbb\", got \"red\"");
+    EXPECT_EQ(errorOf(with(R"({"id": 0, "rect": [0, 0, 10, 10]})")), "bad.kinema: graphs[0].frames[0].id: graph \"blend\": frame ids start at 1");
+    nlohmann::json twice = withGraph();
+    twice["graphs"][0]["frames"] = nlohmann::json::parse(R"([{"id": 2, "rect": [0, 0, 1, 1]}, {"id": 2, "rect": [0, 0, 1, 1]}])");
+    EXPECT_EQ(errorOf(twice.dump()), "bad.kinema: graphs[0].frames[1].id: graph \"blend\": frame id 2 is used twice");
+}
+
 }  // namespace
 }  // namespace kinema

@@ -145,5 +145,64 @@ TEST(BlendGraphEdits, MoveRefusesUnknownNodesAndNonFinitePositions)
     EXPECT_THROW(moveGraphNodes(doc, 0, {{1, 5, 5}, {9, 1, 1}}), EditError);
 }
 
+TEST(BlendGraphEdits, CommentFramesAreAddedChangedAndRemovedByIdAndCheckedForSize)
+{
+    Document doc = baseDoc();
+    doc = addGraphFrame(doc, 0, {0, "legs", 10, 20, 300, 150, 0x336699});
+    doc = addGraphFrame(doc, 0, {0, "arms", 400, 20, 200, 100, 0x993333});
+    const BlendGraph& g = *doc.graphs[0];
+    ASSERT_EQ(g.frames.size(), 2u);
+    EXPECT_EQ(g.frames[0].id, 1u);
+    EXPECT_EQ(g.frames[1].id, 2u);
+    const Document before = doc;
+    // Moved, resized and renamed in one setter; the nodes and the other frame keep their values.
+    doc = setGraphFrame(doc, 0, {2, "hands", 410, 30, 250, 120, 0x993333});
+    EXPECT_EQ(doc.graphs[0]->frames[1], (CommentFrame{2, "hands", 410, 30, 250, 120, 0x993333}));
+    EXPECT_EQ(doc.graphs[0]->frames[0], before.graphs[0]->frames[0]);
+    EXPECT_EQ(doc.graphs[0]->nodes, before.graphs[0]->nodes);
+    EXPECT_THROW(setGraphFrame(doc, 0, {7, "none", 0, 0, 10, 10, 0}), EditError);
+    EXPECT_THROW(setGraphFrame(doc, 0, {2, "flat", 0, 0, 10, 0, 0}), EditError);
+    EXPECT_THROW(setGraphFrame(doc, 0, {2, "nan", std::numeric_limits<double>::quiet_NaN(), 0, 10, 10, 0}), EditError);
+    EXPECT_THROW(addGraphFrame(doc, 0, {1, "dup", 0, 0, 10, 10, 0}), EditError);
+    EXPECT_THROW(addGraphFrame(doc, 0, {0, "colour", 0, 0, 10, 10, 0x1000000}), EditError);
+    doc = removeGraphFrame(doc, 0, 1);
+    ASSERT_EQ(doc.graphs[0]->frames.size(), 1u);
+    EXPECT_EQ(doc.graphs[0]->frames[0].id, 2u);
+    EXPECT_THROW(removeGraphFrame(doc, 0, 1), EditError);
+    // A duplicated graph (addGraph of a copy) keeps its frames.
+    BlendGraph copy = *doc.graphs[0];
+    copy.name = "copy";
+    copy.id = 0;
+    doc = addGraph(doc, copy);
+    EXPECT_EQ(doc.graphs[1]->frames, doc.graphs[0]->frames);
+}
+
+// The key edits of model/edits.h reach a crossfade's weight curve through
+// CurveRef::weightCurve, and refuse what the graph refuses.
+TEST(BlendGraphEdits, KeyEditsOnAWeightCurveChangeOnlyThatCurveAndKeepItInRange)
+{
+    Document doc = baseDoc();
+    CrossfadeNode curved;
+    curved.mode = CrossfadeMode::Curve;
+    curved.curve.keys = {{0, 0.25}, {2, 0.75}};
+    doc = setGraphNodeParams(doc, 0, 3, curved);
+    const CurveRef ref = CurveRef::weightCurve(0, 3);
+    EXPECT_EQ(curveAt(doc, ref).keys.size(), 2u);
+    const MoveResult moved = moveKeys(doc, ref, {1}, 0.5, 0.125);
+    const auto& keys = std::get<CrossfadeNode>(moved.doc.graphs[0]->find(3)->params).curve.keys;
+    ASSERT_EQ(keys.size(), 2u);
+    EXPECT_EQ(keys[1].time, 2.5);
+    EXPECT_EQ(keys[1].value, 0.875);
+    EXPECT_EQ(keys[0].value, 0.25);
+    EXPECT_TRUE(moved.doc.clips[0].sharesWith(doc.clips[0]));  // no clip is touched
+    EXPECT_THROW(moveKeys(doc, ref, {1}, 0, 0.5), EditError);  // 1.25 is not a weight
+    EXPECT_THROW(setKeyValue(doc, ref, 0, -0.1), EditError);
+    EXPECT_THROW(deleteKeys(doc, ref, {0, 1}), EditError);     // a weight curve needs keys
+    const Document one = insertKeyOnCurve(doc, ref, 1);
+    EXPECT_EQ(curveAt(one, ref).keys.size(), 3u);
+    EXPECT_THROW(curveAt(doc, CurveRef::weightCurve(0, 1)), EditError);  // a clip node has no weight curve
+    EXPECT_THROW(curveAt(doc, CurveRef::weightCurve(5, 3)), EditError);
+}
+
 }  // namespace
 }  // namespace kinema
