@@ -47,7 +47,9 @@ add_library(kinema_editor STATIC
   graph_bake.cpp graph_bake.h
   graph_clipboard.cpp graph_clipboard.h
   graph_minimap.cpp graph_minimap.h
-  graph_view.cpp graph_view_add.cpp graph_view_edit.cpp graph_view.h
+  graph_view.cpp graph_view_add.cpp graph_view_edit.cpp graph_view_frames.cpp graph_view_controls.cpp graph_view.h
+  graph_frames.cpp graph_frames.h
+  shown_pose.cpp shown_pose.h
   properties_panel.cpp properties_panel.h)
 # The 3D viewport (docs/VIEWPORT.md).
 target_sources(kinema_editor PRIVATE viewport.cpp viewport_input.cpp viewport.h viewport_camera.cpp viewport_camera.h

@@ -88,6 +88,21 @@ std::vector<Channel> buildChannels(const Document& doc, std::size_t clipIndex)
     return channels;
 }
 
+std::vector<Channel> buildWeightChannel(const Document& doc, std::size_t graph, GraphNodeId node)
+{
+    const CurveRef ref = CurveRef::weightCurve(graph, node);
+    curveAt(doc, ref);  // throws EditError unless it is a crossfade
+    const BlendGraph& g = *doc.graphs[graph];
+    const GraphNode& n = *g.find(node);
+    Channel ch;
+    ch.ref = ref;
+    ch.nodeName = QStringLiteral("%1 · %2").arg(QString::fromStdString(g.name),
+                                                n.name.empty() ? QStringLiteral("crossfade %1").arg(node) : QString::fromStdString(n.name));
+    ch.trackName = QStringLiteral("weight of b");
+    ch.colour = QColor(240, 170, 60);
+    return {ch};
+}
+
 void keepToggles(std::vector<Channel>& fresh, const std::vector<Channel>& old)
 {
     for (Channel& ch : fresh)
@@ -135,16 +150,18 @@ void normalise(std::vector<Channel>& channels, const Document& doc, bool on)
 
 ChannelKeys::ChannelKeys(const Document& doc, const Channel& channel)
 {
+    if (!channel.quat) {
+        curve_ = &curveAt(doc, channel.ref);  // a track's curve or a crossfade's weight curve
+        scalar_ = &curve_->keys;
+        rest_ = channel.rest;
+        return;
+    }
     const Track& track = trackAt(doc, channel.ref.trackRef());
-    if (channel.quat) {
+    {
         quat_ = &*track.rotation;
         component_ = static_cast<int>(channel.ref.curve);
         const int n = doc.scene->indexOf(track.node);
         if (n >= 0) restQuat_ = doc.scene->nodes[static_cast<std::size_t>(n)].rotation;
-    } else {
-        curve_ = &*track.curves.at(channel.ref.curve);
-        scalar_ = &curve_->keys;
-        rest_ = channel.rest;
     }
 }
 

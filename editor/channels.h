@@ -41,6 +41,10 @@ struct Channel {
 // The channels of clip `clip` in track order. Throws EditError for a bad clip index.
 std::vector<Channel> buildChannels(const Document& doc, std::size_t clip);
 
+// The one channel of a crossfade's weight curve (node `node` of graph `graph`): what the
+// curve editor shows after "Edit weight curve". Throws EditError unless it is a crossfade.
+std::vector<Channel> buildWeightChannel(const Document& doc, std::size_t graph, GraphNodeId node);
+
 // Copies visibility, lock and solo from `old` to the channels of `fresh` of the same clip
 // id, track id and component (after an undo, a clip switch or a deleted track the list
 // keeps what the user set on each track, wherever the track now is).

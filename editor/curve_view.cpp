@@ -38,6 +38,8 @@ CurveView::CurveView(DocumentModel& model, QWidget* parent) : QWidget(parent), m
         clip_ = 0;
     });
     connect(&model_, &DocumentModel::currentClipChanged, this, &CurveView::showClip);
+    // "Edit weight curve" in the graph editor, or back to the clip: shown and framed afresh.
+    connect(&model_, &DocumentModel::weightCurveChanged, this, [this] { showClip(model_.currentClip()); });
     connect(&model_, &DocumentModel::documentChanged, this, &CurveView::documentChanged);
     connect(&model_, &DocumentModel::timeChanged, this, &CurveView::showTime);
     playhead_ = model_.time();
@@ -48,7 +50,7 @@ const Document& CurveView::doc() const { return model_.document(); }
 
 const Clip* CurveView::currentClip() const
 {
-    if (clipIndex_ < 0) return nullptr;
+    if (clipIndex_ < 0 || model_.weightCurve().node != 0) return nullptr;  // a weight curve is shown instead
     return &*doc().clips[static_cast<std::size_t>(clipIndex_)];
 }
 
@@ -76,7 +78,10 @@ void CurveView::setEulerInDegrees(bool on)
 void CurveView::rebuildChannels()
 {
     std::vector<Channel> fresh;
-    if (currentClip()) fresh = buildChannels(doc(), static_cast<std::size_t>(clipIndex_));
+    if (const int graph = model_.weightCurveGraphIndex(); graph >= 0)
+        fresh = buildWeightChannel(doc(), static_cast<std::size_t>(graph), model_.weightCurve().node);
+    else if (currentClip())
+        fresh = buildChannels(doc(), static_cast<std::size_t>(clipIndex_));
     if (!degrees_)
         for (Channel& ch : fresh) ch.unit = 1;  // Euler channels show their stored radians
     keepToggles(fresh, channels_);

@@ -21,12 +21,16 @@ void DocumentModel::reset(Document doc, const QString& path, bool saved)
     clip_ = d.clips.empty() ? 0 : d.clips.front()->id;
     graph_ = 0;
     graphNode_ = 0;
+    weightCurve_ = {};
+    watched_ = 0;
     nodes_.clear();
     checkedScene_ = history_.current().scene;
     time_ = 0;
     emit documentReset();
     emit currentClipChanged(clip_);
     emit currentGraphChanged(graph_);
+    emit weightCurveChanged();
+    emit watchedGraphNodeChanged(watched_);
     emit nodeSelectionChanged();
     emit timeChanged(time_);
     emit historyChanged();
@@ -113,6 +117,19 @@ void DocumentModel::dropStale()
         graphNode_ = 0;
         emit currentGraphNodeChanged(graphNode_);
     }
+    if (weightCurve_.node != 0) {
+        const int g = weightCurveGraphIndex();
+        const GraphNode* n = g < 0 ? nullptr : d.graphs[static_cast<std::size_t>(g)]->find(weightCurve_.node);
+        const auto* fade = n ? std::get_if<CrossfadeNode>(&n->params) : nullptr;
+        if (!fade || fade->mode != CrossfadeMode::Curve) {
+            weightCurve_ = {};
+            emit weightCurveChanged();
+        }
+    }
+    if (watched_ != 0 && (!graph() || !graph()->find(watched_))) {
+        watched_ = 0;
+        emit watchedGraphNodeChanged(watched_);
+    }
     // Selected nodes can only go when the scene changed (most edits share it).
     if (!nodes_.empty() && !d.scene.sharesWith(checkedScene_)) {
         const NodeLookup lookup(*d.scene);
@@ -150,8 +167,33 @@ const BlendGraph* DocumentModel::graph() const
     return i < 0 ? nullptr : &*document().graphs[static_cast<std::size_t>(i)];
 }
 
+int DocumentModel::weightCurveGraphIndex() const
+{
+    return weightCurve_.graph == 0 ? -1 : document().graphIndexOf(weightCurve_.graph);
+}
+
+void DocumentModel::setWeightCurve(WeightCurve curve)
+{
+    const int g = curve.graph == 0 ? -1 : document().graphIndexOf(curve.graph);
+    const GraphNode* n = g < 0 ? nullptr : document().graphs[static_cast<std::size_t>(g)]->find(curve.node);
+    const auto* fade = n ? std::get_if<CrossfadeNode>(&n->params) : nullptr;
+    if (!fade || fade->mode != CrossfadeMode::Curve) curve = {};
+    if (curve == weightCurve_) return;
+    weightCurve_ = curve;
+    emit weightCurveChanged();
+}
+
+void DocumentModel::setWatchedGraphNode(GraphNodeId node)
+{
+    if (node != 0 && (!graph() || !graph()->find(node))) node = 0;
+    if (node == watched_) return;
+    watched_ = node;
+    emit watchedGraphNodeChanged(watched_);
+}
+
 void DocumentModel::setCurrentClip(ClipId clip)
 {
+    setWeightCurve({});  // choosing a clip shows its curves again
     if (clip != 0 && document().clipIndexOf(clip) < 0) clip = 0;
     if (clip == clip_) return;
     clip_ = clip;
@@ -163,6 +205,7 @@ void DocumentModel::setCurrentGraph(GraphId graph)
     if (graph != 0 && document().graphIndexOf(graph) < 0) graph = 0;
     if (graph == graph_) return;
     graph_ = graph;
+    setWatchedGraphNode(0);  // a watch belongs to its graph
     emit currentGraphChanged(graph_);
     const BlendGraph* g = this->graph();
     setCurrentGraphNode(g && !g->nodes.empty() ? g->nodes.front().id : 0);

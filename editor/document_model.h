@@ -62,6 +62,25 @@ public:
     GraphNodeId currentGraphNode() const { return graphNode_; }
     void setCurrentGraphNode(GraphNodeId node);
 
+    // The crossfade (graph id, node id) whose weight curve the curve editor shows instead of
+    // the current clip's curves, after "Edit weight curve" in the graph editor; {0, 0}: none.
+    // Cleared when a clip is made current, and when the node is gone or leaves Curve mode.
+    struct WeightCurve {
+        GraphId graph = 0;
+        GraphNodeId node = 0;
+        bool operator==(const WeightCurve&) const = default;
+    };
+    const WeightCurve& weightCurve() const { return weightCurve_; }
+    // The graph's index in the document, -1 when none is shown.
+    int weightCurveGraphIndex() const;
+    void setWeightCurve(WeightCurve curve);
+
+    // Watch (solo a branch): the node of the current graph whose output the viewport shows
+    // instead of the graph's output (0: the output). One at a time; a view state, neither
+    // saved nor an undo step; cleared when the current graph changes or the node is gone.
+    GraphNodeId watchedGraphNode() const { return watched_; }
+    void setWatchedGraphNode(GraphNodeId node);
+
     // Selected scene nodes, in selection order; the last one is the active node.
     const std::vector<NodeId>& selectedNodes() const { return nodes_; }
     NodeId activeNode() const { return nodes_.empty() ? kNoNode : nodes_.back(); }
@@ -83,6 +102,8 @@ signals:
     void currentClipChanged(kinema::ClipId clip);
     void currentGraphChanged(kinema::GraphId graph);
     void currentGraphNodeChanged(kinema::GraphNodeId node);
+    void weightCurveChanged();
+    void watchedGraphNodeChanged(kinema::GraphNodeId node);
     void nodeSelectionChanged();
     void timeChanged(double seconds);
 
@@ -96,6 +117,8 @@ private:
     ClipId clip_ = 0;
     GraphId graph_ = 0;
     GraphNodeId graphNode_ = 0;
+    WeightCurve weightCurve_;
+    GraphNodeId watched_ = 0;
     std::vector<NodeId> nodes_;
     Cow<Scene> checkedScene_;  // the scene nodes_ was last checked against
     double time_ = 0;

@@ -8,7 +8,7 @@
 
 namespace kinema::editor {
 
-BlendGraph copyNodes(const BlendGraph& graph, const std::set<GraphNodeId>& ids)
+BlendGraph copyNodes(const BlendGraph& graph, const std::set<GraphNodeId>& ids, const std::set<CommentFrameId>& frames)
 {
     BlendGraph piece;
     piece.name = "clipboard";
@@ -16,6 +16,8 @@ BlendGraph copyNodes(const BlendGraph& graph, const std::set<GraphNodeId>& ids)
         if (ids.count(n.id)) piece.nodes.push_back(n);
     for (const Edge& e : graph.edges)
         if (ids.count(e.fromNode) && ids.count(e.toNode)) piece.edges.push_back(e);
+    for (const CommentFrame& f : graph.frames)
+        if (frames.count(f.id)) piece.frames.push_back(f);
     return piece;
 }
 
@@ -51,6 +53,13 @@ PastedNodes pasteNodes(Document doc, std::size_t graph, const BlendGraph& fragme
         const auto from = fresh.find(e.fromNode), to = fresh.find(e.toNode);
         if (from == fresh.end() || to == fresh.end()) continue;
         doc = kinema::connect(std::move(doc), graph, {from->second, e.fromPort, to->second, e.toPort});
+    }
+    for (CommentFrame f : fragment.frames) {
+        f.id = 0;  // the next free frame id
+        f.x += dx;
+        f.y += dy;
+        doc = addGraphFrame(std::move(doc), graph, std::move(f));
+        out.frames.push_back(graphAt(doc, graph).frames.back().id);
     }
     out.doc = std::move(doc);
     return out;

@@ -15,8 +15,9 @@ namespace kinema::editor {
 
 inline constexpr const char* kGraphNodesMime = "application/x-kinema-graph-nodes";
 
-// The nodes `ids` of `graph` (in graph order) and the edges among them.
-BlendGraph copyNodes(const BlendGraph& graph, const std::set<GraphNodeId>& ids);
+// The nodes `ids` of `graph` (in graph order), the edges among them and the comment
+// frames `frames`.
+BlendGraph copyNodes(const BlendGraph& graph, const std::set<GraphNodeId>& ids, const std::set<CommentFrameId>& frames = {});
 
 std::string fragmentText(const BlendGraph& fragment);
 // Throws LoadError (io/kinema_file.h) naming "clipboard" for text that is not a copied piece.
@@ -25,9 +26,10 @@ BlendGraph parseFragment(const std::string& text);
 struct PastedNodes {
     Document doc;
     std::vector<GraphNodeId> ids;  // the new ids, in the fragment's order
+    std::vector<CommentFrameId> frames;  // the new frame ids, in the fragment's order
 };
-// Adds the fragment's nodes to graph `graph` with fresh ids, moved by (dx, dy), and its
-// edges between the new ids. Throws EditError (a Clip node naming a clip the document
+// Adds the fragment's nodes and frames to graph `graph` with fresh ids, moved by (dx, dy),
+// and its edges between the new ids. Throws EditError (a Clip node naming a clip the document
 // lacks, a parameter out of range) and adds nothing then.
 PastedNodes pasteNodes(Document doc, std::size_t graph, const BlendGraph& fragment, double dx, double dy);
 

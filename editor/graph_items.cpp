@@ -28,6 +28,30 @@ QRectF liveRow(const GraphNode& node)
 }
 QRectF parameterRow() { return {6, kTitle, kWidth - 12, kParam}; }
 QRectF badge() { return {kWidth - kBadge - 4, 4, kBadge, kTitle - 8}; }
+QRectF controlRect(int control)
+{
+    const double row = kTitle + 2, h = kParam - 4;
+    switch (control) {
+    case kWatch: return {kWidth - kBadge - 26, 4, 20, kTitle - 8};
+    case kLoop: return {kWidth - 6 - 64, row, 64, h};
+    case kFadeStart: return {6, row, 62, h};
+    case kFadeDuration: return {70, row, 62, h};
+    case kFadeWarp: return {134, row, kWidth - 6 - 134, h};
+    default: return {};
+    }
+}
+bool hasControl(const GraphNodeParams& params, int control)
+{
+    const auto* fade = std::get_if<CrossfadeNode>(&params);
+    switch (control) {
+    case kWatch: return hasOutput(params);
+    case kLoop: return std::holds_alternative<ClipNode>(params);
+    case kFadeStart:
+    case kFadeDuration:
+    case kFadeWarp: return fade && fade->mode == CrossfadeMode::Timed;
+    default: return false;
+    }
+}
 QPointF inputPort(int port) { return {0, kTitle + kParam + kPortRow * (port + 0.5)}; }
 QPointF outputPort() { return {kWidth, kTitle + kParam + kPortRow * 0.5}; }
 }  // namespace node_geometry
@@ -45,6 +69,11 @@ QString mainParameter(const GraphNodeParams& params)
     if (const auto* t = std::get_if<TimeScaleNode>(&params)) return QStringLiteral("scale %1").arg(number(t->scale));
     if (const auto* m = std::get_if<MaskNode>(&params)) return QStringLiteral("%1 masked").arg(m->entries.size());
     return {};
+}
+
+QString loopName(LoopMode loop)
+{
+    return loop == LoopMode::Once ? QStringLiteral("once") : loop == LoopMode::Repeat ? QStringLiteral("repeat") : QStringLiteral("ping-pong");
 }
 
 QString kindTitle(const GraphNodeParams& params)
@@ -176,7 +205,7 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
     painter->setPen(Qt::white);
     QString title = kindTitle(n->params);
     if (!n->name.empty()) title += QStringLiteral(": ") + QString::fromStdString(n->name);
-    if (text) drawCachedText(painter, QRectF(6, 0, kWidth - 16 - kBadge, kTitle), title, false);
+    if (text) drawCachedText(painter, QRectF(6, 0, kWidth - 16 - kBadge - (hasControl(n->params, kWatch) ? 24 : 0), kTitle), title, false);
     const GraphOverlay::Three three = overlay_.threeStatus(node_);
     if (three != GraphOverlay::Three::Unknown) {
         const bool live = three == GraphOverlay::Three::Live;
@@ -198,7 +227,17 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
         painter->drawRect(QRectF(row.topLeft(), QSizeF(row.width() * std::clamp(*slider, 0.0, 1.0), row.height())));
     }
     painter->setPen(QColor(210, 210, 210));
-    if (text) drawCachedText(painter, parameterRow(), mainParameter(n->params), false);
+    const auto* fade = std::get_if<CrossfadeNode>(&n->params);
+    if (fade && fade->mode == CrossfadeMode::Timed) {
+        paintFadeControls(painter, *fade, text);
+    } else if (const auto* clip = std::get_if<ClipNode>(&n->params)) {
+        const QRectF name = parameterRow().adjusted(0, 0, -controlRect(kLoop).width() - 4, 0);
+        if (text) drawCachedText(painter, name, mainParameter(n->params), false);
+        paintChip(painter, controlRect(kLoop), loopName(clip->loop), clip->loop != LoopMode::Once, text);
+    } else if (text) {
+        drawCachedText(painter, parameterRow(), mainParameter(n->params), false);
+    }
+    if (hasControl(n->params, kWatch)) paintEye(painter, controlRect(kWatch), model_.watchedGraphNode() == node_);
     const auto ports = inputPorts(n->params);
     for (std::size_t i = 0; i < ports.size(); ++i) {
         const QPointF p = inputPort(static_cast<int>(i));
@@ -212,11 +251,48 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
         painter->drawEllipse(p, kPortRadius, kPortRadius);
     }
     paintLive(painter, *n, text);
+    if (model_.watchedGraphNode() == node_) {  // watched: its output is what the viewport shows
+        painter->setPen(QPen(QColor(80, 230, 230), 3));
+        painter->setBrush(Qt::NoBrush);
+        painter->drawRoundedRect(body.adjusted(-4, -4, 4, 4), 6, 6);
+    }
     if (hasOutput(n->params)) {
         painter->setPen(Qt::black);
         painter->setBrush(QColor(120, 230, 230));
         painter->drawEllipse(outputPort(), kPortRadius, kPortRadius);
     }
+}
+
+void NodeItem::paintChip(QPainter* painter, const QRectF& rect, const QString& label, bool on, bool withText)
+{
+    painter->setPen(QPen(QColor(20, 20, 24), 1));
+    painter->setBrush(on ? QColor(70, 100, 140) : QColor(62, 62, 70));
+    painter->drawRoundedRect(rect, 3, 3);
+    painter->setPen(QColor(230, 230, 230));
+    if (withText) drawCachedText(painter, rect, label, true);
+}
+
+void NodeItem::paintFadeControls(QPainter* painter, const CrossfadeNode& fade, bool withText)
+{
+    using namespace node_geometry;
+    paintChip(painter, controlRect(kFadeStart), QStringLiteral("at %1 s").arg(QString::number(fade.start, 'f', 2)), false, withText);
+    paintChip(painter, controlRect(kFadeDuration), QStringLiteral("%1 s").arg(QString::number(fade.duration, 'f', 2)), false, withText);
+    paintChip(painter, controlRect(kFadeWarp), QStringLiteral("warp"), fade.warp, withText);
+}
+
+void NodeItem::paintEye(QPainter* painter, const QRectF& rect, bool on)
+{
+    // An eye: an almond outline with a pupil, filled while the node is watched.
+    QPainterPath eye;
+    const QPointF l(rect.left() + 1, rect.center().y()), r(rect.right() - 1, rect.center().y());
+    eye.moveTo(l);
+    eye.quadTo(QPointF(rect.center().x(), rect.top() - 2), r);
+    eye.quadTo(QPointF(rect.center().x(), rect.bottom() + 2), l);
+    painter->setPen(QPen(on ? QColor(80, 230, 230) : QColor(235, 235, 235, 150), 1.5));
+    painter->setBrush(on ? QColor(20, 60, 70) : Qt::NoBrush);
+    painter->drawPath(eye);
+    painter->setBrush(on ? QColor(80, 230, 230) : QColor(235, 235, 235, 150));
+    painter->drawEllipse(rect.center(), 2.5, 2.5);
 }
 
 void NodeItem::paintLive(QPainter* painter, const GraphNode& n, bool withText) const

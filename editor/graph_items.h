@@ -33,7 +33,16 @@ QPointF outputPort();
 QRectF liveRow(const GraphNode& node);
 QRectF parameterRow();  // the main parameter; a slider for weights and speed
 QRectF badge();
+// Controls on the node, in node coordinates: the watch eye in the title bar (every node
+// but Output), a Clip node's loop chip at the right of its parameter row, a timed
+// crossfade's start, duration and warp across its parameter row.
+enum Control { kNoControl = 0, kWatch, kLoop, kFadeStart, kFadeDuration, kFadeWarp };
+QRectF controlRect(int control);
+bool hasControl(const GraphNodeParams& params, int control);
 }  // namespace node_geometry
+
+// "once", "repeat", "ping-pong"; the loop chip's text.
+QString loopName(LoopMode loop);
 
 // The text of a node's tooltip: its problems, its three.js status and its live figures.
 QString nodeToolTip(const GraphOverlay& overlay, const GraphNode& node);
@@ -58,6 +67,9 @@ public:
 private:
     const GraphNode* find() const;
     void paintLive(QPainter* painter, const GraphNode& n, bool withText) const;
+    static void paintChip(QPainter* painter, const QRectF& rect, const QString& label, bool on, bool withText);
+    static void paintFadeControls(QPainter* painter, const CrossfadeNode& fade, bool withText);
+    static void paintEye(QPainter* painter, const QRectF& rect, bool on);
     const DocumentModel& model_;
     const GraphOverlay& overlay_;
     GraphNodeId node_;

@@ -22,6 +22,7 @@
 
 #include "editor/document_model.h"
 #include "editor/graph_bake.h"
+#include "editor/graph_frames.h"
 #include "editor/graph_items.h"
 #include "editor/graph_layout.h"
 #include "editor/graph_minimap.h"
@@ -59,6 +60,11 @@ GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(pare
     actions_.add(tr("Paste"), {QKeySequence::Paste}, [this] { paste(); });
     actions_.add(tr("Duplicate"), {QKeySequence(Qt::CTRL | Qt::Key_D)}, [this] { duplicateSelection(); });
     actions_.add(tr("Auto-layout"), {Qt::Key_L}, [this] { autoLayout(); });
+    actions_.add(tr("Add comment frame"), {Qt::Key_C}, [this] { addCommentFrame(); });
+    actions_.add(tr("Watch node (solo its output)"), {Qt::Key_W}, [this] { toggleWatch(); });
+    actions_.add(tr("Edit weight curve"), {QKeySequence(Qt::SHIFT | Qt::Key_E)}, [this] {
+        if (selected_.size() == 1) editWeightCurve(*selected_.begin());
+    });
     setAcceptDrops(true);
     bake_ = actions_.add(tr("Bake graph to clip"), {QKeySequence(Qt::CTRL | Qt::Key_B)}, [this] {
         const GraphBakeOutcome& o = lastBake_ = bakeCurrentGraph(model_, this);
@@ -81,13 +87,18 @@ GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(pare
     });
     connect(&model_, &DocumentModel::documentReset, this, [this] {
         selected_.clear();
+        selectedFrames_.clear();
         selectedEdge_.reset();
         rebuild();
     });
     connect(&model_, &DocumentModel::currentGraphChanged, this, [this] {
         selected_.clear();
+        selectedFrames_.clear();
         selectedEdge_.reset();
         rebuild();
+    });
+    connect(&model_, &DocumentModel::watchedGraphNodeChanged, this, [this] {
+        for (NodeItem* n : nodeItems_) n->update();
     });
     // Another panel choosing the node (Properties, the Problems list) selects it here.
     connect(&model_, &DocumentModel::currentGraphNodeChanged, this, [this](GraphNodeId node) {
@@ -108,8 +119,10 @@ void GraphView::rebuild()
 {
     for (NodeItem* n : nodeItems_) delete n;
     for (EdgeItem* e : edgeItems_) delete e;
+    for (FrameItem* f : frameItems_) delete f;
     nodeItems_.clear();
     edgeItems_.clear();
+    frameItems_.clear();
     layout_.clear();
     const int index = model_.currentGraphIndex();
     shownGraph_ = index >= 0 ? model_.document().graphs[static_cast<std::size_t>(index)] : Cow<BlendGraph>();
@@ -119,6 +132,15 @@ void GraphView::rebuild()
     if (!g) return;
     std::erase_if(selected_, [&](GraphNodeId id) { return !g->find(id); });
     if (selectedEdge_ && std::find(g->edges.begin(), g->edges.end(), *selectedEdge_) == g->edges.end()) selectedEdge_.reset();
+    std::erase_if(selectedFrames_, [&](CommentFrameId id) { return !g->findFrame(id); });
+    for (std::size_t i = 0; i < g->frames.size(); ++i) {  // behind wires and nodes, in order
+        auto* item = new FrameItem(model_, g->frames[i].id);
+        item->setFlag(QGraphicsItem::ItemIsSelectable);
+        item->setSelected(selectedFrames_.count(g->frames[i].id) > 0);
+        item->setZValue(-1 - 1.0 / static_cast<double>(i + 2));
+        scene()->addItem(item);
+        frameItems_.push_back(item);
+    }
     for (const LaidOutNode& l : layeredLayout(*g)) layout_.emplace_back(l.node, QPointF(l.x, l.y));
     for (const GraphNode& n : g->nodes) {
         auto* item = new NodeItem(model_, overlay_, n.id);
@@ -211,10 +233,12 @@ GraphNodeId GraphView::nodeAt(QPointF scenePos) const
     return 0;
 }
 
-void GraphView::select(std::set<GraphNodeId> nodes, std::optional<Edge> edge)
+void GraphView::select(std::set<GraphNodeId> nodes, std::optional<Edge> edge, std::set<CommentFrameId> frames)
 {
     selected_ = std::move(nodes);
     selectedEdge_ = edge;
+    selectedFrames_ = std::move(frames);
+    for (FrameItem* f : frameItems_) f->setSelected(selectedFrames_.count(f->frame()) > 0);
     for (NodeItem* n : nodeItems_) n->setSelected(selected_.count(n->node()) > 0);
     for (EdgeItem* e : edgeItems_) e->setPen(wirePen(overlay_.edgeWeight(e->edge()), selectedEdge_ && *selectedEdge_ == e->edge()));
     if (selected_.size() == 1) model_.setCurrentGraphNode(*selected_.begin());
@@ -241,6 +265,13 @@ void GraphView::mousePressEvent(QMouseEvent* event)
         wire_->setZValue(2);
         return;
     }
+    if (GraphNodeId node = 0; const int control = controlAt(pressScene_, node)) {
+        select({node}, std::nullopt);
+        gesture_ = Gesture::Control;
+        gestureStart_ = model_.document();
+        moved_ = false;
+        return pressControl(node, control);
+    }
     if (GraphNodeId slider = 0; sliderAt(pressScene_, slider)) {
         select({slider}, std::nullopt);
         gesture_ = Gesture::Slider;
@@ -250,22 +281,50 @@ void GraphView::mousePressEvent(QMouseEvent* event)
         return;
     }
     if (const GraphNodeId node = nodeAt(pressScene_)) {
+        const bool keepFrames = selected_.count(node) || (event->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier));
         std::set<GraphNodeId> nodes = selected_;
         if (event->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier)) {
             if (!nodes.erase(node)) nodes.insert(node);
         } else if (!nodes.count(node)) {
             nodes = {node};
         }
-        select(nodes, std::nullopt);
+        select(nodes, std::nullopt, keepFrames ? selectedFrames_ : std::set<CommentFrameId>{});
         if (nodes.count(node)) {
             gesture_ = Gesture::Move;
             gestureStart_ = model_.document();
             moved_ = false;
+            gatherMoved();
         }
         return;
     }
     for (EdgeItem* e : edgeItems_)
         if (e->shape().contains(pressScene_)) return select({}, e->edge());
+    if (const auto hit = frameAt(pressScene_)) {
+        gestureStart_ = model_.document();
+        moved_ = false;
+        gestureFrame_ = hit->frame;
+        if (hit->grip) {
+            select({}, std::nullopt, {hit->frame});
+            gesture_ = Gesture::Resize;
+            return;
+        }
+        std::set<CommentFrameId> frames = selectedFrames_;
+        std::set<GraphNodeId> nodes;
+        if (event->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier)) {
+            nodes = selected_;
+            if (!frames.erase(hit->frame)) frames.insert(hit->frame);
+        } else if (!frames.count(hit->frame)) {
+            frames = {hit->frame};
+        } else {
+            nodes = selected_;
+        }
+        select(nodes, std::nullopt, frames);
+        if (frames.count(hit->frame)) {
+            gesture_ = Gesture::Move;
+            gatherMoved();
+        }
+        return;
+    }
     // Empty space: a box select, adding to the selection with Ctrl or Shift.
     bandBase_ = (event->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier)) ? selected_ : std::set<GraphNodeId>{};
     select(bandBase_, std::nullopt);
@@ -305,24 +364,22 @@ void GraphView::mouseMoveEvent(QMouseEvent* event)
         const QRectF box = QRectF(pressScene_, scenePos).normalized();
         band_->setRect(box);
         std::set<GraphNodeId> nodes = bandBase_;
-        if (const BlendGraph* g = model_.graph())
+        std::set<CommentFrameId> frames;
+        if (const BlendGraph* g = model_.graph()) {
             for (const GraphNode& n : g->nodes)
                 if (box.intersects(QRectF(shownPos(n), node_geometry::size(n)))) nodes.insert(n.id);
-        if (nodes != selected_) select(nodes, std::nullopt);
-    } else if (gesture_ == Gesture::Move) {
-        const int index = model_.currentGraphIndex();
-        if (index < 0) return;
-        const QPointF d = scenePos - pressScene_;
-        const BlendGraph& g = *gestureStart_.graphs[static_cast<std::size_t>(index)];
-        // Nodes shown by the layout get the positions they are shown at, so nothing jumps.
-        std::vector<GraphNodePosition> positions;
-        for (const GraphNode& n : g.nodes) {
-            const QPointF p = shownPos(n) + (selected_.count(n.id) ? d : QPointF());
-            if (selected_.count(n.id) || (n.x == 0 && n.y == 0)) positions.push_back({n.id, p.x(), p.y()});
+            for (const CommentFrame& f : g->frames)  // a frame only when wholly inside the box
+                if (box.contains(frame_geometry::rect(f))) frames.insert(f.id);
         }
+        if (nodes != selected_ || frames != selectedFrames_) select(nodes, std::nullopt, frames);
+    } else if (gesture_ == Gesture::Move) {
+        if (model_.currentGraphIndex() < 0) return;
         moved_ = true;
-        model_.push(moveGraphNodes(gestureStart_, static_cast<std::size_t>(index), positions), "Move graph nodes",
-                    {kMoveKey, false});
+        model_.push(movedBy(scenePos - pressScene_), "Move graph nodes", {kMoveKey, false});
+    } else if (gesture_ == Gesture::Resize) {
+        resizeTo(scenePos);
+    } else if (gesture_ == Gesture::Control) {
+        dragControl(scenePos);
     }
     QGraphicsView::mouseMoveEvent(event);
 }
@@ -333,7 +390,7 @@ void GraphView::mouseReleaseEvent(QMouseEvent* event)
     gesture_ = Gesture::None;
     if (g == Gesture::Move && moved_) {
         // One node dropped onto a wire goes into it, within the move's undo step.
-        if (selected_.size() == 1)
+        if (selected_.size() == 1 && movingFrames_.empty())
             if (const auto wire = wireUnder(*selected_.begin())) {
                 try {
                     model_.push(insertOnWire(model_.document(), *selected_.begin(), *wire), "Move graph nodes", {kMoveKey, false});
@@ -343,7 +400,7 @@ void GraphView::mouseReleaseEvent(QMouseEvent* event)
             }
         model_.commit();
     }
-    if (g == Gesture::Slider && moved_) model_.commit();
+    if ((g == Gesture::Slider || g == Gesture::Resize || g == Gesture::Control) && moved_) model_.commit();
     if (g == Gesture::Band) {
         delete band_;
         band_ = nullptr;
@@ -414,12 +471,14 @@ QString GraphView::wireCheck(const PortHit& to, Document* result) const
 void GraphView::deleteSelection()
 {
     const int index = model_.currentGraphIndex();
-    if (index < 0 || (selected_.empty() && !selectedEdge_)) return;
+    if (index < 0 || (selected_.empty() && !selectedEdge_ && selectedFrames_.empty())) return;
     const auto graph = static_cast<std::size_t>(index);
     Document doc = model_.document();
-    if (!selected_.empty()) {
+    if (!selected_.empty() || !selectedFrames_.empty()) {
+        // A frame goes alone: the nodes inside it stay unless they are selected too.
         for (GraphNodeId id : selected_) doc = removeGraphNode(std::move(doc), graph, id);
-        model_.push(std::move(doc), "Delete graph nodes");
+        for (CommentFrameId id : selectedFrames_) doc = removeGraphFrame(std::move(doc), graph, id);
+        model_.push(std::move(doc), selected_.empty() ? "Delete comment frames" : "Delete graph nodes");
     } else {
         model_.push(kinema::disconnect(std::move(doc), graph, *selectedEdge_), "Disconnect graph nodes");
     }
@@ -427,8 +486,7 @@ void GraphView::deleteSelection()
 
 void GraphView::frameAll()
 {
-    QRectF all;
-    for (NodeItem* n : nodeItems_) all |= n->sceneBoundingRect();
+    QRectF all = graphBounds();
     if (!all.isEmpty()) fitInView(all.adjusted(-40, -40, 40, 40), Qt::KeepAspectRatio);
 }
 
@@ -453,8 +511,9 @@ bool GraphView::focusNextPrevChild(bool) { return false; }  // Tab opens the pal
 void GraphView::contextMenuEvent(QContextMenuEvent* event)
 {
     QMenu menu(this);
-    for (QAction* a : actions_.all()) menu.addAction(a);
-    menuAt_ = mapToScene(event->pos());  // Add node from the menu adds where it was opened
+    menuAt_ = mapToScene(event->pos());
+    if (const auto hit = frameAt(*menuAt_)) frameMenu(menu, hit->frame);
+    for (QAction* a : actions_.all()) menu.addAction(a);  // Add node from the menu adds where it was opened
     menu.exec(event->globalPos());
     menuAt_.reset();
 }
@@ -467,6 +526,7 @@ QRectF GraphView::graphBounds() const
 {
     QRectF all;
     for (NodeItem* n : nodeItems_) all |= n->sceneBoundingRect();
+    for (FrameItem* f : frameItems_) all |= f->sceneBoundingRect();
     return all;
 }
 

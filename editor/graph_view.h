@@ -20,6 +20,15 @@
 //   drop a clip from the Outliner (kClipIdMime): a Clip node for it;
 //   drag across a node's parameter row: its weight (Crossfade constant, Additive) or speed
 //     (Clip) as a slider, one undo step per drag.
+//   comment frames (graph_frames.h): C adds one around the selection (or at the cursor);
+//     drag its title bar to move it with the nodes inside it, its corner grip to resize it,
+//     double-click the title to rename it, right click for its colour; each one step;
+//   double-click a crossfade in Curve mode (or its context menu entry): its weight curve
+//     in the curve editor (DocumentModel::weightCurve);
+//   on the node: a Clip node's loop chip cycles once / repeat / ping-pong; a timed
+//     crossfade's row holds start and duration (drag across) and a warp toggle (click);
+//   watch (W, or the eye in a node's title): the viewport shows that node's output
+//     (DocumentModel::watchedGraphNode), W again or on the Output shows the graph's.
 // Nodes never placed (at (0, 0), from older files) are shown where graph_layout.h puts
 // them; the first move stores the positions shown.
 #include <QGraphicsView>
@@ -42,6 +51,7 @@ class QAction;
 class QGraphicsPathItem;
 class QGraphicsRectItem;
 class QLineEdit;
+class QMenu;
 class QListWidget;
 
 namespace kinema::editor {
@@ -49,6 +59,7 @@ namespace kinema::editor {
 class DocumentModel;
 class NodeItem;
 class EdgeItem;
+class FrameItem;
 
 class GraphView : public QGraphicsView {
     Q_OBJECT
@@ -64,6 +75,16 @@ public:
     const QString& wireHint() const { return wireHint_; }
     QPen draggedWirePen() const;
     const std::set<GraphNodeId>& selectedNodes() const { return selected_; }
+    const std::set<CommentFrameId>& selectedFrames() const { return selectedFrames_; }
+    FrameItem* frameItem(CommentFrameId frame) const;
+    // Scene positions, for tests: the middle of a frame's title bar, its resize grip.
+    QPointF frameTitlePos(CommentFrameId frame) const;
+    QPointF frameGripPos(CommentFrameId frame) const;
+    // The inline title editor (nullptr unless a frame is being renamed).
+    QLineEdit* frameTitleEditor() const { return frameTitle_; }
+    // Scene positions of the on-node controls, for tests: a Clip node's loop chip, a timed
+    // crossfade's start and duration fields and warp toggle, a node's watch eye.
+    QPointF controlPos(GraphNodeId node, int control) const;
     const std::optional<Edge>& selectedEdge() const { return selectedEdge_; }
     // The Add palette (nullptr unless open): a QLineEdit and a QListWidget.
     QWidget* palette() const { return palette_; }
@@ -97,11 +118,19 @@ public slots:
     void duplicateSelection();
     void autoLayout();
     void openPalette(QPointF scenePos);
+    // A comment frame around the selected nodes, or at the cursor when none is selected.
+    void addCommentFrame();
+    void renameFrame(CommentFrameId frame);
+    // The selected crossfade's weight curve in the curve editor (it must be in Curve mode).
+    void editWeightCurve(GraphNodeId node);
+    // Watch the selected node's output, or stop watching (the graph's output again).
+    void toggleWatch();
 
 protected:
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
@@ -121,7 +150,7 @@ private:
     void rebuild();
     // The overlay's figures onto the items: wire pens and tooltips, node tooltips, repaint.
     void applyOverlay();
-    void select(std::set<GraphNodeId> nodes, std::optional<Edge> edge);
+    void select(std::set<GraphNodeId> nodes, std::optional<Edge> edge, std::set<CommentFrameId> frames = {});
     QPointF shownPos(const GraphNode& node) const;
     std::optional<PortHit> portAt(QPoint viewPos) const;
     GraphNodeId nodeAt(QPointF scenePos) const;
@@ -137,6 +166,22 @@ private:
     void pasteFragment(const BlendGraph& fragment, QPointF at, const std::string& label);
     bool sliderAt(QPointF scenePos, GraphNodeId& node) const;
     void slideTo(QPointF scenePos);
+    // Frames (graph_view_frames.cpp).
+    struct FrameHit {
+        CommentFrameId frame = 0;
+        bool grip = false;
+    };
+    std::optional<FrameHit> frameAt(QPointF scenePos) const;
+    // What a move of the selection takes along: the selected nodes and frames, the frames
+    // inside those, and every node inside a moved frame (as shown at the gesture's start).
+    void gatherMoved();
+    Document movedBy(QPointF d) const;
+    void resizeTo(QPointF scenePos);
+    void frameMenu(QMenu& menu, CommentFrameId frame);
+    // On-node controls (graph_view_frames.cpp): 0 none, else the control pressed.
+    int controlAt(QPointF scenePos, GraphNodeId& node) const;
+    void pressControl(GraphNodeId node, int control);
+    void dragControl(QPointF scenePos);
 
     DocumentModel& model_;
     ViewActions actions_;
@@ -146,13 +191,21 @@ private:
     std::vector<NodeItem*> nodeItems_;
     Cow<BlendGraph> shownGraph_;  // the value the items show
     std::vector<EdgeItem*> edgeItems_;
+    std::vector<FrameItem*> frameItems_;
+    std::set<CommentFrameId> selectedFrames_;
+    std::set<GraphNodeId> movingNodes_;
+    std::set<CommentFrameId> movingFrames_;
+    CommentFrameId gestureFrame_ = 0;
+    GraphNodeId controlNode_ = 0;
+    int control_ = 0;
+    QLineEdit* frameTitle_ = nullptr;
     std::vector<std::pair<GraphNodeId, QPointF>> layout_;  // where unplaced nodes are shown
     std::set<GraphNodeId> selected_;
     std::optional<Edge> selectedEdge_;
     QString lastRefusal_;
     QString wireHint_;
 
-    enum class Gesture { None, Move, Wire, Pan, Band, Slider, Minimap };
+    enum class Gesture { None, Move, Wire, Pan, Band, Slider, Minimap, Resize, Control };
     QRectF graphBounds() const;
     void centerFromMinimap(QPointF viewPos);
     Gesture gesture_ = Gesture::None;

@@ -36,8 +36,9 @@ void GraphView::frameSelected()
 void GraphView::copySelection()
 {
     const BlendGraph* g = model_.graph();
-    if (!g || selected_.empty()) return;
-    BlendGraph piece = copyNodes(*g, selected_);
+    if (!g || (selected_.empty() && selectedFrames_.empty())) return;
+    gatherMoved();  // a selected frame takes the nodes inside it along
+    BlendGraph piece = copyNodes(*g, movingNodes_, movingFrames_);
     for (GraphNode& n : piece.nodes) {  // where they are shown, laid out or placed
         const QPointF p = shownPos(n);
         n.x = p.x();
@@ -50,11 +51,12 @@ void GraphView::copySelection()
 
 void GraphView::cutSelection()
 {
-    if (selected_.empty()) return;
+    if (selected_.empty() && selectedFrames_.empty()) return;
     copySelection();
     const int index = model_.currentGraphIndex();
     Document doc = model_.document();
-    for (GraphNodeId id : selected_) doc = removeGraphNode(std::move(doc), static_cast<std::size_t>(index), id);
+    for (GraphNodeId id : movingNodes_) doc = removeGraphNode(std::move(doc), static_cast<std::size_t>(index), id);
+    for (CommentFrameId id : movingFrames_) doc = removeGraphFrame(std::move(doc), static_cast<std::size_t>(index), id);
     model_.push(std::move(doc), "Cut graph nodes");
 }
 
@@ -75,8 +77,9 @@ void GraphView::paste()
 void GraphView::duplicateSelection()
 {
     const BlendGraph* g = model_.graph();
-    if (!g || selected_.empty()) return;
-    BlendGraph piece = copyNodes(*g, selected_);
+    if (!g || (selected_.empty() && selectedFrames_.empty())) return;
+    gatherMoved();
+    BlendGraph piece = copyNodes(*g, movingNodes_, movingFrames_);
     QPointF topLeft(std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
     for (GraphNode& n : piece.nodes) {
         const QPointF p = shownPos(n);
@@ -84,23 +87,28 @@ void GraphView::duplicateSelection()
         n.y = p.y();
         topLeft = QPointF(std::min(topLeft.x(), p.x()), std::min(topLeft.y(), p.y()));
     }
+    for (const CommentFrame& f : piece.frames) topLeft = QPointF(std::min(topLeft.x(), f.x), std::min(topLeft.y(), f.y));
     pasteFragment(piece, topLeft + QPointF(30, 30), "Duplicate graph nodes");
 }
 
 void GraphView::pasteFragment(const BlendGraph& piece, QPointF at, const std::string& label)
 {
     const int index = model_.currentGraphIndex();
-    if (index < 0 || piece.nodes.empty()) return;
-    // The piece's top-left node corner goes to `at`.
+    if (index < 0 || (piece.nodes.empty() && piece.frames.empty())) return;
+    // The piece's top-left corner (of its nodes and frames) goes to `at`.
     double left = std::numeric_limits<double>::max(), top = left;
     for (const GraphNode& n : piece.nodes) {
         left = std::min(left, n.x);
         top = std::min(top, n.y);
     }
+    for (const CommentFrame& f : piece.frames) {
+        left = std::min(left, f.x);
+        top = std::min(top, f.y);
+    }
     try {
         PastedNodes pasted = pasteNodes(model_.document(), static_cast<std::size_t>(index), piece, at.x() - left, at.y() - top);
         model_.push(std::move(pasted.doc), label);
-        select({pasted.ids.begin(), pasted.ids.end()}, std::nullopt);
+        select({pasted.ids.begin(), pasted.ids.end()}, std::nullopt, {pasted.frames.begin(), pasted.frames.end()});
         lastRefusal_.clear();
     } catch (const EditError& e) {
         lastRefusal_ = QString::fromStdString(e.what());

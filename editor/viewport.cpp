@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "editor/document_model.h"
+#include "editor/shown_pose.h"
 #include "editor/viewport_shaders.h"
 
 namespace kinema::editor {
@@ -42,6 +43,7 @@ Viewport::Viewport(DocumentModel& model, QWidget* parent)
     connect(&model_, &DocumentModel::documentChanged, this, &Viewport::documentChanged);
     connect(&model_, &DocumentModel::currentClipChanged, this, &Viewport::documentChanged);
     connect(&model_, &DocumentModel::currentGraphChanged, this, &Viewport::documentChanged);
+    connect(&model_, &DocumentModel::watchedGraphNodeChanged, this, &Viewport::documentChanged);
     connect(&model_, &DocumentModel::timeChanged, this, redraw);
     connect(&model_, &DocumentModel::nodeSelectionChanged, this, [this, redraw] {
         pathsValid_ = false;
@@ -105,7 +107,7 @@ void Viewport::documentChanged()
     pathsValid_ = false;
     findingsValid_ = false;
     const Document& doc = model_.document();
-    poses_.setContent(doc, model_.currentGraphIndex() >= 0 ? -1 : model_.currentClipIndex(), model_.currentGraphIndex());
+    setShownContent(poses_, model_);  // the current graph (or its watched node), else the clip
     if (!(doc.source == assetSource_) || doc.scene->nodes.size() != assetScene_->nodes.size()) refreshAsset();
     frameValid_ = false;
     update();

@@ -2,21 +2,25 @@
 
 #include <exception>
 
+#include "graph/branch.h"
+
 namespace kinema::editor {
 
-void PoseSource::setContent(const Document& doc, int clip, int graph)
+void PoseSource::setContent(const Document& doc, int clip, int graph, GraphNodeId watch)
 {
-    if (valid_ && doc == doc_ && clip == clip_ && graph == graph_) return;  // Cow parts compare by pointer first
+    if (valid_ && doc == doc_ && clip == clip_ && graph == graph_ && watch == watch_) return;  // Cow parts compare by pointer first
     doc_ = doc;
     clip_ = clip;
     graph_ = graph;
+    watch_ = watch;
     valid_ = true;
     graphEval_.reset();
     problem_.clear();
     binding_ = {};
     if (graph >= 0 && static_cast<std::size_t>(graph) < doc.graphs.size()) {
         try {
-            graphEval_ = std::make_unique<GraphEvaluator>(doc, *doc.graphs[static_cast<std::size_t>(graph)]);
+            const BlendGraph& g = *doc.graphs[static_cast<std::size_t>(graph)];
+            graphEval_ = std::make_unique<GraphEvaluator>(doc, watch != 0 ? branchGraph(g, watch) : g);
         } catch (const std::exception& e) {
             problem_ = e.what();
         }

@@ -15,8 +15,10 @@ namespace kinema::editor {
 
 class PoseSource {
 public:
-    // `clip` / `graph`: indices in doc, -1 for none. Rebuilds only when something changed.
-    void setContent(const Document& doc, int clip, int graph);
+    // `clip` / `graph`: indices in doc, -1 for none; `watch`: a node of the graph whose
+    // output is shown instead of the graph's (graph/branch.h; 0: the graph's output).
+    // Rebuilds only when something changed.
+    void setContent(const Document& doc, int clip, int graph, GraphNodeId watch = 0);
     Pose at(double t) const;
     // Where what is shown ends: the clip's duration, the graph's natural duration, 0.
     double end() const;
@@ -26,6 +28,7 @@ public:
 private:
     Document doc_;
     int clip_ = -1, graph_ = -1;
+    GraphNodeId watch_ = 0;
     bool valid_ = false;
     ClipBinding binding_;
     std::unique_ptr<GraphEvaluator> graphEval_;
