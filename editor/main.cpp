@@ -69,6 +69,9 @@ int main(int argc, char** argv)
     const QCommandLineOption nodeOption(QStringLiteral("select-node"), QStringLiteral("Select the scene node NAME (for screenshots)"),
                                         QStringLiteral("NAME"));
     parser.addOption(nodeOption);
+    const QCommandLineOption watchOption(QStringLiteral("watch-node"),
+                                         QStringLiteral("Watch node ID of the graph shown, as its eye does (for screenshots)"), QStringLiteral("ID"));
+    parser.addOption(watchOption);
     parser.process(app);
 
     kinema::editor::MainWindow window;
@@ -84,6 +87,7 @@ int main(int argc, char** argv)
         else window.model().setCurrentGraph(doc.graphs[static_cast<std::size_t>(g)]->id);
     }
     if (parser.isSet(timeOption)) window.model().setTime(parser.value(timeOption).toDouble());
+    if (parser.isSet(watchOption)) window.model().setWatchedGraphNode(parser.value(watchOption).toUInt());
     if (parser.isSet(nodeOption)) {
         const kinema::Scene& scene = *window.model().document().scene;
         bool found = false;

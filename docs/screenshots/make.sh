@@ -19,7 +19,9 @@ shot main-window resources/demo.kinema
 shot guide-import "$cube" --raise problemsDock --select-finding 0
 shot guide-fix "$cube" --raise problemsDock --select-finding 0 --fix-finding 0
 shot guide-dope-sheet resources/demo.kinema --clip look_around --raise dopeSheetDock
-shot guide-graph resources/demo.kinema --graph lamp_performance --raise graphDock
+# The demo's lamp_performance with node positions and two comment frames (the demo itself
+# has none), its crossfade "nod to look" watched.
+shot guide-graph docs/screenshots/guide-graph.kinema --graph lamp_performance --raise graphDock --watch-node 3 --time 1.4
 # The viewport (docs/VIEWPORT.md): the dock cut out of the window.
 shot viewport-demo resources/demo.kinema --clip nod --time 0.5 --select-node head
 shot viewport-rig ../shared/assets/khronos-samples/rigged_figure.glb --time 0.6 --select-node arm_joint_R_1
