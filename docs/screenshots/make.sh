@@ -19,9 +19,6 @@ shot main-window resources/demo.kinema
 shot guide-import "$cube" --raise problemsDock --select-finding 0
 shot guide-fix "$cube" --raise problemsDock --select-finding 0 --fix-finding 0
 shot guide-dope-sheet resources/demo.kinema --clip look_around --raise dopeSheetDock
-# The demo's lamp_performance with node positions and two comment frames (the demo itself
-# has none), its crossfade "nod to look" watched.
-shot guide-graph docs/screenshots/guide-graph.kinema --graph lamp_performance --raise graphDock --watch-node 3 --time 1.4
 # The viewport (docs/VIEWPORT.md): the dock cut out of the window.
 shot viewport-demo resources/demo.kinema --clip nod --time 0.5 --select-node head
 shot viewport-rig ../shared/assets/khronos-samples/rigged_figure.glb --time 0.6 --select-node arm_joint_R_1
@@ -40,6 +37,17 @@ graphshot() {
         kill \$!"
 }
 if command -v xdotool >/dev/null; then
+    # The user guide's shot: the demo's lamp_performance with node positions and two comment
+    # frames (guide-graph.kinema; the demo itself has none), its crossfade "nod to look"
+    # watched, at 1.4 s, the Graph Editor floated and framed.
+    xvfb-run -a -s "-screen 0 1600x1000x24" bash -c "
+        $bin --no-recovery $shots/guide-graph.kinema --graph lamp_performance --raise graphDock --watch-node 3 --time 1.4 & sleep 4
+        xdotool mousemove 900 940 click 1; sleep 0.3
+        xdotool mousemove 60 674 click --repeat 2 --delay 80 1; sleep 1
+        for w in \$(xdotool search --name '^Graph Editor\$'); do xdotool windowsize \$w 1500 560 windowmove \$w 40 60; done; sleep 1
+        xdotool mousemove 1450 560 click 1; xdotool key Home; sleep 0.5
+        import -window root $shots/guide-graph.png
+        kill \$!"
     graphshot graph-editor-lamp lamp_performance 1.4
     graphshot graph-editor-recipe nod_look_recipe 1.4
     xvfb-run -a -s "-screen 0 1600x1000x24" bash -c "
