@@ -167,6 +167,7 @@ int CurveEditor::currentTrack() const
     const QVariant index = item->data(kName, kChannelRole);
     const auto& channels = view_->channels();
     if (!index.isValid() || index.toULongLong() >= channels.size()) return -1;
+    if (channels[index.toULongLong()].ref.isWeightCurve()) return -1;  // a crossfade's curve, no track
     return static_cast<int>(channels[index.toULongLong()].ref.track);
 }
 

@@ -32,7 +32,8 @@ public:
     // selects those at `times` (within 1e-9 s) in every channel of the track; false if the
     // clip has no such track.
     bool showTrack(std::size_t track, const std::vector<double>& times);
-    // The track of the list's current row (a track or component row), or -1.
+    // The track of the list's current row (a track or component row), or -1 (also while a
+    // weight curve is shown, which belongs to no track).
     int currentTrack() const;
 
 signals:
