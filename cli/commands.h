@@ -14,6 +14,7 @@ int runExport(const std::vector<std::string>& args);
 int runDiagnose(const std::vector<std::string>& args);
 int runFix(const std::vector<std::string>& args);
 int runReduce(const std::vector<std::string>& args);
+int runPreview(const std::vector<std::string>& args);  // cli/preview.cpp
 
 struct LoadOptions {
     bool allowOutsideUris = false;  // --allow-outside-uris

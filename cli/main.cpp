@@ -10,6 +10,7 @@
 #include "io/atomic_file.h"
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
+#include "io/http_server.h"
 #include "io/kinema_file.h"
 
 namespace {
@@ -30,6 +31,7 @@ commands:
   fix IN -o OUT(.kinema|.glb|.gltf) [--only KIND,...] [--json]   repair them (docs/ROTATION-REPAIR.md)
   reduce IN -o OUT [--position-tolerance D] [--rotation-tolerance-deg DEG] [--mode cubic|linear] [--json]
                                                        the fewest keys within a tolerance
+  preview FILE [--clip NAME | --graph NAME] [--port P] [--no-open]   play it in three.js in a browser
 FILE and IN may be .kinema, .gltf, .glb, three.js .json or .bvh.
 )";
 }
@@ -52,6 +54,7 @@ int main(int argc, char** argv)
         if (command == "diagnose") return kinema::cli::runDiagnose(args);
         if (command == "fix") return kinema::cli::runFix(args);
         if (command == "reduce") return kinema::cli::runReduce(args);
+        if (command == "preview") return kinema::cli::runPreview(args);
         std::cerr << "kinema-cli: unknown command \"" << command << "\"\n" << kHelp;
         return 2;
     } catch (const kinema::cli::UsageError& e) {
@@ -61,6 +64,8 @@ int main(int argc, char** argv)
     } catch (const kinema::GltfExportError& e) {
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const kinema::ImportError& e) {
+        std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
+    } catch (const kinema::HttpError& e) {
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const kinema::IoError& e) {
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";

@@ -21,3 +21,13 @@ target_sources(kinema_io PRIVATE render_asset.cpp)
 target_sources(kinema_io PRIVATE input_limits.cpp detail/json_limits.cpp)
 # Export warnings from diagnose (docs/EXPORT.md, "Warnings").
 target_sources(kinema_io PRIVATE export_findings.cpp)
+# The three.js preview (docs/PREVIEW.md): an HTTP server and what it serves. The page's
+# files are built in; editing them re-runs CMake.
+set(preview_page ${PROJECT_SOURCE_DIR}/resources/preview/index.html ${PROJECT_SOURCE_DIR}/resources/preview/preview.js)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${preview_page})
+file(READ ${PROJECT_SOURCE_DIR}/resources/preview/index.html KINEMA_PREVIEW_HTML)
+file(READ ${PROJECT_SOURCE_DIR}/resources/preview/preview.js KINEMA_PREVIEW_JS)
+configure_file(preview_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/preview_page.cpp @ONLY)
+target_sources(kinema_io PRIVATE http_server.cpp preview_site.cpp ${CMAKE_CURRENT_BINARY_DIR}/preview_page.cpp)
+set_source_files_properties(preview_site.cpp PROPERTIES COMPILE_DEFINITIONS
+  KINEMA_DEFAULT_THREE_DIR="${PROJECT_SOURCE_DIR}/tests/conformance/node_modules/three")
