@@ -13,7 +13,8 @@ APT_PACKAGES := cmake ninja-build g++ ccache pkg-config make \
   libglm-dev libtinygltf-dev nlohmann-json3-dev libosd-dev \
   qt6-base-dev libqt6opengl6-dev libgl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  xvfb xauth imagemagick libgl1-mesa-dri
+  xvfb xauth imagemagick libgl1-mesa-dri \
+  chromium
 CONFORMANCE := tests/conformance
 SUDO := $(if $(filter 0,$(shell id -u)),,sudo)
 

@@ -50,3 +50,11 @@ add_dependencies(conformance_reduce_test kinema-cli)
 # Cubic export is exact: no hemisphere negation of CUBICSPLINE keys (docs/EXPORT.md).
 kinema_test(conformance_cubic_exact_test SOURCES cubic_exact_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
 add_dependencies(conformance_cubic_exact_test kinema-cli)
+# The three.js preview (docs/PREVIEW.md): kinema-cli preview's page in Debian's chromium,
+# headless through playwright-core, against kinema-cli sample. Skipped (exit 77) only when
+# /usr/bin/chromium is missing; `make deps` installs it.
+add_test(NAME conformance_preview_browser_test
+  COMMAND ${KINEMA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/preview_browser.mjs --cli $<TARGET_FILE:kinema-cli>
+    --source ${PROJECT_SOURCE_DIR} --shared ${KINEMA_SHARED_DIR}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(conformance_preview_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
