@@ -11,3 +11,6 @@ add_dependencies(import_cli_test kinema-cli)
 # kinema-cli on inputs made to be bad (docs/IMPORT.md, "Limits").
 kinema_test(bad_input_cli_test SOURCES bad_input_cli_test.cpp LIBS kinema_io)
 add_dependencies(bad_input_cli_test kinema-cli)
+# The three.js preview's server and site over real sockets (docs/PREVIEW.md).
+kinema_test(preview_server_test SOURCES preview_server_test.cpp LIBS kinema_io)
+add_dependencies(preview_server_test kinema-cli)
