@@ -55,6 +55,8 @@ target_sources(kinema_editor PRIVATE viewport.cpp viewport_input.cpp viewport.h 
   viewport_frame.cpp viewport_frame.h viewport_gpu.cpp viewport_gpu.h viewport_gizmo.cpp viewport_gizmo.h
   viewport_paths.cpp viewport_paths.h
   pose_edits.cpp pose_edits.h)
+# View > Preview in three.js (docs/PREVIEW.md): io/preview_site.h's server in process.
+target_sources(kinema_editor PRIVATE three_preview.cpp three_preview.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
 # Help > User Guide opens the guide of the tree the editor was built from.
 target_compile_definitions(kinema_editor PRIVATE KINEMA_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

@@ -28,6 +28,7 @@
 #include "editor/repair_actions.h"
 #include "editor/settings_dialog.h"
 #include "editor/shortcuts.h"
+#include "editor/three_preview.h"
 #include "editor/timeline.h"
 #include "editor/viewport.h"
 #include "model/diagnose.h"
@@ -104,6 +105,8 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
     QDockWidget* viewportDock = addDock(viewportPanel, tr("Viewport"), QStringLiteral("viewportDock"), Qt::TopDockWidgetArea);
     connect(graphView_, &GraphView::edited, this, say);
     connect(graphView_, &GraphView::reported, this, say);
+    threePreview_ = new ThreePreview(*model_, this);
+    connect(threePreview_, &ThreePreview::reported, this, say);
 
     // The default layout: the bottom area spans the window, with the dope sheet and the
     // Problems list as tabs above the timeline.
@@ -166,6 +169,8 @@ void MainWindow::buildMenus()
     edit->addAction(tr("&Settings…"), QKeySequence::Preferences, this, &MainWindow::editSettings)->setObjectName(QStringLiteral("settingsAction"));
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu_->addAction(dock->toggleViewAction());
+    viewMenu_->addSeparator();
+    viewMenu_->addAction(threePreview_->action());
     viewMenu_->addSeparator();
     viewMenu_->addAction(tr("Reset &Layout"), this, &MainWindow::resetLayout);
     QMenu* animation = menuBar()->addMenu(tr("&Animation"));

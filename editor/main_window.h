@@ -33,6 +33,7 @@ class Outliner;
 class PropertiesPanel;
 class ProblemsPanel;
 class Timeline;
+class ThreePreview;
 class Viewport;
 class Recovery;
 struct RecoveryFile;
@@ -78,6 +79,8 @@ public:
     Outliner* outliner() const { return outliner_; }
     PropertiesPanel* propertiesPanel() const { return properties_; }
     Keying* keying() const { return keying_; }
+    // View > Preview in three.js (editor/three_preview.h).
+    ThreePreview* threePreview() const { return threePreview_; }
     // Null on a platform without OpenGL (offscreen): the dock holds a note then.
     Viewport* viewport() const { return viewport_; }
     const Recovery& recovery() const { return *recovery_; }
@@ -137,6 +140,7 @@ private:
     GraphView* graphView_ = nullptr;
     Viewport* viewport_ = nullptr;
     QMenu* viewMenu_ = nullptr;
+    ThreePreview* threePreview_ = nullptr;
     QAction* undo_ = nullptr;
     QAction* redo_ = nullptr;
     QByteArray defaultLayout_;

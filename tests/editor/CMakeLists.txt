@@ -35,3 +35,5 @@ else()
 endif()
 # The Export dialog lists what diagnose calls an error in the clips chosen (docs/EXPORT.md).
 kinema_editor_test(export_dialog_test)
+# View > Preview in three.js serves the page over a real socket (docs/PREVIEW.md).
+kinema_editor_test(three_preview_test)
