@@ -3,7 +3,7 @@
 // opens the page, and at several times window.kinema.setTime poses the scene and
 // window.kinema.pose() reads the nodes back from three.js; they must equal
 // `kinema-cli sample --json` of the same file within 1e-5 (quaternions up to sign).
-//   node preview_browser.mjs --cli KINEMA_CLI --source SOURCE_DIR --shared SHARED_DIR [--screenshot OUT.png]
+//   node preview_browser.mjs --cli KINEMA_CLI --source SOURCE_DIR --shared SHARED_DIR
 // Exit status 77 (ctest SKIP_RETURN_CODE) only when /usr/bin/chromium is missing.
 import { spawn, execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
@@ -16,7 +16,7 @@ function parseArgs(argv) {
     const args = {};
     for (let i = 0; i < argv.length; i += 2) args[argv[i].replace(/^--/, '')] = argv[i + 1];
     for (const key of ['cli', 'source', 'shared'])
-        if (!args[key]) throw new Error('usage: node preview_browser.mjs --cli CLI --source DIR --shared DIR [--screenshot OUT.png]');
+        if (!args[key]) throw new Error('usage: node preview_browser.mjs --cli CLI --source DIR --shared DIR');
     return args;
 }
 
@@ -141,10 +141,6 @@ async function main() {
                     const poses = await page.evaluate(([n, ts]) => ts.map((t) => window.kinema.setTime(t, n)), [name, c.times]);
                     const worst = compare(`${c.file} ${kind} "${name}"`, kinema, poses, failures);
                     process.stdout.write(`${c.file.split('/').pop()} ${kind} "${name}": ${kinema.nodes.length} nodes at ${c.times.length} times, largest difference ${worst.toExponential(2)} (${Date.now() - t0} ms)\n`);
-                }
-                if (args.screenshot && c.file === demo) {
-                    await page.evaluate(() => window.kinema.setTime(0.7, 'nod'));
-                    await page.screenshot({ path: args.screenshot });
                 }
             } finally {
                 await page.goto('about:blank');
