@@ -57,6 +57,8 @@ target_sources(kinema_editor PRIVATE viewport.cpp viewport_input.cpp viewport.h 
   pose_edits.cpp pose_edits.h)
 # View > Preview in three.js (docs/PREVIEW.md): io/preview_site.h's server in process.
 target_sources(kinema_editor PRIVATE three_preview.cpp three_preview.h)
+# The orientation trail of the selected rotation track (docs/VIEWPORT.md).
+target_sources(kinema_editor PRIVATE orientation_trail.cpp orientation_trail.h)
 target_link_libraries(kinema_editor PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets kinema_io PRIVATE nlohmann_json::nlohmann_json kinema_warnings)
 # Help > User Guide opens the guide of the tree the editor was built from.
 target_compile_definitions(kinema_editor PRIVATE KINEMA_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

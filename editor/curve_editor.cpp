@@ -115,6 +115,7 @@ CurveEditor::CurveEditor(DocumentModel& model, QWidget* parent) : QWidget(parent
         if (selectedNodeOnly_->isChecked()) applyFilter();
     });
     connect(list_, &QTreeWidget::itemChanged, this, &CurveEditor::listItemChanged);
+    connect(list_, &QTreeWidget::currentItemChanged, this, &CurveEditor::currentTrackChanged);
     connect(view_, &CurveView::selectionChanged, this, &CurveEditor::showSelectedKey);
     connect(view_, &CurveView::edited, this, &CurveEditor::edited);
     connect(view_, &CurveView::channelsRebuilt, this, &CurveEditor::rebuildList);

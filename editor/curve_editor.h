@@ -37,6 +37,8 @@ public:
 
 signals:
     void edited();
+    // The list's current row changed (currentTrack() may have).
+    void currentTrackChanged();
 
 private:
     void rebuildList();

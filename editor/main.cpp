@@ -69,6 +69,10 @@ int main(int argc, char** argv)
     const QCommandLineOption nodeOption(QStringLiteral("select-node"), QStringLiteral("Select the scene node NAME (for screenshots)"),
                                         QStringLiteral("NAME"));
     parser.addOption(nodeOption);
+    const QCommandLineOption trackOption(QStringLiteral("select-track"),
+                                         QStringLiteral("Make track N of the clip shown the channel list's current row (for screenshots)"),
+                                         QStringLiteral("N"));
+    parser.addOption(trackOption);
     parser.process(app);
 
     kinema::editor::MainWindow window;
@@ -104,6 +108,8 @@ int main(int argc, char** argv)
             qWarning("no dock named %s", qPrintable(parser.value(raiseOption)));
         }
     }
+    if (parser.isSet(trackOption) && !window.curveEditor()->showTrack(parser.value(trackOption).toULongLong(), {}))
+        qWarning("no track %s in the clip shown", qPrintable(parser.value(trackOption)));
     if (parser.isSet(normalisedOption)) window.curveEditor()->setNormalised(true);
     if (parser.isSet(selectOption)) window.curveEditor()->view()->selectAll();
     if (parser.isSet(findingOption)) window.problemsPanel()->selectFinding(parser.value(findingOption).toULongLong());

@@ -100,6 +100,12 @@ MainWindow::MainWindow(QWidget* parent, const QString& recoveryFolder) : QMainWi
         viewport_->setAutoKeyAction(keying_->autoKeyAction());
         connect(viewport_, &Viewport::edited, this, say);
         connect(viewport_, &Viewport::reported, this, say);
+        // The orientation trail follows the track picked in the curve editor's channel list.
+        connect(curves_, &CurveEditor::currentTrackChanged, viewport_, [this] {
+            const int clip = model_->currentClipIndex(), track = curves_->currentTrack();
+            viewport_->setTrailTrack(clip >= 0 && track >= 0 ? std::optional<TrackRef>(TrackRef{static_cast<std::size_t>(clip), static_cast<std::size_t>(track)})
+                                                             : std::nullopt);
+        });
         viewportPanel = viewport_;
     }
     QDockWidget* viewportDock = addDock(viewportPanel, tr("Viewport"), QStringLiteral("viewportDock"), Qt::TopDockWidgetArea);

@@ -100,9 +100,28 @@ const std::vector<MotionPath>& Viewport::motionPaths()
     return paths_;
 }
 
+void Viewport::setTrailTrack(std::optional<TrackRef> track)
+{
+    if (track == trailTrack_) return;
+    trailTrack_ = track;
+    trailValid_ = false;
+    update();
+}
+
+const OrientationTrail& Viewport::orientationTrail()
+{
+    if (trailValid_) return trail_;
+    trail_ = {};
+    if (trailTrack_ && model_.currentGraphIndex() < 0 && model_.currentClipIndex() == static_cast<int>(trailTrack_->clip))
+        trail_ = editor::orientationTrail(model_.document(), *trailTrack_);
+    trailValid_ = true;
+    return trail_;
+}
+
 void Viewport::documentChanged()
 {
     pathsValid_ = false;
+    trailValid_ = false;
     findingsValid_ = false;
     const Document& doc = model_.document();
     poses_.setContent(doc, model_.currentGraphIndex() >= 0 ? -1 : model_.currentClipIndex(), model_.currentGraphIndex());
@@ -381,6 +400,14 @@ void Viewport::paintGL()
                  drag_ == Drag::Gizmo ? gizmo_.axis : -1);
     if (showPaths_)
         for (const MotionPath& path : motionPaths()) addMotionPath(lines, path, axisLength_ * 0.06);
+    // The trail round the node where it is now, in its parent's frame now (beyond its own axes).
+    if (const OrientationTrail& trail = orientationTrail(); showPaths_ && trail.node >= 0) {
+        const Scene& scene = *model_.document().scene;
+        const int parent = scene.indexOf(scene.nodes[static_cast<std::size_t>(trail.node)].parent);
+        const glm::dmat4 parentWorld = parent >= 0 ? f.world[static_cast<std::size_t>(parent)] : glm::dmat4(1);
+        addOrientationTrail(lines, trail, parentWorld, glm::dvec3(f.world[static_cast<std::size_t>(trail.node)][3]), axisLength_ * 1.6,
+                            axisLength_ * 0.12);
+    }
     sceneLines(f, lines);
     drawLines(lines, vp);
     drawViewAxes();

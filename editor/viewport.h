@@ -25,6 +25,7 @@
 #include "editor/viewport_frame.h"
 #include "editor/viewport_gizmo.h"
 #include "editor/viewport_gpu.h"
+#include "editor/orientation_trail.h"
 #include "editor/viewport_paths.h"
 #include "editor/viewport_pose.h"
 #include "io/render_asset.h"
@@ -53,6 +54,10 @@ public:
     void setShowPaths(bool on);
     bool showPaths() const { return showPaths_; }
     const std::vector<MotionPath>& motionPaths();
+    // The orientation trail of this rotation track (editor/orientation_trail.h), shown with
+    // the motion paths (P) while its clip is the current one; nullopt: none.
+    void setTrailTrack(std::optional<TrackRef> track);
+    const OrientationTrail& orientationTrail();
     // The length of a node's drawn axes, in metres (from the scene's size at rest).
     double axisLength() const { return axisLength_; }
     const RenderAsset& asset() const { return *asset_; }
@@ -133,6 +138,9 @@ private:
     bool showPaths_ = true;
     std::vector<MotionPath> paths_;
     bool pathsValid_ = false;
+    std::optional<TrackRef> trailTrack_;
+    OrientationTrail trail_;
+    bool trailValid_ = false;
     std::vector<Finding> findings_;
     bool findingsValid_ = false;
     bool glReady_ = false;

@@ -37,3 +37,5 @@ endif()
 kinema_editor_test(export_dialog_test)
 # View > Preview in three.js serves the page over a real socket (docs/PREVIEW.md).
 kinema_editor_test(three_preview_test)
+# The viewport's orientation trail, its data without GL (docs/VIEWPORT.md).
+kinema_editor_test(orientation_trail_test)
