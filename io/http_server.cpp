@@ -121,6 +121,7 @@ struct HttpServer::Connection {
     std::size_t sent = 0;
     Clock::time_point deadline;
     bool writing = false;
+    bool draining = false;  // answered and shut down for writing: reading until the client closes
 };
 
 HttpServer::HttpServer(std::uint16_t port, HttpHandler handler) : handler_(std::move(handler))
@@ -175,11 +176,23 @@ void HttpServer::run()
             Connection& c = connections[i];
             const short events = fds[i + 2].revents;
             bool keep = now < c.deadline && !(events & (POLLERR | POLLNVAL));
-            if (keep && !c.writing && (events & (POLLIN | POLLHUP))) keep = readRequest(c);
-            if (keep && c.writing && (events & POLLOUT)) {
+            if (keep && c.draining && (events & (POLLIN | POLLHUP))) {
+                char sink[4096];
+                keep = ::recv(c.fd, sink, sizeof sink, 0) > 0;
+            } else if (keep && !c.writing && (events & (POLLIN | POLLHUP))) {
+                keep = readRequest(c);
+            } else if (keep && c.writing && (events & POLLOUT)) {
                 const ssize_t n = ::send(c.fd, c.out.data() + c.sent, c.out.size() - c.sent, MSG_NOSIGNAL);
                 if (n > 0) c.sent += static_cast<std::size_t>(n);
-                keep = (n > 0 || errno == EAGAIN) && c.sent < c.out.size();
+                keep = n > 0 || errno == EAGAIN;
+                if (keep && c.sent == c.out.size()) {
+                    // Closing with unread input would reset the connection and could lose
+                    // the answer: half-close, then read until the client closes (or 2 s).
+                    ::shutdown(c.fd, SHUT_WR);
+                    c.writing = false;
+                    c.draining = true;
+                    c.deadline = Clock::now() + std::chrono::seconds(2);
+                }
             }
             if (!keep) closeFd(c.fd);
         }
