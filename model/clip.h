@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "model/cow.h"
+#include "model/cow_vector.h"
 #include "model/track.h"
 
 namespace kinema {
@@ -19,7 +20,9 @@ struct Clip {
     std::string name;
     double duration = 0;  // seconds; playback covers [0, duration] as in three.js
     double fps = 30;      // a view and snapping setting, never the storage unit
-    std::vector<Cow<Track>> tracks;
+    // Shared in chunks between copies (model/cow_vector.h), so an edit of one track copies
+    // one chunk of handles, not the whole list: a history entry costs what it changed.
+    CowVector<Cow<Track>> tracks;
     bool operator==(const Clip&) const = default;
 
     // -1 when no track has this id.
