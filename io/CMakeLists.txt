@@ -21,3 +21,5 @@ target_sources(kinema_io PRIVATE render_asset.cpp)
 target_sources(kinema_io PRIVATE input_limits.cpp detail/json_limits.cpp)
 # Export warnings from diagnose (docs/EXPORT.md, "Warnings").
 target_sources(kinema_io PRIVATE export_findings.cpp)
+# The .kinema reader's SAX parse (io/detail/kinema_sax.h).
+target_sources(kinema_io PRIVATE detail/kinema_sax.cpp)

@@ -6,11 +6,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <set>
 
 #include "io/atomic_file.h"
 #include "io/detail/base64.h"
+#include "io/detail/kinema_sax.h"
 #include "model/tangents.h"
 #include "model/validate.h"
 
@@ -63,6 +65,7 @@ public:
         case json::value_t::array: return "an array";
         case json::value_t::object: return "an object";
         case json::value_t::discarded: return "nothing";
+        case json::value_t::binary: return "an array";  // a packed number column (io/detail/kinema_sax.h)
         default: return "a number";
         }
     }
@@ -127,6 +130,10 @@ public:
 
     Quat quat(const json& j, const std::string& path) const
     {
+        if (j.is_binary()) {  // format 3's quaternions under "clips" come packed
+            if (detail::packedCount(j) != 4) fail(path, "expected an array of 4 numbers (x, y, z, w)");
+            return {detail::packedAt(j, 0), detail::packedAt(j, 1), detail::packedAt(j, 2), detail::packedAt(j, 3)};
+        }
         if (!j.is_array() || j.size() != 4) fail(path, "expected an array of 4 numbers (x, y, z, w)");
         return {number(j[0], path + "[0]"), number(j[1], path + "[1]"), number(j[2], path + "[2]"),
                 number(j[3], path + "[3]")};
@@ -175,9 +182,148 @@ void checkTime(const Reader& r, double time, const double* previous, const std::
     if (previous && !(time > *previous)) r.fail(path, "not greater than the previous key");
 }
 
-Curve readCurve(const Reader& r, const json& j, const std::string& path)
+// A column of numbers (format 4): a JSON array, or the packed form the parse keeps them in.
+class Column {
+public:
+    // float32: the track's numbers are float32 values written in float's shortest form
+    // (the writer's "float32": true), so each is rounded to float to get the value back.
+    Column(const Reader& r, const json& j, std::string path, bool float32 = false)
+        : r_(r), j_(j), path_(std::move(path)), float32_(float32)
+    {
+        if (!j.is_binary() && !j.is_array()) r.fail(path_, std::string("expected an array of numbers, got ") + Reader::typeName(j));
+    }
+    std::size_t size() const { return j_.is_binary() ? detail::packedCount(j_) : j_.size(); }
+    double operator[](std::size_t i) const
+    {
+        const double v = j_.is_binary() ? detail::packedAt(j_, i) : r_.number(j_[i], Reader::at(path_, i));
+        if (!std::isfinite(v)) r_.fail(Reader::at(path_, i), "not a finite number");
+        if (!float32_) return v;
+        const auto f = static_cast<float>(v);
+        if (!std::isfinite(f)) r_.fail(Reader::at(path_, i), "beyond float32's range in a float32 track");
+        return static_cast<double>(f);
+    }
+    const std::string& path() const { return path_; }
+    // Fails unless the column has `n` numbers per key of `keys`.
+    void expect(std::size_t keys, std::size_t n, const Column& times) const
+    {
+        if (size() != keys * n)
+            r_.fail(path_, "has " + std::to_string(size()) + " numbers; " + times.path() + " has " + std::to_string(keys) +
+                               " keys" + (n > 1 ? ", so " + std::to_string(keys * n) + " are needed" : std::string()));
+    }
+
+private:
+    const Reader& r_;
+    const json& j_;
+    std::string path_;
+    bool float32_;
+};
+
+// A key's enum in format 4: one name for every key, or an array of a name per key.
+template <class E, std::size_t N>
+class NameColumn {
+public:
+    NameColumn(const Reader& r, const json* j, std::string path, std::size_t keys, E fallback,
+               const std::pair<E, const char*> (&options)[N])
+        : r_(r), j_(j), path_(std::move(path)), options_(options), all_(fallback)
+    {
+        if (!j) return;
+        if (j->is_string()) {
+            all_ = r.choice(*j, path_, options);
+            j_ = nullptr;
+        } else if (!j->is_array() || j->size() != keys) {
+            r.fail(path_, "expected a name or an array of " + std::to_string(keys) + " names");
+        }
+    }
+    E operator[](std::size_t i) const { return j_ ? r_.choice((*j_)[i], Reader::at(path_, i), options_) : all_; }
+
+private:
+    const Reader& r_;
+    const json* j_;
+    std::string path_;
+    const std::pair<E, const char*> (&options_)[N];
+    E all_;
+};
+
+// Format 4: "float32": true on a track says its columns hold float32 values (imports).
+bool float32Track(const Reader& r, const json& track, const std::string& path)
+{
+    const json* v = r.optional(track, "float32");
+    return v && r.boolean(*v, Reader::join(path, "float32"));
+}
+
+// Format 4: a curve is columns, "time", "value" and, when a key has a free or broken
+// tangent, "in" and "out". A track whose curves share their times writes "time" once, on
+// the track (`shared`).
+Curve readCurveColumns(const Reader& r, const json& j, const std::string& path, const json* shared,
+                       const std::string& sharedPath, bool f32)
+{
+    const json* jt = r.optional(j, "time");
+    if (!jt && !shared) r.fail(Reader::join(path, "time"), "missing");
+    const Column time(r, jt ? *jt : *shared, jt ? Reader::join(path, "time") : sharedPath, f32);
+    const std::size_t n = time.size();
+    const Column value(r, r.field(j, "value", path), Reader::join(path, "value"), f32);
+    value.expect(n, 1, time);
+    const json* jin = r.optional(j, "in");
+    const json* jout = r.optional(j, "out");
+    std::optional<Column> in, out;
+    if (jin) in.emplace(r, *jin, Reader::join(path, "in"), f32).expect(n, 1, time);
+    if (jout) out.emplace(r, *jout, Reader::join(path, "out"), f32).expect(n, 1, time);
+    const NameColumn interpolation(r, r.optional(j, "interpolation"), Reader::join(path, "interpolation"), n,
+                                   Interpolation::Cubic, kInterpolations);
+    const NameColumn tangent(r, r.optional(j, "tangent"), Reader::join(path, "tangent"), n, TangentMode::AutoClamped,
+                             kTangentModes);
+    Curve curve;
+    curve.keys.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        Key& key = curve.keys[k];
+        key.time = time[k];
+        if (k > 0 && !(key.time > curve.keys[k - 1].time)) r.fail(Reader::at(time.path(), k), "not greater than the previous key");
+        key.value = value[k];
+        key.interpolation = interpolation[k];
+        key.tangentMode = tangent[k];
+        if (in) key.inSlope = (*in)[k];
+        if (out) key.outSlope = (*out)[k];
+        if (key.tangentMode == TangentMode::Free && !in) key.inSlope = key.outSlope;
+        if (key.tangentMode == TangentMode::Free && !out) key.outSlope = key.inSlope;
+    }
+    updateTangents(curve);
+    return curve;
+}
+
+// Format 4 quaternion track: "time", "value" (x, y, z, w per key) and, unless all zero,
+// "in" and "out" (4 per key).
+QuatCurve readQuatColumns(const Reader& r, const json& j, const std::string& path, QuatCurve curve)
+{
+    const bool f32 = float32Track(r, j, path);
+    const Column time(r, r.field(j, "time", path), Reader::join(path, "time"), f32);
+    const std::size_t n = time.size();
+    const Column value(r, r.field(j, "value", path), Reader::join(path, "value"), f32);
+    value.expect(n, 4, time);
+    const json* jin = r.optional(j, "in");
+    const json* jout = r.optional(j, "out");
+    std::optional<Column> in, out;
+    if (jin) in.emplace(r, *jin, Reader::join(path, "in"), f32).expect(n, 4, time);
+    if (jout) out.emplace(r, *jout, Reader::join(path, "out"), f32).expect(n, 4, time);
+    const auto quatAt = [](const Column& c, std::size_t k) { return Quat{c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3]}; };
+    curve.keys.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        QuatKey& key = curve.keys[k];
+        key.time = time[k];
+        if (k > 0 && !(key.time > curve.keys[k - 1].time)) r.fail(Reader::at(time.path(), k), "not greater than the previous key");
+        key.value = quatAt(value, k);
+        if (norm(key.value) == 0)
+            r.fail(value.path(), "key " + std::to_string(k) + ": a zero quaternion is not a rotation");
+        if (in) key.inTangent = quatAt(*in, k);
+        if (out) key.outTangent = quatAt(*out, k);
+    }
+    return curve;
+}
+
+Curve readCurve(const Reader& r, const json& j, const std::string& path, const json* sharedTime = nullptr,
+                const std::string& sharedPath = {}, bool float32 = false)
 {
     r.object(j, path);
+    if (!r.optional(j, "keys")) return readCurveColumns(r, j, path, sharedTime, sharedPath, float32);
     const std::string keysPath = Reader::join(path, "keys");
     const json& keys = r.array(r.field(j, "keys", path), keysPath);
     Curve curve;
@@ -208,6 +354,7 @@ QuatCurve readQuatCurve(const Reader& r, const json& j, const std::string& path)
 {
     QuatCurve curve;
     if (auto* v = r.optional(j, "interpolation")) curve.interpolation = r.choice(*v, Reader::join(path, "interpolation"), kInterpolations);
+    if (!r.optional(j, "keys")) return readQuatColumns(r, j, path, std::move(curve));
     const std::string keysPath = Reader::join(path, "keys");
     const json& keys = r.array(r.field(j, "keys", path), keysPath);
     for (std::size_t k = 0; k < keys.size(); ++k) {
@@ -252,7 +399,10 @@ Track readTrack(const Reader& r, const json& j, const std::string& path, const N
         r.fail(cp, "a " + std::string(toString(track.kind)) + " track needs " + std::to_string(*required) +
                        " curves, not " + std::to_string(curves.size()));
     if (curves.empty()) r.fail(cp, "a weights track needs a curve per morph target");
-    for (std::size_t c = 0; c < curves.size(); ++c) track.curves.emplace_back(readCurve(r, curves[c], Reader::at(cp, c)));
+    const json* sharedTime = r.optional(j, "time");  // format 4: the times of all its curves
+    const bool f32 = float32Track(r, j, path);
+    for (std::size_t c = 0; c < curves.size(); ++c)
+        track.curves.emplace_back(readCurve(r, curves[c], Reader::at(cp, c), sharedTime, Reader::join(path, "time"), f32));
     return track;
 }
 
@@ -517,13 +667,46 @@ Document parseKinema(const std::string& text, const std::string& source, const J
 {
     const Reader r(source);
     if (const auto problem = scanJsonLimits(text, limits)) r.fail(problem->where, problem->what);
+
+    // The parse is SAX (io/detail/kinema_sax.h): key columns stay packed doubles, and once
+    // "format", "version" and "scene" have been read (the writer puts them first), each track
+    // is read as soon as its JSON ends and its JSON is dropped. Anything else (an older
+    // version 1 that needs migrating, a hand-written file in another order) is read from the
+    // tree at the end, as before.
+    std::optional<Scene> earlyScene;
+    std::optional<NodeLookup> earlyLookup;
+    std::vector<std::vector<std::optional<Track>>> earlyTracks;  // [clip][track]
+    const auto streamable = [](const json& root) {
+        const auto format = root.find("format");
+        const auto version = root.find("version");
+        return format != root.end() && format->is_string() && format->get_ref<const std::string&>() == "kinema" &&
+               version != root.end() && version->is_number_integer() && version->get<long long>() >= 2 &&
+               version->get<long long>() <= kKinemaFormatVersion;
+    };
+    detail::KinemaSaxHooks hooks;
+    hooks.scene = [&](const json& root, json& scene) {
+        if (!streamable(root)) return false;
+        earlyScene = readScene(r, scene);
+        earlyLookup.emplace(*earlyScene);
+        return true;
+    };
+    hooks.track = [&](const json& root, std::size_t c, std::size_t t, json& value) {
+        if (!earlyScene || !streamable(root)) return false;
+        if (earlyTracks.size() <= c) earlyTracks.resize(c + 1);
+        if (earlyTracks[c].size() <= t) earlyTracks[c].resize(t + 1);
+        earlyTracks[c][t] = readTrack(r, value, Reader::at(Reader::join(Reader::at("clips", c), "tracks"), t), *earlyLookup);
+        return true;
+    };
     json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::parse_error& e) {
+    if (const auto error = detail::parseKinemaTree(text, hooks, doc)) {
+        if (error->overflow) {
+            // nlohmann reports numbers beyond double's range (1e999) this way.
+            const auto bracket = error->what.find("] ");
+            r.fail("", "not valid JSON: " + (bracket == std::string::npos ? error->what : error->what.substr(bracket + 2)));
+        }
         // Report a line and column, not just a byte offset.
         std::size_t line = 1, column = 1;
-        for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+        for (std::size_t i = 0; i + 1 < error->byte && i < text.size(); ++i) {
             if (text[i] == '\n') {
                 ++line;
                 column = 1;
@@ -532,11 +715,6 @@ Document parseKinema(const std::string& text, const std::string& source, const J
             }
         }
         r.fail("", "not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(column));
-    } catch (const json::exception& e) {
-        // nlohmann reports numbers beyond double's range (1e999) this way.
-        const std::string what = e.what();
-        const auto bracket = what.find("] ");
-        r.fail("", "not valid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
     }
     r.object(doc, "(top level)");
     const json* format = r.optional(doc, "format");
@@ -552,7 +730,7 @@ Document parseKinema(const std::string& text, const std::string& source, const J
     if (v == 1) migrateV1(r, doc);
 
     Document result;
-    result.scene = readScene(r, r.field(doc, "scene", ""));
+    result.scene = earlyScene ? std::move(*earlyScene) : readScene(r, r.field(doc, "scene", ""));
     const Scene& scene = *result.scene;
     const NodeLookup nodeLookup(scene);
     const json& clips = r.array(r.field(doc, "clips", ""), "clips");
@@ -576,7 +754,8 @@ Document parseKinema(const std::string& text, const std::string& source, const J
         const std::string tp = Reader::join(cp, "tracks");
         const json& tracks = r.array(r.field(jc, "tracks", cp), tp);
         for (std::size_t t = 0; t < tracks.size(); ++t) {
-            Track track = readTrack(r, tracks[t], Reader::at(tp, t), nodeLookup);
+            std::optional<Track>* early = c < earlyTracks.size() && t < earlyTracks[c].size() ? &earlyTracks[c][t] : nullptr;
+            Track track = early && *early ? std::move(**early) : readTrack(r, tracks[t], Reader::at(tp, t), nodeLookup);
             if (track.id != 0 && clip.trackIndex(track.id) >= 0)
                 r.fail(Reader::join(Reader::at(tp, t), "id"), "track id " + std::to_string(track.id) + " is used by an earlier track of this clip");
             clip.tracks.emplace_back(std::move(track));
@@ -630,11 +809,36 @@ public:
     }
     // A double as nlohmann writes it: shortest round trip, ".0" on integral values, null
     // for what JSON cannot hold.
+    // Set while a track whose every number is a float32 value is written ("float32": true):
+    // numbers then take float's shortest form, about half as many digits.
+    bool float32 = false;
+
     TextWriter& number(double v)
     {
+        if (float32) return number32(v);
         if (!std::isfinite(v)) return raw("null");
         char buffer[32];
         const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+        const std::string_view digits(buffer, static_cast<std::size_t>(result.ptr - buffer));
+        text += digits;
+        if (digits.find_first_of(".e") == std::string_view::npos) text += ".0";
+        return *this;
+    }
+    // The reader parses a double and rounds it to float; where that could miss (a double
+    // rounding), the double's own form is written, which rounds back exactly.
+    TextWriter& number32(double v)
+    {
+        const auto f = static_cast<float>(v);
+        char buffer[32];
+        const auto result = std::to_chars(buffer, buffer + sizeof buffer, f);
+        double parsed = 0;
+        std::from_chars(buffer, result.ptr, parsed);
+        if (static_cast<float>(parsed) != f) {
+            float32 = false;
+            number(v);
+            float32 = true;
+            return *this;
+        }
         const std::string_view digits(buffer, static_cast<std::size_t>(result.ptr - buffer));
         text += digits;
         if (digits.find_first_of(".e") == std::string_view::npos) text += ".0";
@@ -657,36 +861,136 @@ public:
     }
 };
 
+// Format 4 writes keys as columns: one array per field instead of an object per key
+// (docs/FILE_FORMAT.md). Names are written once when every key has the same; slopes only
+// when a key's tangent is free or broken (the others are recomputed on load, as before).
+template <class Get>
+void column(TextWriter& w, const char* field, std::size_t n, Get get)
+{
+    w.raw(", \"").raw(field).raw("\": [");
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i) w.raw(i % 16 ? ", " : ",\n      ");
+        w.number(get(i));
+    }
+    w.raw("]");
+}
+
+template <class Get>
+void nameColumn(TextWriter& w, const char* field, std::size_t n, Get get)
+{
+    bool same = true;
+    for (std::size_t i = 1; i < n && same; ++i) same = std::string_view(get(i)) == get(0);
+    w.raw(", \"").raw(field).raw("\": ");
+    if (same) {
+        w.raw("\"").raw(n ? get(0) : "cubic").raw("\"");
+        return;
+    }
+    w.raw("[");
+    for (std::size_t i = 0; i < n; ++i) w.raw(i ? ", \"" : "\"").raw(get(i)).raw("\"");
+    w.raw("]");
+}
+
+bool sameTimes(const Curve& a, const Curve& b)
+{
+    return a.keys.size() == b.keys.size() &&
+           std::equal(a.keys.begin(), a.keys.end(), b.keys.begin(), [](const Key& x, const Key& y) { return x.time == y.time; });
+}
+
+bool writesSlopes(const Curve& curve);
+
+void writeCurveColumns(TextWriter& w, const Curve& curve, bool sharedTime)
+{
+    const auto& keys = curve.keys;
+    const std::size_t n = keys.size();
+    w.raw("{\"value\": [");
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i) w.raw(i % 16 ? ", " : ",\n      ");
+        w.number(keys[i].value);
+    }
+    w.raw("]");
+    if (!sharedTime) column(w, "time", n, [&](std::size_t i) { return keys[i].time; });
+    if (writesSlopes(curve)) {
+        column(w, "in", n, [&](std::size_t i) { return keys[i].inSlope; });
+        column(w, "out", n, [&](std::size_t i) { return keys[i].outSlope; });
+    }
+    nameColumn(w, "interpolation", n, [&](std::size_t i) { return name(keys[i].interpolation); });
+    if (n) nameColumn(w, "tangent", n, [&](std::size_t i) { return name(keys[i].tangentMode); });
+    w.raw("}");
+}
+
+bool fitsFloat(double v) { return std::isfinite(v) && static_cast<double>(static_cast<float>(v)) == v; }
+
+bool fitsFloat(const Quat& q) { return fitsFloat(q.x) && fitsFloat(q.y) && fitsFloat(q.z) && fitsFloat(q.w); }
+
+bool writesSlopes(const Curve& curve)
+{
+    return std::any_of(curve.keys.begin(), curve.keys.end(), [](const Key& k) {
+        return k.tangentMode == TangentMode::Free || k.tangentMode == TangentMode::Broken;
+    });
+}
+
+// Whether every number the track's columns hold is a float32 value, as imported glTF's are.
+// Slopes that are not written (derived modes, recomputed on load) do not count.
+bool fitsFloat(const Track& t)
+{
+    for (const QuatKey& k : t.rotation->keys)
+        if (!fitsFloat(k.time) || !fitsFloat(k.value) || !fitsFloat(k.inTangent) || !fitsFloat(k.outTangent)) return false;
+    for (const auto& curve : t.curves) {
+        const bool slopes = writesSlopes(*curve);
+        for (const Key& k : curve->keys)
+            if (!fitsFloat(k.time) || !fitsFloat(k.value) || (slopes && (!fitsFloat(k.inSlope) || !fitsFloat(k.outSlope))))
+                return false;
+    }
+    return t.keyCount() > 0;
+}
+
+void writeTrackColumns(TextWriter& w, const Track& t);
+
 void writeTrack(TextWriter& w, const Track& t)
 {
     w.raw("    {");
     if (t.id != 0) w.raw("\"id\": ").integer(t.id).raw(", ");
     w.raw("\"node\": ").integer(t.node).raw(", \"kind\": ").string(std::string(toString(t.kind)));
     if (!t.name.empty()) w.raw(", \"name\": ").string(t.name);
+    w.float32 = fitsFloat(t);
+    if (w.float32) w.raw(", \"float32\": true");
+    writeTrackColumns(w, t);
+    w.float32 = false;
+}
+
+void writeTrackColumns(TextWriter& w, const Track& t)
+{
     if (t.kind == TrackKind::QuatRotation) {
-        w.raw(", \"interpolation\": \"").raw(name(t.rotation->interpolation)).raw("\", \"keys\": [");
         const auto& keys = t.rotation->keys;
-        for (std::size_t i = 0; i < keys.size(); ++i) {
-            const QuatKey& k = keys[i];
-            w.raw(i ? ",\n      " : "\n      ").raw("{\"time\": ").number(k.time).raw(", \"value\": ").quat(k.value);
-            w.raw(", \"in\": ").quat(k.inTangent).raw(", \"out\": ").quat(k.outTangent).raw("}");
+        const std::size_t n = keys.size();
+        w.raw(", \"interpolation\": \"").raw(name(t.rotation->interpolation)).raw("\"");
+        const auto part = [](const Quat& q, std::size_t c) { return c == 0 ? q.x : c == 1 ? q.y : c == 2 ? q.z : q.w; };
+        column(w, "time", n, [&](std::size_t i) { return keys[i].time; });
+        column(w, "value", 4 * n, [&](std::size_t i) { return part(keys[i / 4].value, i % 4); });
+        const Quat zero{0, 0, 0, 0};
+        const bool tangents = std::any_of(keys.begin(), keys.end(), [&](const QuatKey& k) {
+            return !(k.inTangent == zero) || !(k.outTangent == zero);
+        });
+        if (tangents) {
+            column(w, "in", 4 * n, [&](std::size_t i) { return part(keys[i / 4].inTangent, i % 4); });
+            column(w, "out", 4 * n, [&](std::size_t i) { return part(keys[i / 4].outTangent, i % 4); });
         }
-        w.raw("]}");
+        w.raw("}");
         return;
     }
     if (t.kind == TrackKind::EulerRotation) w.raw(", \"order\": ").string(std::string(toString(t.order)));
     if (t.kind == TrackKind::Property) w.raw(", \"property\": ").string(t.property);
+    // Curves of one track usually share their key times (every import does): written once.
+    bool shared = t.curves.size() > 1 && !t.curves[0]->keys.empty();
+    for (std::size_t c = 1; c < t.curves.size() && shared; ++c) shared = sameTimes(*t.curves[0], *t.curves[c]);
+    if (shared) {
+        const auto& keys = t.curves[0]->keys;
+        column(w, "time", keys.size(), [&](std::size_t i) { return keys[i].time; });
+    }
     w.raw(", \"curves\": [");
     for (std::size_t c = 0; c < t.curves.size(); ++c) {
-        w.raw(c ? ",\n     {\"keys\": [" : "\n     {\"keys\": [");
-        const auto& keys = t.curves[c]->keys;
-        for (std::size_t i = 0; i < keys.size(); ++i) {
-            const Key& k = keys[i];
-            w.raw(i ? ",\n      " : "\n      ").raw("{\"time\": ").number(k.time).raw(", \"value\": ").number(k.value);
-            w.raw(", \"in\": ").number(k.inSlope).raw(", \"out\": ").number(k.outSlope);
-            w.raw(", \"interpolation\": \"").raw(name(k.interpolation)).raw("\", \"tangent\": \"").raw(name(k.tangentMode)).raw("\"}");
-        }
-        w.raw("]}");
+        w.raw(c ? ",\n     " : "\n     ");
+        writeCurveColumns(w, *t.curves[c], shared);
     }
     w.raw("]}");
 }

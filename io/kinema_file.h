@@ -11,7 +11,7 @@
 
 namespace kinema {
 
-inline constexpr int kKinemaFormatVersion = 3;  // 3 added "graphs"
+inline constexpr int kKinemaFormatVersion = 4;  // 3 added "graphs", 4 key columns
 
 struct LoadError : std::runtime_error {
     using std::runtime_error::runtime_error;

@@ -30,3 +30,5 @@ kinema_test(input_limits_test SOURCES input_limits_test.cpp LIBS kinema_io)
 kinema_test(numbers_test SOURCES numbers_test.cpp LIBS kinema_io)
 # Inputs the fuzzers found (fuzz/regressions, docs/FUZZING.md), under the same sanitizers.
 target_sources(gltf_bad_input_test PRIVATE fuzz_regression_test.cpp)
+# .kinema versions 1-4: hand-written files in tests/data/kinema, format 4's key columns.
+kinema_test(kinema_format_test SOURCES kinema_format_test.cpp LIBS kinema_io)

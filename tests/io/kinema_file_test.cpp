@@ -128,9 +128,9 @@ TEST(KinemaFile, WrongType)
 TEST(KinemaFile, NewerVersionIsRefused)
 {
     nlohmann::json j = validJson();
-    j["version"] = 4;
+    j["version"] = 5;
     EXPECT_EQ(errorOf(j.dump()),
-              "bad.kinema: version: format version 4 is newer than this Kinema reads (3): open it with a newer Kinema");
+              "bad.kinema: version: format version 5 is newer than this Kinema reads (4): open it with a newer Kinema");
 }
 
 TEST(KinemaFile, NonIncreasingKeyTimes)
