@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/graph.h"
 #include "cli/import.h"
+#include "cli/progress.h"
 #include "io/export_report.h"
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
@@ -96,7 +97,9 @@ int exportThreeJsonCommand(const Args& args)
     load.quiet = args.has("json");
     const Document doc = loadAnyDocument(args.positional()[0], load);
     const std::string out = *args.value("output");
+    progress().step("exporting " + out, 0.5, 1);
     const ThreeJsonExportReport report = exportThreeJson(doc, out, options);
+    progress().finish();
     if (args.has("json")) {
         nlohmann::json j = reportJson(report);
         j["format"] = "three-json";
@@ -124,9 +127,12 @@ int runImport(const std::vector<std::string>& argv)
     if (!isGltfPath(in)) throw UsageError(in + ": import reads .gltf, .glb, three.js .json or .bvh files");
     GltfImportOptions options;
     options.allowOutsideUris = args.has("allow-outside-uris");
+    progress().step("reading " + in, 0, 0.5);
     const GltfImport imported = importGltf(in, options);
     const std::string out = *args.value("output");
+    progress().step("writing " + out, 0.5, 1);
     saveKinema(imported.doc, out);
+    progress().finish();
     if (args.has("json")) {
         std::cout << nlohmann::json({{"output", out}, {"clips", imported.doc.clips.size()}, {"warnings", imported.warnings}}).dump(2) << "\n";
     } else {
@@ -190,7 +196,9 @@ int runExport(const std::vector<std::string>& argv)
         doc = std::move(result.doc);
         repair = {{"changes", changesJson(doc, result.changes)}, {"findingsAfter", findingsJson(doc, result.after)}};
     }
+    progress().step("exporting " + out, 0.5, 1);
     const GltfExportReport report = exportGltf(doc, out, options);
+    progress().finish();
     if (args.has("json")) {
         nlohmann::json j = reportJson(report);
         if (!repair.is_null()) j["repair"] = repair;

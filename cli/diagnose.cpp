@@ -5,6 +5,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "model/diagnose.h"
 
 namespace kinema::cli {
@@ -66,6 +67,7 @@ int runDiagnose(const std::vector<std::string>& argv)
     load.allowOutsideUris = args.has("allow-outside-uris");
     load.quiet = args.has("json");
     const Document doc = loadAnyDocument(args.positional()[0], load);
+    progress().finish();  // the rest is quick; the bar goes before the output
     const std::vector<Finding> findings = diagnose(doc);
     if (args.has("json")) {
         std::cout << nlohmann::json({{"findings", findingsJson(doc, findings)}}).dump(2) << "\n";

@@ -8,6 +8,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
 #include "io/kinema_file.h"
@@ -128,6 +129,7 @@ int runFix(const std::vector<std::string>& argv)
             for (std::size_t t = 0; t < doc.clips[ci]->tracks.size(); ++t) options.repair.tracks.push_back({ci, t});
         }
     }
+    progress().step("repairing", 0.5, 0.7);
     RepairPlanResult result;
     try {
         result = repairDocument(std::move(doc), options);
@@ -136,12 +138,14 @@ int runFix(const std::vector<std::string>& argv)
     }
 
     nlohmann::json exportJson = nullptr;
+    progress().step("writing " + out, 0.7, 1);
     if (gltfOut) {
         const GltfExportReport report = exportGltf(result.doc, out, exportOptions);
         exportJson = {{"maxDeviation", report.maxDeviation(false)}, {"maxDeviationDegrees", report.maxDeviation(true)}, {"warnings", report.warnings}};
     } else {
         saveKinema(result.doc, out);
     }
+    progress().finish();
 
     const nlohmann::json changes = changesJson(result.doc, result.changes);
     if (args.has("json")) {

@@ -5,6 +5,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "graph/bake.h"
 #include "graph/recipe.h"
 #include "graph/validate_graph.h"
@@ -94,6 +95,7 @@ int runBake(const std::vector<std::string>& argv)
     load.quiet = args.has("json");
     const Document doc = loadAnyDocument(path, load);
     const std::string graph = *args.value("graph");
+    progress().step("baking graph " + graph, 0.5, 0.8);
     BakeResult baked;
     try {
         baked = bakeGraph(evaluatorFor(doc, graph, path), options);
@@ -104,7 +106,9 @@ int runBake(const std::vector<std::string>& argv)
     single.graphs.clear();
     single.clips = {Cow<Clip>(baked.clip)};
     const std::string out = *args.value("output");
+    progress().step("writing " + out, 0.8, 1);
     const GltfExportReport report = exportGltf(single, out, {});
+    progress().finish();
     // The export of the baked clip is exact (LINEAR and CUBICSPLINE); its own deviation
     // is added so that the figure bounds three.js's playback against the graph.
     const double units = baked.maxDeviation + report.maxDeviation(false);

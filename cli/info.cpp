@@ -5,6 +5,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "model/evaluate.h"
 
 namespace kinema::cli {
@@ -62,6 +63,7 @@ int runInfo(const std::vector<std::string>& argv)
     if (args.positional().size() != 1) throw UsageError("info takes one FILE\n" + std::string(kInfoHelp));
     const std::string& path = args.positional()[0];
     const Document doc = loadAnyDocument(path);
+    progress().finish();  // the rest is quick; the bar goes before the output
     const Scene& scene = *doc.scene;
 
     nlohmann::json out;

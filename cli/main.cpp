@@ -1,5 +1,6 @@
 // kinema-cli: Kinema's operations without a GUI. Exit status 0 on success, 2 on bad input
 // or a bad argument, with a message on stderr that names the file and the problem.
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/graph.h"
+#include "cli/progress.h"
 #include "io/atomic_file.h"
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
@@ -31,6 +33,8 @@ commands:
   reduce IN -o OUT [--position-tolerance D] [--rotation-tolerance-deg DEG] [--mode cubic|linear] [--json]
                                                        the fewest keys within a tolerance
 FILE and IN may be .kinema, .gltf, .glb, three.js .json or .bvh.
+--quiet (any command): no progress bar. The bar is drawn on standard error for work longer
+than a second, and only when standard error is a terminal.
 )";
 }
 
@@ -43,6 +47,13 @@ int main(int argc, char** argv)
     }
     const std::string command = args[0];
     args.erase(args.begin());
+    const auto quiet = std::find(args.begin(), args.end(), "--quiet");
+    const bool wantsBar = quiet == args.end() && kinema::cli::stderrIsTerminal();
+    if (quiet != args.end()) args.erase(quiet);
+    kinema::cli::startProgress(command, wantsBar);
+    struct StopBar {
+        ~StopBar() { kinema::cli::stopProgress(); }
+    } stopBar;  // erased before any error message below
     try {
         if (command == "info") return kinema::cli::runInfo(args);
         if (command == "sample") return kinema::cli::runSample(args);
@@ -55,16 +66,22 @@ int main(int argc, char** argv)
         std::cerr << "kinema-cli: unknown command \"" << command << "\"\n" << kHelp;
         return 2;
     } catch (const kinema::cli::UsageError& e) {
+        kinema::cli::stopProgress();
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const kinema::LoadError& e) {
+        kinema::cli::stopProgress();
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const kinema::GltfExportError& e) {
+        kinema::cli::stopProgress();
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const kinema::ImportError& e) {
+        kinema::cli::stopProgress();
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const kinema::IoError& e) {
+        kinema::cli::stopProgress();
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     } catch (const std::exception& e) {
+        kinema::cli::stopProgress();
         std::cerr << "kinema-cli " << command << ": " << e.what() << "\n";
     }
     return 2;

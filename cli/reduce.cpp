@@ -7,6 +7,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
 #include "io/kinema_file.h"
@@ -70,6 +71,7 @@ int runReduce(const std::vector<std::string>& argv)
     assignMissingIds(doc);
     if (auto clip = args.value("clip"); clip && doc.clipIndex(*clip) < 0) throw UsageError("--clip: no clip named \"" + *clip + "\"");
 
+    progress().step("reducing", 0.5, 0.8);
     nlohmann::json tracks = nlohmann::json::array();
     std::size_t before = 0, after = 0;
     for (std::size_t c = 0; c < doc.clips.size(); ++c) {
@@ -90,12 +92,14 @@ int runReduce(const std::vector<std::string>& argv)
         }
     }
     nlohmann::json exportJson = nullptr;
+    progress().step("writing " + out, 0.8, 1);
     if (gltfOut) {
         const GltfExportReport report = exportGltf(doc, out, {});
         exportJson = {{"maxDeviation", report.maxDeviation(false)}, {"maxDeviationDegrees", report.maxDeviation(true)}, {"warnings", report.warnings}};
     } else {
         saveKinema(doc, out);
     }
+    progress().finish();
     if (args.has("json")) {
         std::cout << nlohmann::json({{"output", out}, {"keysBefore", before}, {"keysAfter", after}, {"tracks", tracks}, {"export", exportJson}}).dump(2)
                   << "\n";

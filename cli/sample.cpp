@@ -5,6 +5,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/graph.h"
+#include "cli/progress.h"
 #include "model/evaluate.h"
 
 namespace kinema::cli {
@@ -58,6 +59,7 @@ int runSample(const std::vector<std::string>& argv)
     }
     const std::string& path = args.positional()[0];
     const Document doc = loadAnyDocument(path);
+    progress().finish();  // the rest is quick; the bar goes before the output
     if (auto graph = args.value("graph")) {
         if (args.has("clip")) throw UsageError("sample takes --clip or --graph, not both");
         const nlohmann::json entry = sampleGraphJson(doc, *graph, path, fixedTimes, count);

@@ -11,3 +11,6 @@ add_dependencies(import_cli_test kinema-cli)
 # kinema-cli on inputs made to be bad (docs/IMPORT.md, "Limits").
 kinema_test(bad_input_cli_test SOURCES bad_input_cli_test.cpp LIBS kinema_io)
 add_dependencies(bad_input_cli_test kinema-cli)
+# The progress bar in a pseudo-terminal and in a pipe (cli/progress.h).
+kinema_test(progress_cli_test SOURCES progress_cli_test.cpp LIBS kinema_io)
+add_dependencies(progress_cli_test kinema-cli)
