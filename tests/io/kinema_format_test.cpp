@@ -8,6 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
 
 #include "io/kinema_file.h"
 #include "model/edits.h"
@@ -169,6 +173,41 @@ TEST(KinemaFormat, BadColumnsNameTheirPath)
                 "bad.kinema: clips[0].tracks[4].value: key 1: a zero quaternion is not a rotation");
     expectError([](nlohmann::json& j) { j["clips"][0]["tracks"][4]["in"][2] = true; },
                 "bad.kinema: clips[0].tracks[4].in[2]: expected a number, got a boolean");
+}
+
+TEST(KinemaFormat, Float32TracksComeBackBitForBitInTheirShortForm)
+{
+    // Every finite float pattern class: random bit patterns (denormals, huge, tiny), and the
+    // extremes. Values are float32 values held in doubles, as an import gives them.
+    std::mt19937 rng(4);
+    std::vector<double> values = {1.4e-45f, 1.17549435e-38f, 3.4028235e38f, -0.0f, 0.1f, 1.0f / 3.0f};
+    while (values.size() < 2000) {
+        const std::uint32_t bits = static_cast<std::uint32_t>(rng());
+        float f;
+        std::memcpy(&f, &bits, sizeof f);
+        if (std::isfinite(f)) values.push_back(f);
+    }
+    Document doc = loadKinema(kData + "v2.kinema");
+    Track weights = makeTrack(9, TrackKind::Property);
+    weights.property = ".material.opacity";
+    Curve curve;
+    for (std::size_t k = 0; k < values.size(); ++k)
+        curve.keys.push_back({static_cast<double>(static_cast<float>(k) * 0.25f), values[k], values[k], values[values.size() - 1 - k],
+                              Interpolation::Cubic, TangentMode::Broken});
+    weights.curves[0] = curve;
+    doc = addTrack(doc, 0, weights);
+    const std::string text = toKinemaJson(doc);
+    const nlohmann::json j = nlohmann::json::parse(text);
+    EXPECT_EQ(j["clips"][0]["tracks"][2]["float32"], true);
+    EXPECT_NE(text.find("0.1,"), std::string::npos) << "0.1f is written as 0.1, not 0.10000000149011612";
+    const Document again = parseKinema(text, "f32");
+    const auto& keys = again.clips[0]->tracks[2]->curves[0]->keys;
+    ASSERT_EQ(keys.size(), values.size());
+    std::size_t exact = 0;
+    for (std::size_t k = 0; k < values.size(); ++k)
+        exact += std::memcmp(&keys[k].value, &values[k], sizeof(double)) == 0 && keys[k].outSlope == values[values.size() - 1 - k];
+    EXPECT_EQ(exact, values.size());
+    EXPECT_EQ(again, doc);
 }
 
 TEST(KinemaFormat, NumbersOfEveryJsonKindReadInColumns)
