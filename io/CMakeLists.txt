@@ -31,3 +31,5 @@ configure_file(preview_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/preview_page.cpp 
 target_sources(kinema_io PRIVATE http_server.cpp preview_site.cpp ${CMAKE_CURRENT_BINARY_DIR}/preview_page.cpp)
 set_source_files_properties(preview_site.cpp PROPERTIES COMPILE_DEFINITIONS
   KINEMA_DEFAULT_THREE_DIR="${PROJECT_SOURCE_DIR}/tests/conformance/node_modules/three")
+# The .kinema reader's SAX parse (io/detail/kinema_sax.h).
+target_sources(kinema_io PRIVATE detail/kinema_sax.cpp)

@@ -14,3 +14,6 @@ add_dependencies(bad_input_cli_test kinema-cli)
 # The three.js preview's server and site over real sockets (docs/PREVIEW.md).
 kinema_test(preview_server_test SOURCES preview_server_test.cpp LIBS kinema_io)
 add_dependencies(preview_server_test kinema-cli)
+# The progress bar in a pseudo-terminal and in a pipe (cli/progress.h).
+kinema_test(progress_cli_test SOURCES progress_cli_test.cpp LIBS kinema_io)
+add_dependencies(progress_cli_test kinema-cli)
