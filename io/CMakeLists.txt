@@ -21,3 +21,10 @@ target_sources(kinema_io PRIVATE render_asset.cpp)
 target_sources(kinema_io PRIVATE input_limits.cpp detail/json_limits.cpp)
 # Export warnings from diagnose (docs/EXPORT.md, "Warnings").
 target_sources(kinema_io PRIVATE export_findings.cpp)
+# Subdivision surfaces with OpenSubdiv Far (docs/VIEWPORT.md, "Subdivision"). Found by
+# name: Debian's OpenSubdivConfig.cmake also names static libraries the package lacks.
+find_library(KINEMA_OSD_CPU osdCPU REQUIRED)
+find_path(KINEMA_OSD_INCLUDE opensubdiv/far/primvarRefiner.h REQUIRED)
+target_sources(kinema_io PRIVATE subdivide.cpp detail/osd_refine.cpp)
+target_include_directories(kinema_io SYSTEM PRIVATE ${KINEMA_OSD_INCLUDE})
+target_link_libraries(kinema_io PRIVATE ${KINEMA_OSD_CPU})

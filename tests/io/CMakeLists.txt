@@ -19,6 +19,7 @@ kinema_test(gltf_bad_input_test WHOLE SOURCES gltf_bad_input_test.cpp ${kinema_s
 # GCC 12 reports false maybe-uninitialized warnings in std::regex under ASan.
 target_compile_options(gltf_bad_input_test PRIVATE ${kinema_sanitize} -Wno-maybe-uninitialized)
 target_link_options(gltf_bad_input_test PRIVATE ${kinema_sanitize})
+target_link_libraries(gltf_bad_input_test PRIVATE ${KINEMA_OSD_CPU})  # io/subdivide.cpp
 kinema_test(gltf_uri_test SOURCES gltf_uri_test.cpp LIBS kinema_io)
 # three.js JSON and BVH import (docs/IMPORT.md): hand-computed slopes and keys, bad input.
 kinema_test(three_json_import_test SOURCES three_json_import_test.cpp LIBS kinema_io)
@@ -30,3 +31,5 @@ kinema_test(input_limits_test SOURCES input_limits_test.cpp LIBS kinema_io)
 kinema_test(numbers_test SOURCES numbers_test.cpp LIBS kinema_io)
 # Inputs the fuzzers found (fuzz/regressions, docs/FUZZING.md), under the same sanitizers.
 target_sources(gltf_bad_input_test PRIVATE fuzz_regression_test.cpp)
+# Subdivision with OpenSubdiv (io/subdivide.h): hand-countable faces and vertices, limits.
+kinema_test(subdivide_test SOURCES subdivide_test.cpp LIBS kinema_io)
