@@ -36,6 +36,7 @@ Warnings (problems three.js plays through) go to stderr, or into the JSON with -
 
 const char* kExportHelp = R"(usage: kinema-cli export IN(.kinema|.gltf|.glb) -o OUT(.glb|.gltf|.json) [--mode cubic|linear|step]
            [--fps N] [--tolerance DEG] [--clip NAME] [--format gltf|three-json] [--repair] [--json]
+           [--subdivide LEVEL | --subdivide-all LEVEL]
 
 Writes glTF that three.js plays as Kinema shows it, and reports per track the keys written
 and the largest deviation from the document (units; degrees for rotations).
@@ -48,6 +49,9 @@ and the largest deviation from the document (units; degrees for rotations).
                    what it changed; without it the motion is written as the document plays
                    it, and what diagnose calls an error is a warning naming its repair
   --json           print the report as JSON
+  --subdivide LEVEL      the meshes marked as subdivision cages (extras.kinema.subdivision)
+                   written refined to LEVEL 1..3 with OpenSubdiv (docs/EXPORT.md)
+  --subdivide-all LEVEL  every mesh refined (Loop, unless its mark says catmark)
   --format three-json  the clips as three.js AnimationClip JSON (the default for OUT.json):
                    an array for json.map((c) => THREE.AnimationClip.parse(c)), with the
                    property tracks glTF cannot carry; --mode linear (its default) or step
@@ -138,7 +142,8 @@ int runImport(const std::vector<std::string>& argv)
 
 int runExport(const std::vector<std::string>& argv)
 {
-    Args args(argv, {"output", "mode", "fps", "tolerance", "clip", "format", "graph"}, {"json", "help", "allow-outside-uris", "repair"});
+    Args args(argv, {"output", "mode", "fps", "tolerance", "clip", "format", "graph", "subdivide", "subdivide-all"},
+              {"json", "help", "allow-outside-uris", "repair"});
     if (args.has("help")) {
         std::cout << kExportHelp;
         return 0;
@@ -158,6 +163,13 @@ int runExport(const std::vector<std::string>& argv)
     if (auto fps = args.value("fps")) options.fps = parseNumber(*fps, "fps");
     if (auto tol = args.value("tolerance")) options.toleranceDegrees = parseNumber(*tol, "tolerance");
     if (auto clip = args.value("clip")) options.clip = *clip;
+    if (args.has("subdivide") && args.has("subdivide-all")) throw UsageError("--subdivide and --subdivide-all: give one");
+    for (const char* option : {"subdivide", "subdivide-all"})
+        if (auto level = args.value(option)) {
+            if (level->size() != 1 || (*level)[0] < '0' || (*level)[0] > '3') throw UsageError("--" + std::string(option) + ": \"" + *level + "\" is not a level from 0 to 3");
+            options.subdivideLevel = (*level)[0] - '0';
+            options.subdivideAll = std::string(option) == "subdivide-all";
+        }
     // --format three-json, or an output ending in .json: three.js AnimationClip JSON.
     if (args.value("format") == "three-recipe" || args.has("graph")) {
         if (args.value("format") != "three-recipe" || !args.has("graph"))
@@ -169,8 +181,10 @@ int runExport(const std::vector<std::string>& argv)
     }
     if (auto format = args.value("format"); format && *format != "gltf" && *format != "three-json")
         throw UsageError("--format: \"" + *format + "\" is not gltf, three-json or three-recipe");
-    if (const auto format = args.value("format"); format == "three-json" || (!format && isJsonPath(*args.value("output"))))
+    if (const auto format = args.value("format"); format == "three-json" || (!format && isJsonPath(*args.value("output")))) {
+        if (args.has("subdivide") || args.has("subdivide-all")) throw UsageError("--subdivide is for glTF export; three.js JSON holds clips only");
         return exportThreeJsonCommand(args);
+    }
     LoadOptions load;
     load.allowOutsideUris = args.has("allow-outside-uris");
     load.quiet = args.has("json");

@@ -23,6 +23,7 @@ commands:
   import IN.bvh -o DOC.kinema [--scale S] [--fps F] [--rotations euler|quaternion]   BVH motion capture
   export IN -o OUT.glb|OUT.gltf|OUT.json [--mode cubic|linear|step] [--fps N] [--tolerance DEG]
          [--clip NAME] [--format gltf|three-json] [--json]      glTF, or three.js AnimationClip JSON
+         [--subdivide LEVEL | --subdivide-all LEVEL]           subdivision cages written refined
   export DOC --graph NAME --format three-recipe -o OUT.json    a blend graph as three.js mixer actions
   bake DOC --graph NAME -o OUT.glb [--fps N | --tolerance T]   a blend graph baked to one clip
   sample DOC --graph NAME (--times ... | --n N) --json          Kinema's evaluation of a blend graph

@@ -25,6 +25,6 @@ target_sources(kinema_io PRIVATE export_findings.cpp)
 # name: Debian's OpenSubdivConfig.cmake also names static libraries the package lacks.
 find_library(KINEMA_OSD_CPU osdCPU REQUIRED)
 find_path(KINEMA_OSD_INCLUDE opensubdiv/far/primvarRefiner.h REQUIRED)
-target_sources(kinema_io PRIVATE subdivide.cpp detail/osd_refine.cpp)
+target_sources(kinema_io PRIVATE subdivide.cpp subdivision_mark.cpp detail/osd_refine.cpp detail/gltf_subdivide.cpp)
 target_include_directories(kinema_io SYSTEM PRIVATE ${KINEMA_OSD_INCLUDE})
 target_link_libraries(kinema_io PRIVATE ${KINEMA_OSD_CPU})

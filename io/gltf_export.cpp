@@ -10,6 +10,7 @@
 
 #include "io/atomic_file.h"
 #include "io/detail/gltf_rewrite.h"
+#include "io/detail/gltf_subdivide.h"
 #include "io/detail/node_names.h"
 #include "io/export_findings.h"
 #include "model/clip.h"
@@ -182,6 +183,8 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
     if (options.mode == gltf::ExportMode::Linear && !(options.fps > 0 && options.fps <= 1000))
         throw GltfExportError("--fps must be between 0 and 1000");
     if (!(options.toleranceDegrees > 0)) throw GltfExportError("--tolerance must be greater than 0");
+    if (options.subdivideLevel < 0 || options.subdivideLevel > kMaxSubdivLevel)
+        throw GltfExportError("the subdivision level must be from 0 to " + std::to_string(kMaxSubdivLevel) + ", not " + std::to_string(options.subdivideLevel));
     GltfExportReport report;
     const Scene& scene = *doc.scene;
 
@@ -211,6 +214,18 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
             j["nodes"][i].erase("name");
         else
             j["nodes"][i]["name"] = unique.names[i];
+    }
+
+    if (options.subdivideLevel > 0) {
+        if (doc.source->empty()) {
+            report.warnings.push_back("no mesh to subdivide: the document has no imported meshes");
+        } else {
+            try {
+                gltf::subdivideMeshes(j, bin, doc, {options.subdivideLevel, options.subdivideAll}, report.warnings);
+            } catch (const SubdivError& e) {
+                throw GltfExportError(path + ": " + e.what());
+            }
+        }
     }
 
     // diagnose's errors in what is written: warnings naming the fix (io/export_findings.h).

@@ -29,6 +29,8 @@ struct GltfExportOptions {
     double fps = 30;
     double toleranceDegrees = 0.01;
     std::string clip;  // only this clip; empty: all
+    int subdivideLevel = 0;     // 1..3: the cages (or with subdivideAll every mesh) refined (io/subdivision_mark.h)
+    bool subdivideAll = false;
 };
 
 struct TrackExport {

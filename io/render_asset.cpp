@@ -349,6 +349,7 @@ RenderAsset renderAsset(const SourceAsset& source, const Scene& scene)
                         continue;
                     }
                     mesh.primitives.push_back(primitive(r, prims[k], j, targets));
+                    mesh.primitives.back().index = k;
                 } catch (const std::exception& e) {
                     out.warnings.push_back(who + e.what() + "; not drawn");
                 }

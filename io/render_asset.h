@@ -33,6 +33,7 @@ struct RenderPrimitive {
     std::vector<std::uint32_t> indices;              // triangles
     glm::vec4 baseColor{1.0f};                       // pbrMetallicRoughness.baseColorFactor
     int image = -1;                                  // the base colour texture's image, or -1
+    std::size_t index = 0;                           // its place in the file's mesh.primitives
     std::size_t vertexCount() const { return positions.size() / 3; }
 };
 

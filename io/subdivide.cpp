@@ -245,6 +245,7 @@ RenderPrimitive subdividePrimitive(const RenderPrimitive& prim, int level, Subdi
     RenderPrimitive out;
     out.baseColor = prim.baseColor;
     out.image = prim.image;
+    out.index = prim.index;
     std::unordered_map<long long, std::uint32_t> vertexOf;
     std::vector<int> refinedOf;  // glTF vertex -> refined vertex
     std::vector<std::uint32_t> cornerVertex(r.faceVerts.size());

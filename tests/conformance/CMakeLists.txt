@@ -50,3 +50,7 @@ add_dependencies(conformance_reduce_test kinema-cli)
 # Cubic export is exact: no hemisphere negation of CUBICSPLINE keys (docs/EXPORT.md).
 kinema_test(conformance_cubic_exact_test SOURCES cubic_exact_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
 add_dependencies(conformance_cubic_exact_test kinema-cli)
+# Subdivided export: validator, three.js's mesh counts against the split rules, playback
+# unchanged (docs/EXPORT.md, "Subdivided export").
+kinema_test(conformance_subdivide_export_test SOURCES subdivide_export_test.cpp LIBS kinema_sample_compare)
+add_dependencies(conformance_subdivide_export_test kinema-cli)
