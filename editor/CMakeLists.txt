@@ -60,3 +60,5 @@ target_link_libraries(kinema_editor PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::OpenGLW
 target_compile_definitions(kinema_editor PRIVATE KINEMA_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_editor kinema_warnings)
+# The Properties panel's Subdivision section (docs/VIEWPORT.md, "Subdivision").
+target_sources(kinema_editor PRIVATE subdivision_properties.cpp subdivision_properties.h)

@@ -63,6 +63,14 @@ ExportDialog::ExportDialog(const Document& doc, const QString& suggested, QWidge
     bakeGraph_->setEnabled(!doc.graphs.empty());
     exportClips_->setChecked(true);
 
+    // glTF only: the subdivision cages (or every mesh) written refined (docs/EXPORT.md).
+    subdivide_ = new QComboBox(this);
+    subdivide_->setObjectName(QStringLiteral("exportSubdivide"));
+    subdivide_->addItem(tr("No: meshes as they are"));
+    for (int level = 1; level <= 3; ++level) subdivide_->addItem(tr("Subdivision cages at level %1").arg(level));
+    for (int level = 1; level <= 3; ++level) subdivide_->addItem(tr("Every mesh at level %1").arg(level));
+    subdivide_->setToolTip(tr("Write meshes refined with OpenSubdiv (three.js has no subdivision surfaces)"));
+
     output_ = new QLineEdit(suggested, this);
     output_->setObjectName(QStringLiteral("exportOutput"));
     auto* browse = new QPushButton(tr("Browse…"), this);
@@ -84,6 +92,7 @@ ExportDialog::ExportDialog(const Document& doc, const QString& suggested, QWidge
     form->addRow(tr("Keys"), mode_);
     form->addRow(tr("Frame rate"), fps_);
     form->addRow(tr("Euler fit tolerance"), tolerance_);
+    form->addRow(tr("Subdivide"), subdivide_);
     auto* what = new QHBoxLayout;
     what->addWidget(exportClips_);
     what->addWidget(bakeGraph_);
@@ -140,6 +149,7 @@ void ExportDialog::refresh()
     exportClips_->setEnabled(!recipe);
     fps_->setEnabled(!recipe && (mode_->currentIndex() == 1 || bakeGraph_->isChecked()));
     tolerance_->setEnabled(!recipe && mode_->currentIndex() == 0);
+    subdivide_->setEnabled(format == ExportFormat::Glb || format == ExportFormat::Gltf);
     clips_->setEnabled(exportClips_->isChecked());
     graph_->setEnabled(bakeGraph_->isChecked());
     QString why;
@@ -195,6 +205,10 @@ ExportRequest ExportDialog::request() const
             else all = false;
         }
         if (all) r.clips.clear();  // every clip, in document order
+    }
+    if (subdivide_->isEnabled() && subdivide_->currentIndex() > 0) {
+        r.subdivideLevel = (subdivide_->currentIndex() - 1) % 3 + 1;
+        r.subdivideAll = subdivide_->currentIndex() > 3;
     }
     r.output = output_->text().trimmed();
     return r;

@@ -41,6 +41,7 @@ public:
     QRadioButton* bakeGraphButton() const { return bakeGraph_; }
     QComboBox* graphBox() const { return graph_; }
     QLineEdit* outputField() const { return output_; }
+    QComboBox* subdivideBox() const { return subdivide_; }  // 0: no; 1..3: cages at level; 4..6: every mesh at level - 3
     QLabel* findingsLabel() const { return findings_; }
 
     void accept() override;
@@ -58,6 +59,7 @@ private:
     QRadioButton* bakeGraph_ = nullptr;
     QListWidget* clips_ = nullptr;
     QComboBox* graph_ = nullptr;
+    QComboBox* subdivide_ = nullptr;
     QLineEdit* output_ = nullptr;
     QLabel* why_ = nullptr;
     QLabel* findings_ = nullptr;

@@ -89,6 +89,8 @@ ExportOutcome runExport(const Document& doc, const ExportRequest& request, const
                 o.mode = request.mode;
                 o.fps = request.fps;
                 o.toleranceDegrees = request.toleranceDegrees;
+                o.subdivideLevel = request.subdivideLevel;
+                o.subdivideAll = request.subdivideAll;
                 report = exportGltf(exported, staged, o);
             }
             outcome.report = bakeReport + exportReportText(report, request.output.toStdString());

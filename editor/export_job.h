@@ -23,6 +23,8 @@ struct ExportRequest {
     std::vector<std::string> clips;  // the clips to export by name; empty: all
     std::string graph;               // not empty: bake this graph (glTF, three.js JSON) or write its recipe
     BakeOptions bake;                // for a baked graph
+    int subdivideLevel = 0;          // glTF: cages (or with subdivideAll every mesh) refined to this level
+    bool subdivideAll = false;
     QString output;
 };
 

@@ -17,6 +17,7 @@
 #include "editor/graph_node_properties.h"
 #include "editor/number_field.h"
 #include "editor/outliner_edits.h"
+#include "editor/subdivision_properties.h"
 #include "model/repair_plan.h"
 #include "model/rotation.h"
 
@@ -70,6 +71,9 @@ PropertiesPanel::PropertiesPanel(DocumentModel& model, QWidget* parent) : QWidge
     status_->setWordWrap(true);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(nodeGroup_);
+    auto* subdivision = new SubdivisionProperties(model_, this);  // the active node's mesh
+    connect(subdivision, &SubdivisionProperties::edited, this, &PropertiesPanel::edited);
+    layout->addWidget(subdivision);
     layout->addWidget(clipGroup_);
     graphNode_ = new GraphNodeProperties(model_, this);
     connect(graphNode_, &GraphNodeProperties::edited, this, &PropertiesPanel::edited);

@@ -16,6 +16,7 @@
 
 #include "editor/document_model.h"
 #include "editor/viewport_shaders.h"
+#include "io/subdivision_mark.h"
 
 namespace kinema::editor {
 
@@ -116,7 +117,8 @@ void Viewport::refreshAsset()
     const Document& doc = model_.document();
     assetSource_ = doc.source;
     assetScene_ = doc.scene;
-    asset_ = std::make_shared<RenderAsset>(renderAsset(*doc.source, *doc.scene));
+    // Meshes marked as subdivision cages drawn refined to their preview level (docs/VIEWPORT.md).
+    asset_ = std::make_shared<RenderAsset>(subdivideAsset(renderAsset(*doc.source, *doc.scene), subdivisionMarks(*doc.source), {}));
     assetUploaded_ = false;
     // What cannot be drawn is said once, in the status bar (each names the object).
     if (!asset_->warnings.empty()) {

@@ -58,6 +58,20 @@ SubdivisionMarks subdivisionMarks(const SourceAsset& source)
     return out;
 }
 
+std::vector<int> meshesOfNodes(const SourceAsset& source)
+{
+    std::vector<int> out;
+    if (source.empty()) return out;
+    const json j = json::parse(source.gltfJson, nullptr, false);
+    if (!j.is_object() || !j.contains("nodes") || !j["nodes"].is_array()) return out;
+    const std::size_t meshes = j.contains("meshes") && j["meshes"].is_array() ? j["meshes"].size() : 0;
+    for (const json& n : j["nodes"]) {
+        const long mesh = n.is_object() && n.contains("mesh") && n["mesh"].is_number_integer() ? n["mesh"].get<long>() : -1;
+        out.push_back(mesh >= 0 && static_cast<std::size_t>(mesh) < meshes ? static_cast<int>(mesh) : -1);
+    }
+    return out;
+}
+
 SourceAsset withSubdivisionMark(const SourceAsset& source, int mesh, std::optional<SubdivisionMark> mark)
 {
     json j = json::parse(source.gltfJson, nullptr, false);

@@ -28,6 +28,9 @@ struct SubdivisionMarks {
 
 SubdivisionMarks subdivisionMarks(const SourceAsset& source);
 
+// The mesh of each of the file's nodes (node i is scene node i), -1 for none.
+std::vector<int> meshesOfNodes(const SourceAsset& source);
+
 // The source with mesh `mesh`'s mark set (or removed, for nullopt); the rest of the JSON
 // unchanged. Throws std::invalid_argument for a mesh that does not exist or a bad level.
 SourceAsset withSubdivisionMark(const SourceAsset& source, int mesh, std::optional<SubdivisionMark> mark);

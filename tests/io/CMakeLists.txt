@@ -33,3 +33,4 @@ kinema_test(numbers_test SOURCES numbers_test.cpp LIBS kinema_io)
 target_sources(gltf_bad_input_test PRIVATE fuzz_regression_test.cpp)
 # Subdivision with OpenSubdiv (io/subdivide.h): hand-countable faces and vertices, limits.
 kinema_test(subdivide_test SOURCES subdivide_test.cpp LIBS kinema_io)
+kinema_test(subdivision_mark_test SOURCES subdivision_mark_test.cpp LIBS kinema_io nlohmann_json::nlohmann_json)
