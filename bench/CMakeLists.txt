@@ -19,6 +19,10 @@ add_executable(kinema-bench
 target_link_libraries(kinema-bench PRIVATE kinema_bench_fixtures kinema_model kinema_graph kinema_io
   benchmark::benchmark benchmark::benchmark_main kinema_warnings)
 
+# Subdivision (io/subdivide.h) of shared/assets meshes at levels 1..3.
+target_sources(kinema-bench PRIVATE subdivide.cpp)
+target_compile_definitions(kinema-bench PRIVATE KINEMA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
 # Writes the glTF throughput fixture for bench/gltf_side_by_side.sh (three.js parses it).
 add_executable(kinema-gltf-fixture make_gltf_fixture.cpp)
 target_link_libraries(kinema-gltf-fixture PRIVATE kinema_bench_fixtures kinema_warnings)
