@@ -1,10 +1,14 @@
 // The Export dialog shows what diagnose calls an error in the clips chosen, with its repair,
 // before anything is exported; only for the clips that are checked.
 #include <QLabel>
+#include <QComboBox>
 #include <QListWidget>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include "editor/export_dialog.h"
+#include "io/document_file.h"
+#include "io/render_asset.h"
 #include "tests/model/repair_docs.h"
 
 using namespace kinema;
@@ -38,6 +42,37 @@ private slots:
         dialog.clipList()->item(0)->setCheckState(Qt::Unchecked);  // only "calm": nothing to say
         QVERIFY(dialog.findingsLabel()->text().isEmpty());
         QVERIFY(dialog.findingsLabel()->isHidden());
+    }
+
+    // Subdivide: the choice reaches the request (glTF only) and the export job writes the
+    // refined mesh (Loop: 4 triangles per cage triangle per level).
+    void subdivideOptionWritesTheRefinedMesh()
+    {
+        const Document doc = openDocumentFile(KINEMA_SHARED_DIR "/assets/khronos-samples/rigged_figure.glb").doc;
+        QTemporaryDir dir;
+        ExportDialog dialog(doc, dir.filePath(QStringLiteral("rig.glb")));
+        QCOMPARE(dialog.subdivideBox()->count(), 7);
+        dialog.subdivideBox()->setCurrentIndex(5);  // every mesh at level 2
+        ExportRequest r = dialog.request();
+        QCOMPARE(r.subdivideLevel, 2);
+        QVERIFY(r.subdivideAll);
+        dialog.subdivideBox()->setCurrentIndex(1);  // cages at level 1
+        QCOMPARE(dialog.request().subdivideLevel, 1);
+        QVERIFY(!dialog.request().subdivideAll);
+        dialog.formatBox()->setCurrentIndex(2);  // three.js clip JSON: clips only
+        QVERIFY(!dialog.subdivideBox()->isEnabled());
+        QCOMPARE(dialog.request().subdivideLevel, 0);
+
+        r.format = ExportFormat::Glb;
+        r.subdivideLevel = 1;
+        r.subdivideAll = true;
+        r.output = dir.filePath(QStringLiteral("rig.glb"));
+        const std::atomic<bool> cancelled{false};
+        runExport(doc, r, cancelled);
+        const Document out = openDocumentFile(r.output.toStdString()).doc;
+        const RenderAsset cage = renderAsset(*doc.source, *doc.scene), refined = renderAsset(*out.source, *out.scene);
+        QCOMPARE(refined.meshes[0].primitives[0].indices.size(), 4 * cage.meshes[0].primitives[0].indices.size());
+        QCOMPARE(refined.skins.size(), cage.skins.size());
     }
 };
 
