@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <set>
@@ -262,6 +263,46 @@ TEST(Subdivide, RefusesBadLevelsShapesAndSizes)
         EXPECT_NE(std::string(e.what()).find("4480000 triangles"), std::string::npos) << e.what();
     }
     EXPECT_NO_THROW(subdividePrimitive(big, 0, SubdivScheme::Loop));
+}
+
+// Triangle soups over a few vertices: non-manifold edges (3+ triangles), flipped windings,
+// repeated and degenerate triangles. Refinement must not crash, and what it gives must be
+// finite with every index in range and weights summing to 1. 40 soups by default (well
+// under a second); KINEMA_STRESS=1 runs 1,000.
+TEST(Subdivide, TriangleSoupsNeverCrash)
+{
+    const int soups = std::getenv("KINEMA_STRESS") ? 1000 : 40;
+    unsigned state = 12345;
+    auto next = [&state](unsigned n) {
+        state = state * 1103515245u + 12345u;
+        return (state >> 16) % n;
+    };
+    for (int s = 0; s < soups; ++s) {
+        RenderPrimitive p;
+        const unsigned vertices = 3 + next(8);
+        for (unsigned v = 0; v < vertices; ++v) {
+            p.positions.insert(p.positions.end(), {static_cast<float>(next(5)), static_cast<float>(next(5)), static_cast<float>(next(5))});
+            p.normals.insert(p.normals.end(), {0, 1, 0});
+            p.uvs.insert(p.uvs.end(), {static_cast<float>(next(3)), static_cast<float>(next(3))});
+            p.joints.insert(p.joints.end(), {static_cast<float>(next(6)), static_cast<float>(next(6)), 0, 0});
+            p.weights.insert(p.weights.end(), {0.75f, 0.25f, 0, 0});
+        }
+        const unsigned triangles = 1 + next(12);
+        for (unsigned t = 0; t < 3 * triangles; ++t) p.indices.push_back(next(vertices));
+        for (SubdivScheme scheme : {SubdivScheme::Loop, SubdivScheme::Catmark})
+            for (int level = 1; level <= 2; ++level) {
+                RenderPrimitive r;
+                try {
+                    r = subdividePrimitive(p, level, scheme);
+                } catch (const SubdivError&) {
+                    continue;  // refused with a message: allowed
+                }
+                for (float f : r.positions) ASSERT_TRUE(std::isfinite(f)) << s;
+                for (std::uint32_t i : r.indices) ASSERT_LT(i, r.vertexCount()) << s;
+                for (std::size_t v = 0; v < r.vertexCount() && !r.weights.empty(); ++v)
+                    ASSERT_NEAR(r.weights[4 * v] + r.weights[4 * v + 1] + r.weights[4 * v + 2] + r.weights[4 * v + 3], 1.0f, 1e-5f) << s;
+            }
+    }
 }
 
 }  // namespace
