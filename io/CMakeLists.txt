@@ -33,3 +33,10 @@ set_source_files_properties(preview_site.cpp PROPERTIES COMPILE_DEFINITIONS
   KINEMA_DEFAULT_THREE_DIR="${PROJECT_SOURCE_DIR}/tests/conformance/node_modules/three")
 # The .kinema reader's SAX parse (io/detail/kinema_sax.h).
 target_sources(kinema_io PRIVATE detail/kinema_sax.cpp)
+# Subdivision surfaces with OpenSubdiv Far (docs/VIEWPORT.md, "Subdivision"). Found by
+# name: Debian's OpenSubdivConfig.cmake also names static libraries the package lacks.
+find_library(KINEMA_OSD_CPU osdCPU REQUIRED)
+find_path(KINEMA_OSD_INCLUDE opensubdiv/far/primvarRefiner.h REQUIRED)
+target_sources(kinema_io PRIVATE subdivide.cpp subdivision_mark.cpp detail/osd_refine.cpp detail/gltf_subdivide.cpp)
+target_include_directories(kinema_io SYSTEM PRIVATE ${KINEMA_OSD_INCLUDE})
+target_link_libraries(kinema_io PRIVATE ${KINEMA_OSD_CPU})

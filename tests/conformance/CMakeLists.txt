@@ -58,3 +58,7 @@ add_test(NAME conformance_preview_browser_test
     --source ${PROJECT_SOURCE_DIR} --shared ${KINEMA_SHARED_DIR}
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(conformance_preview_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+# Subdivided export: validator, three.js's mesh counts against the split rules, playback
+# unchanged (docs/EXPORT.md, "Subdivided export").
+kinema_test(conformance_subdivide_export_test SOURCES subdivide_export_test.cpp LIBS kinema_sample_compare)
+add_dependencies(conformance_subdivide_export_test kinema-cli)

@@ -19,6 +19,7 @@ kinema_test(gltf_bad_input_test WHOLE SOURCES gltf_bad_input_test.cpp ${kinema_s
 # GCC 12 reports false maybe-uninitialized warnings in std::regex under ASan.
 target_compile_options(gltf_bad_input_test PRIVATE ${kinema_sanitize} -Wno-maybe-uninitialized)
 target_link_options(gltf_bad_input_test PRIVATE ${kinema_sanitize})
+target_link_libraries(gltf_bad_input_test PRIVATE ${KINEMA_OSD_CPU})  # io/subdivide.cpp
 kinema_test(gltf_uri_test SOURCES gltf_uri_test.cpp LIBS kinema_io)
 # three.js JSON and BVH import (docs/IMPORT.md): hand-computed slopes and keys, bad input.
 kinema_test(three_json_import_test SOURCES three_json_import_test.cpp LIBS kinema_io)
@@ -32,3 +33,6 @@ kinema_test(numbers_test SOURCES numbers_test.cpp LIBS kinema_io)
 target_sources(gltf_bad_input_test PRIVATE fuzz_regression_test.cpp)
 # .kinema versions 1-4: hand-written files in tests/data/kinema, format 4's key columns.
 kinema_test(kinema_format_test SOURCES kinema_format_test.cpp LIBS kinema_io)
+# Subdivision with OpenSubdiv (io/subdivide.h): hand-countable faces and vertices, limits.
+kinema_test(subdivide_test SOURCES subdivide_test.cpp LIBS kinema_io)
+kinema_test(subdivision_mark_test SOURCES subdivision_mark_test.cpp LIBS kinema_io nlohmann_json::nlohmann_json)
