@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <numbers>
 
 #include "graph/validate_graph.h"
@@ -10,6 +12,26 @@
 namespace kinema {
 
 namespace {
+
+std::string number(double v)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
+// "3,600,000,001" for a message; beyond what a double holds exactly, "3.6e+15".
+std::string keyCount(double n)
+{
+    if (!(n < 1e15)) return number(n);
+    const std::string digits = std::to_string(static_cast<long long>(n));
+    std::string grouped;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) grouped += ',';
+        grouped += digits[i];
+    }
+    return grouped;
+}
 
 enum class Kind : unsigned char { Translation, Rotation, Scale, Weights };
 
@@ -232,7 +254,13 @@ BakeResult bakeGraph(const GraphEvaluator& g, const BakeOptions& given)
     };
     // Linear: the frame grid. Cubic: a 10 fps grid refined where it misses the tolerance.
     const double rate = cubic ? 10.0 : options.fps;
-    const auto frames = static_cast<std::size_t>(std::ceil(duration * rate - 1e-9));
+    // Checked as a double first: a duration of 1e300 s has no size_t frame count.
+    const double frameCount = std::ceil(duration * rate - 1e-9) + 1;  // and the end key
+    if (!(frameCount <= static_cast<double>(options.maxKeys)))
+        throw GraphError("bake: " + keyCount(frameCount) + " keys (" + number(duration) + " s at " + number(rate) +
+                         " fps) are more than the " + keyCount(static_cast<double>(options.maxKeys)) +
+                         " a bake makes; shorten the duration" + (cubic ? std::string() : " or lower the fps"));
+    const auto frames = static_cast<std::size_t>(frameCount) - 1;
     for (std::size_t i = 0; i < frames; ++i) keys.push_back(key(static_cast<double>(i) / rate));
     keys.push_back(key(duration));
     if (cubic) {
@@ -250,6 +278,10 @@ BakeResult bakeGraph(const GraphEvaluator& g, const BakeOptions& given)
                         break;
                     }
             }
+            if (refined.size() + pending.size() > options.maxKeys)
+                throw GraphError("bake: the tolerance " + number(options.tolerance) + " needs more than " +
+                                 keyCount(static_cast<double>(options.maxKeys)) + " keys over " + number(duration) +
+                                 " s; raise the tolerance or shorten the duration");
             if (fits) {
                 refined.push_back(b);
                 pending.pop_back();

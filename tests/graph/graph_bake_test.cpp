@@ -79,5 +79,56 @@ TEST(GraphBake, BadOptionsAreRefused)
     EXPECT_THROW(bakeGraph(e, options), GraphError);
 }
 
+// A bake makes at most options.maxKeys keys per track: one that would need more is refused
+// with the count, before it allocates (hand counts: 1e6 s at 1000 fps is 1e9 frames + 1).
+TEST(GraphBake, AHugeBakeIsRefusedBeforeItAllocates)
+{
+    const Document doc = handDoc();
+    Build b;
+    const GraphEvaluator e(doc, b.out(b.clip("ramp")));
+    BakeOptions options;
+    options.fps = 1000;
+    options.duration = 1e6;
+    try {
+        bakeGraph(e, options);
+        FAIL() << "baked a billion frames";
+    } catch (const GraphError& err) {
+        EXPECT_STREQ(err.what(), "bake: 1,000,000,001 keys (1e+06 s at 1000 fps) are more than the 1,000,000 a bake "
+                                 "makes; shorten the duration or lower the fps");
+    }
+    options.duration = 1e300;  // no size_t holds its frame count
+    EXPECT_THROW(bakeGraph(e, options), GraphError);
+    options.fps = 1e300;
+    options.duration = 10;
+    EXPECT_THROW(bakeGraph(e, options), GraphError);
+
+    // The limit is exact: 2 s at 10 fps is 21 keys (0, 0.1, ..., 2).
+    options.fps = 10;
+    options.duration = 2;
+    options.maxKeys = 21;
+    EXPECT_EQ(bakeGraph(e, options).keys, 21u);
+    options.maxKeys = 20;
+    EXPECT_THROW(bakeGraph(e, options), GraphError);
+
+    // Cubic: the 10 fps grid of a long duration, and a refinement that would pass the cap.
+    options.mode = BakeOptions::Mode::Cubic;
+    options.maxKeys = kDefaultBakeMaxKeys;
+    options.duration = 1e6;  // 10,000,001 grid keys
+    EXPECT_THROW(bakeGraph(e, options), GraphError);
+    // A warped crossfade is quadratic in t; no cubic meets 1e-300 (floats round), so every
+    // segment halves down to 1 ms: about 2,000 keys over 2 s.
+    Build w;
+    const GraphEvaluator warped(doc, w.out(w.timed(0, 1, true, w.clip("ramp"), w.clip("slow"))));
+    options.duration = 2;
+    options.tolerance = 1e-300;
+    options.maxKeys = 100;
+    try {
+        bakeGraph(warped, options);
+        FAIL() << "refined past the cap";
+    } catch (const GraphError& err) {
+        EXPECT_NE(std::string(err.what()).find("needs more than 100 keys over 2 s; raise the tolerance"), std::string::npos) << err.what();
+    }
+}
+
 }  // namespace
 }  // namespace kinema
