@@ -1,11 +1,13 @@
 #include "io/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 namespace kinema {
@@ -22,11 +24,51 @@ std::string folderOf(const std::string& path)
     if (slash == std::string::npos) return ".";
     return slash == 0 ? "/" : path.substr(0, slash);
 }
+std::string fileNameOf(const std::string& path)
+{
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// "<name>.tmp-<pid>-<n>" -> pid, or 0 when `entry` is not a temporary file of `name`.
+pid_t temporaryOwner(const std::string& entry, const std::string& name)
+{
+    const std::string prefix = name + ".tmp-";
+    if (entry.size() <= prefix.size() || entry.compare(0, prefix.size(), prefix) != 0) return 0;
+    std::size_t i = prefix.size();
+    long long pid = 0;
+    for (; i < entry.size() && entry[i] >= '0' && entry[i] <= '9' && pid < (1LL << 40); ++i) pid = pid * 10 + (entry[i] - '0');
+    if (i == prefix.size() || i >= entry.size() || entry[i] != '-' || pid <= 0 || pid > (1LL << 31)) return 0;
+    for (++i; i < entry.size(); ++i)
+        if (entry[i] < '0' || entry[i] > '9') return 0;
+    return entry.back() == '-' ? 0 : static_cast<pid_t>(pid);
+}
+
+// A save killed between creating its temporary file and the rename leaves the file behind
+// (nothing runs on SIGKILL or a power cut). The next save of the same target removes those
+// whose process is gone: kill(pid, 0) says ESRCH. A live owner's (another Kinema saving the
+// same file, or this process's other threads) is left alone. Best effort: errors are ignored.
+void removeStaleTemporaries(const std::string& path)
+{
+    namespace fs = std::filesystem;
+    const std::string name = fileNameOf(path);
+    std::error_code error;
+    fs::directory_iterator it(folderOf(path), error), end;
+    for (; !error && it != end; it.increment(error)) {
+        const std::string entry = it->path().filename().string();
+        const pid_t owner = temporaryOwner(entry, name);
+        if (owner == 0 || owner == ::getpid()) continue;
+        if (::kill(owner, 0) == 0 || errno != ESRCH) continue;
+        std::error_code ignored;
+        fs::remove(it->path(), ignored);
+    }
+}
 }  // namespace
 
 void writeFileAtomically(const std::string& path, std::string_view data)
 {
     static std::atomic<unsigned> counter{0};
+    removeStaleTemporaries(path);
     const std::string temp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) throw IoError(systemError(temp, "cannot create the temporary file"));

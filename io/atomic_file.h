@@ -12,6 +12,9 @@ struct IoError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// The temporary file is "<path>.tmp-<pid>-<n>". A save killed before its rename (SIGKILL,
+// power cut) leaves one behind; every save first removes those of `path` whose process no
+// longer exists, so they never pile up (docs/RELIABILITY.md).
 // Throws IoError naming the file and the system's reason; the target is then untouched.
 void writeFileAtomically(const std::string& path, std::string_view data);
 

@@ -1,6 +1,8 @@
 kinema_test(kinema_file_test SOURCES kinema_file_test.cpp LIBS kinema_io)
 kinema_test(kinema_graphs_test SOURCES kinema_graphs_test.cpp LIBS kinema_io)
 kinema_test(atomic_file_test SOURCES atomic_file_test.cpp LIBS kinema_io)
+# Never lose work: saves killed with SIGKILL at random moments (docs/RELIABILITY.md).
+kinema_test(save_kill_test SOURCES save_kill_test.cpp LIBS kinema_io)
 
 # The validator's test files through import, with AddressSanitizer and UBSan: model/ and
 # io/ are compiled again with the sanitizers into this one executable.

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <set>
 
 #include "io/atomic_file.h"
 
@@ -69,6 +72,52 @@ TEST(AtomicFile, MissingFolder)
         EXPECT_NE(std::string(e.what()).find("/nonexistent-folder/doc.kinema.tmp-"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos) << e.what();
     }
+}
+
+std::set<std::string> namesIn(const fs::path& dir)
+{
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+    return names;
+}
+
+void touch(const fs::path& p) { std::ofstream(p) << "half a document"; }
+
+// A pid that belonged to a process a moment ago and now to none (a child that exited and
+// was reaped; pids are not reused at once).
+pid_t deadPid()
+{
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    return child;
+}
+
+// What a save killed before its rename leaves behind is removed by the next save of the
+// same file; a live process's temporary, another file's and look-alike names stay.
+TEST(AtomicFile, TheNextSaveRemovesTheTemporaryOfAKilledSave)
+{
+    const fs::path dir = freshDir("atomic_stale");
+    const std::string path = (dir / "doc.kinema").string();
+    const std::string dead = std::to_string(deadPid());
+    const std::string live = std::to_string(::getppid());  // the test runner: alive
+    const std::set<std::string> kept = {
+        "doc.kinema.tmp-" + live + "-0",     // a live process may be saving right now
+        "other.kinema.tmp-" + dead + "-0",   // another file's
+        "doc.kinema.tmp-" + dead + "-x",     // not the pattern
+        "doc.kinema.tmp-" + dead + "-",      // not the pattern
+        "doc.kinema.tmp-" + dead,            // not the pattern
+        "xdoc.kinema.tmp-" + dead + "-0",    // another file's
+        "doc.kinema.tmp-" + dead + "-0.bak", // not the pattern
+    };
+    for (const auto& name : kept) touch(dir / name);
+    touch(dir / ("doc.kinema.tmp-" + dead + "-0"));
+    touch(dir / ("doc.kinema.tmp-" + dead + "-17"));
+    writeFileAtomically(path, "saved");
+    std::set<std::string> expected = kept;
+    expected.insert("doc.kinema");
+    EXPECT_EQ(namesIn(dir), expected);
+    EXPECT_EQ(readFile(path), "saved");
 }
 
 }  // namespace
