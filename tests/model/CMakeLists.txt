@@ -3,3 +3,7 @@ foreach(unit cow curve tangents quat_curve rotation scene track clip evaluate ed
     blend_graph_edits ids import_clips playback worker_pool reduce)
   kinema_test(${unit}_test SOURCES ${unit}_test.cpp LIBS kinema_model)
 endforeach()
+# Random documents and edits for the property tests (random_edits.h).
+target_sources(history_test PRIVATE random_edits.cpp)
+# Never lose work: random edits, undo, redo and goTo at scale (docs/RELIABILITY.md).
+kinema_test(edit_property_test SOURCES edit_property_test.cpp random_edits.cpp LIBS kinema_model)
