@@ -63,7 +63,14 @@ public:
         while (bin_.size() % 4) bin_.push_back('\0');
         json& views = array("bufferViews");
         views.push_back({{"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", data.size() * sizeof(float)}});
-        bin_.append(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(float));
+        // -0 written as +0: the same number in every formula three.js applies, but a
+        // different bit pattern would make a re-export of the file differ from the file
+        // (a -0 key value read back evaluates to +0), and import, export, import would not be
+        // a fixed point (tests/conformance/fixed_point_test.cpp).
+        for (float v : data) {
+            const float canonical = v + 0.0f;
+            bin_.append(reinterpret_cast<const char*>(&canonical), sizeof canonical);
+        }
         json accessor = {{"bufferView", views.size() - 1}, {"componentType", kFloat}, {"count", count}, {"type", type}};
         if (bounds && !data.empty()) {
             const auto [lo, hi] = std::minmax_element(data.begin(), data.end());
@@ -197,7 +204,10 @@ GltfExportReport exportGltf(const Document& doc, const std::string& path, const 
         j = std::move(base.json);
         bin = std::move(base.bin);
         report.warnings = std::move(base.warnings);
-        if (!j.contains("nodes") || j["nodes"].size() != scene.nodes.size())
+        // A file without nodes (a mesh library, the validator's asset tests) is fine with a
+        // scene of none.
+        const std::size_t fileNodes = j.contains("nodes") && j["nodes"].is_array() ? j["nodes"].size() : 0;
+        if (fileNodes != scene.nodes.size())
             throw GltfExportError(path + ": the document's nodes no longer match the imported file's");
     } else {
         j = freshScene(scene);

@@ -50,3 +50,6 @@ add_dependencies(conformance_reduce_test kinema-cli)
 # Cubic export is exact: no hemisphere negation of CUBICSPLINE keys (docs/EXPORT.md).
 kinema_test(conformance_cubic_exact_test SOURCES cubic_exact_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
 add_dependencies(conformance_cubic_exact_test kinema-cli)
+# Import, export, import is a fixed point for every asset in ../shared/assets, and three.js
+# plays both exports the same (docs/RELIABILITY.md).
+kinema_test(conformance_fixed_point_test SOURCES fixed_point_test.cpp LIBS kinema_conformance_support kinema_io kinema_model nlohmann_json::nlohmann_json)

@@ -22,6 +22,8 @@ kinema_test(gltf_bad_input_test WHOLE SOURCES gltf_bad_input_test.cpp ${kinema_s
 target_compile_options(gltf_bad_input_test PRIVATE ${kinema_sanitize} -Wno-maybe-uninitialized)
 target_link_options(gltf_bad_input_test PRIVATE ${kinema_sanitize})
 kinema_test(gltf_uri_test SOURCES gltf_uri_test.cpp LIBS kinema_io)
+# Export details the import-export fixed-point test found (docs/RELIABILITY.md).
+kinema_test(gltf_export_test SOURCES gltf_export_test.cpp LIBS kinema_io)
 # three.js JSON and BVH import (docs/IMPORT.md): hand-computed slopes and keys, bad input.
 kinema_test(three_json_import_test SOURCES three_json_import_test.cpp LIBS kinema_io)
 kinema_test(bvh_import_test SOURCES bvh_import_test.cpp LIBS kinema_io)
