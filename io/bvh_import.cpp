@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -101,7 +102,19 @@ BvhImport importBvhText(const std::string& text, const std::string& name, const 
     if (options.fps) {
         times.clear();
         const double step = 1.0 / *options.fps;
-        const auto count = static_cast<std::size_t>(std::floor(duration / step + 1e-9));
+        // Checked as a double before it becomes a count: "Frame Time: 1e30" resampled at 24
+        // fps asks for 2.4e31 keys (a size_t cannot hold it, and no memory could). The
+        // file's own frames cost what it holds; resampling makes at most a million keys a
+        // channel, or as many as the file has frames.
+        const double wanted = std::floor(duration / step + 1e-9);
+        const double most = std::max(1e6, static_cast<double>(frames));
+        if (!(wanted <= most)) {
+            char message[160];
+            std::snprintf(message, sizeof message, ": --fps %g over the file's %g s would make %.3g keys a channel, more than the %.0f Kinema makes; lower --fps or check the Frame Time",
+                          *options.fps, duration, wanted + 1, most);
+            throw ImportError(name + message);
+        }
+        const auto count = static_cast<std::size_t>(wanted);
         for (std::size_t k = 0; k <= count; ++k) times.push_back(static_cast<double>(k) * step);
         if (duration - times.back() > 1e-9) times.push_back(duration);
     }

@@ -115,6 +115,30 @@ TEST(BvhImportBadInput, ClaimedFramesAreNotAllocated)
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
 }
 
+// --fps resampling a huge Frame Time: refused with the count before anything is allocated
+// (1e30 s at 24 fps is 2.4e31 keys; the cast of that to size_t was undefined and the
+// allocation impossible). Resampling up to a million keys a channel still works.
+TEST(BvhImportBadInput, ResamplingAHugeDurationIsRefused)
+{
+    const std::string text = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n}\n"
+                             "MOTION\nFrames: 2\nFrame Time: 1e30\n0 0 0\n1 2 3\n";
+    BvhImportOptions options;
+    options.fps = 24;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        importBvhText(text, "huge.bvh", options);
+        FAIL() << "resampled 1e30 s";
+    } catch (const ImportError& e) {
+        EXPECT_STREQ(e.what(), "huge.bvh: --fps 24 over the file's 1e+30 s would make 2.4e+31 keys a channel, more than the "
+                               "1000000 Kinema makes; lower --fps or check the Frame Time");
+    }
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+    // 2 frames 10 s apart at 24 fps: keys at k / 24 for k = 0..240, 241 by hand.
+    const std::string fine = replaced(text, "Frame Time: 1e30", "Frame Time: 10");
+    const auto r = importBvhText(fine, "fine.bvh", options);
+    EXPECT_EQ(r.doc.clips.at(0)->tracks.at(0)->curves.at(0)->keys.size(), 241u);
+}
+
 // 20,000 nested joints: read with an explicit stack (no recursion), one node each.
 TEST(BvhImportBadInput, DeepHierarchyIsIterative)
 {
