@@ -14,7 +14,7 @@ target_sources(kinema_io PRIVATE three_recipe.cpp)
 # three.js JSON import (AnimationClip JSON, ObjectLoader files) and BVH import (docs/IMPORT.md).
 target_sources(kinema_io PRIVATE three_json_import.cpp bvh_import.cpp
   detail/matrix_decompose.cpp detail/three_track_name.cpp detail/three_cubic.cpp detail/three_bind.cpp
-  detail/three_clip.cpp detail/three_object.cpp detail/bvh_parse.cpp)
+  detail/three_clip.cpp detail/three_object.cpp detail/bvh_parse.cpp detail/utf8.cpp)
 # What the viewport draws of an imported glTF (docs/VIEWPORT.md).
 target_sources(kinema_io PRIVATE render_asset.cpp)
 # Limits checked before any parser sees an input (docs/IMPORT.md, "Limits").

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/detail/bvh_parse.h"
+#include "io/detail/utf8.h"
 #include "io/gltf_import.h"
 #include "model/ids.h"
 #include "model/tangents.h"
@@ -125,7 +126,7 @@ BvhImport importBvhText(const std::string& text, const std::string& name, const 
         return linearCurve(times, v);
     };
     Clip clip;
-    clip.name = stem(name);
+    clip.name = detail::validUtf8(stem(name));  // a file name need not be UTF-8
     clip.duration = duration;
     clip.fps = options.fps ? *options.fps : 1.0 / file.frameTime;
     constexpr double kDeg = std::numbers::pi / 180.0;

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "io/detail/utf8.h"
 #include "io/gltf_import.h"
 
 namespace kinema::detail {
@@ -37,8 +38,10 @@ public:
 
     [[noreturn]] void fail(std::size_t line, const std::string& what) const
     {
-        throw ImportError(name_ + ": line " + std::to_string(line) + ": " + what);
+        // The words quoted from the file may not be UTF-8; the message goes into JSON reports.
+        throw ImportError(name_ + ": line " + std::to_string(line) + ": " + validUtf8(what));
     }
+    const std::string& source() const { return name_; }
 
     // The next line with something on it; false at the end of the file.
     bool next(std::vector<std::string_view>& out)
@@ -108,7 +111,11 @@ void header(Reader& r, const std::vector<std::string_view>& w, BvhFile& file, in
         if (nameEnd < 2) r.fail(r.line(), std::string(w[0]) + " without a name");
         std::string name(w[1]);
         for (std::size_t i = 2; i < nameEnd; ++i) name += " " + std::string(w[i]);  // names with spaces, kept whole
-        j.name = name;
+        bool changed = false;
+        j.name = validUtf8(name, &changed);
+        if (changed)
+            file.warnings.push_back(r.source() + ": line " + std::to_string(r.line()) + ": the name \"" + j.name +
+                                    "\" is not UTF-8 text; its other bytes are read as U+FFFD, as three.js's loader reads them");
     }
     if (!brace) {
         const auto b = r.need("\"{\"");

@@ -27,6 +27,8 @@ kinema_test(gltf_export_test SOURCES gltf_export_test.cpp LIBS kinema_io)
 # three.js JSON and BVH import (docs/IMPORT.md): hand-computed slopes and keys, bad input.
 kinema_test(three_json_import_test SOURCES three_json_import_test.cpp LIBS kinema_io)
 kinema_test(bvh_import_test SOURCES bvh_import_test.cpp LIBS kinema_io)
+# Names that are not UTF-8 (a BVH joint's, a file's) as three.js's TextDecoder reads them.
+kinema_test(utf8_test SOURCES utf8_test.cpp LIBS kinema_io)
 # What the viewport draws of a glTF (io/render_asset.h).
 kinema_test(render_asset_test SOURCES render_asset_test.cpp LIBS kinema_io TinyGLTF::TinyGLTF)
 # Inputs made to be bad: depth, size, counts, data: URIs, GLB chunks (docs/IMPORT.md, "Limits").

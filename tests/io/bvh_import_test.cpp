@@ -8,6 +8,7 @@
 
 #include "io/bvh_import.h"
 #include "io/gltf_import.h"
+#include "io/kinema_file.h"
 #include "model/evaluate.h"
 
 namespace kinema {
@@ -137,6 +138,29 @@ TEST(BvhImportBadInput, ResamplingAHugeDurationIsRefused)
     const std::string fine = replaced(text, "Frame Time: 1e30", "Frame Time: 10");
     const auto r = importBvhText(fine, "fine.bvh", options);
     EXPECT_EQ(r.doc.clips.at(0)->tracks.at(0)->curves.at(0)->keys.size(), 241u);
+}
+
+// A joint name with a byte that is not UTF-8 (fuzz_bvh found it: the document could not be
+// saved, nlohmann::json threw "incomplete UTF-8 string" out of the fuzzer): read as three.js
+// reads it, the byte as U+FFFD, with a warning; the document saves and loads.
+TEST(BvhImportBadInput, ANameThatIsNotUtf8IsReadAsThreeJsReadsIt)
+{
+    const std::string text = replaced(kSmall, "JOINT Arm", "JOINT Arm\xE5");
+    const auto r = importBvhText(text, "latin1.bvh");
+    bool found = false;
+    for (const Node& n : r.doc.scene->nodes) found |= n.name == "Arm\xEF\xBF\xBD";
+    EXPECT_TRUE(found);
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_NE(r.warnings[0].find("latin1.bvh: line "), std::string::npos) << r.warnings[0];
+    EXPECT_NE(r.warnings[0].find("is not UTF-8 text"), std::string::npos) << r.warnings[0];
+    EXPECT_EQ(parseKinema(toKinemaJson(r.doc), "saved.kinema"), parseKinema(toKinemaJson(r.doc), "again.kinema"));
+    // A refusal quoting such a word is UTF-8 too (it goes into JSON reports).
+    try {
+        importBvhText(replaced(kSmall, "Yrotation Xrotation", "Yrotation W\xE5rotation"), "bad.bvh");
+        FAIL() << "read an unknown channel";
+    } catch (const ImportError& e) {
+        EXPECT_NE(std::string(e.what()).find("\"W\xEF\xBF\xBDrotation\""), std::string::npos) << e.what();
+    }
 }
 
 // 20,000 nested joints: read with an explicit stack (no recursion), one node each.
