@@ -49,7 +49,7 @@ set_source_files_properties(${tinygltf_users} PROPERTIES
 target_compile_options(kinema_fuzz_code PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
   -fno-omit-frame-pointer)
 
-foreach(target gltf glb kinema)
+foreach(target gltf glb kinema bvh three_json)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE kinema_fuzz_code)
   target_compile_options(fuzz_${target} PRIVATE ${fuzz_flags})

@@ -16,6 +16,11 @@ for t in "$@"; do
     glb) find "$assets" -name '*.glb' -size -256k -exec cp -n {} "$corpus/" \; ;;
     kinema) cp -n "$root"/resources/*.kinema "$corpus/" 2>/dev/null
             find "$root/docs" -name '*.kinema' -exec cp -n {} "$corpus/" \; ;;
+    bvh) cp -n "$root"/tests/data/bvh/*.bvh "$corpus/" ;;
+    # Clips, a single clip and an ObjectLoader scene written by three.js itself (needs node
+    # and tests/conformance/node_modules; without them the corpus starts from regressions).
+    three_json) [ -f "$corpus/scene.json" ] || node "$root/tests/conformance/three_json_import.mjs" generate "$corpus" >/dev/null 2>&1 \
+                  || echo "fuzz_three_json: no three.js seeds (node or tests/conformance/node_modules missing)" ;;
   esac
   [ -d "$root/fuzz/regressions/$t" ] && cp -n "$root/fuzz/regressions/$t"/* "$corpus/" 2>/dev/null
   echo "== fuzz_$t for $seconds s, $(ls "$corpus" | wc -l) inputs in the corpus"

@@ -10,8 +10,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/bvh_import.h"
 #include "io/gltf_import.h"
 #include "io/kinema_file.h"
+#include "io/three_json_import.h"
 #include "model/diagnose.h"
 
 namespace kinema {
@@ -86,6 +88,45 @@ TEST(FuzzRegressions, KinemaInputs)
             EXPECT_EQ(toKinemaJson(parseKinema(saved, "saved.kinema")), saved) << "a save does not load back as itself";
         } catch (const LoadError& e) {
             EXPECT_EQ(std::string(e.what()).rfind("fuzz.kinema: ", 0), 0u) << e.what();
+        }
+        EXPECT_LT(seconds(t0), 5.0);
+    }
+}
+
+// fuzz/fuzz_bvh.cpp's steps, with the options its input length picks.
+TEST(FuzzRegressions, BvhInputs)
+{
+    for (const fs::path& p : inputs("bvh")) {
+        SCOPED_TRACE(p.string());
+        const std::string text = slurp(p);
+        BvhImportOptions options;
+        if (text.size() & 1) options.rotations = BvhRotations::Quaternion;
+        if (text.size() & 2) options.fps = 24;
+        if (text.size() & 4) options.scale = 0.01;
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+            const BvhImport imported = importBvhText(text, "fuzz.bvh", options);
+            (void)diagnose(imported.doc);
+            (void)parseKinema(toKinemaJson(imported.doc), "round-trip.kinema");
+        } catch (const ImportError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("fuzz.bvh: ", 0), 0u) << e.what();
+        }
+        EXPECT_LT(seconds(t0), 5.0);
+    }
+}
+
+// fuzz/fuzz_three_json.cpp's steps.
+TEST(FuzzRegressions, ThreeJsonInputs)
+{
+    for (const fs::path& p : inputs("three_json")) {
+        SCOPED_TRACE(p.string());
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+            const ThreeJsonImport imported = importThreeJsonText(slurp(p), "fuzz.json");
+            (void)diagnose(imported.doc);
+            (void)parseKinema(toKinemaJson(imported.doc), "round-trip.kinema");
+        } catch (const ImportError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("fuzz.json: ", 0), 0u) << e.what();
         }
         EXPECT_LT(seconds(t0), 5.0);
     }
