@@ -62,3 +62,6 @@ set_tests_properties(conformance_preview_browser_test PROPERTIES SKIP_RETURN_COD
 # unchanged (docs/EXPORT.md, "Subdivided export").
 kinema_test(conformance_subdivide_export_test SOURCES subdivide_export_test.cpp LIBS kinema_sample_compare)
 add_dependencies(conformance_subdivide_export_test kinema-cli)
+# Import, export, import is a fixed point for every asset in ../shared/assets, and three.js
+# plays both exports the same (docs/RELIABILITY.md).
+kinema_test(conformance_fixed_point_test SOURCES fixed_point_test.cpp LIBS kinema_conformance_support kinema_io kinema_model nlohmann_json::nlohmann_json)

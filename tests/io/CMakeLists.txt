@@ -1,6 +1,8 @@
 kinema_test(kinema_file_test SOURCES kinema_file_test.cpp LIBS kinema_io)
 kinema_test(kinema_graphs_test SOURCES kinema_graphs_test.cpp LIBS kinema_io)
 kinema_test(atomic_file_test SOURCES atomic_file_test.cpp LIBS kinema_io)
+# Never lose work: saves killed with SIGKILL at random moments (docs/RELIABILITY.md).
+kinema_test(save_kill_test SOURCES save_kill_test.cpp LIBS kinema_io)
 
 # The validator's test files through import, with AddressSanitizer and UBSan: model/ and
 # io/ are compiled again with the sanitizers into this one executable.
@@ -21,9 +23,13 @@ target_compile_options(gltf_bad_input_test PRIVATE ${kinema_sanitize} -Wno-maybe
 target_link_options(gltf_bad_input_test PRIVATE ${kinema_sanitize})
 target_link_libraries(gltf_bad_input_test PRIVATE ${KINEMA_OSD_CPU})  # io/subdivide.cpp
 kinema_test(gltf_uri_test SOURCES gltf_uri_test.cpp LIBS kinema_io)
+# Export details the import-export fixed-point test found (docs/RELIABILITY.md).
+kinema_test(gltf_export_test SOURCES gltf_export_test.cpp LIBS kinema_io)
 # three.js JSON and BVH import (docs/IMPORT.md): hand-computed slopes and keys, bad input.
 kinema_test(three_json_import_test SOURCES three_json_import_test.cpp LIBS kinema_io)
 kinema_test(bvh_import_test SOURCES bvh_import_test.cpp LIBS kinema_io)
+# Names that are not UTF-8 (a BVH joint's, a file's) as three.js's TextDecoder reads them.
+kinema_test(utf8_test SOURCES utf8_test.cpp LIBS kinema_io)
 # What the viewport draws of a glTF (io/render_asset.h).
 kinema_test(render_asset_test SOURCES render_asset_test.cpp LIBS kinema_io TinyGLTF::TinyGLTF)
 # Inputs made to be bad: depth, size, counts, data: URIs, GLB chunks (docs/IMPORT.md, "Limits").

@@ -8,6 +8,7 @@
 
 #include "io/bvh_import.h"
 #include "io/gltf_import.h"
+#include "io/kinema_file.h"
 #include "model/evaluate.h"
 
 namespace kinema {
@@ -113,6 +114,53 @@ TEST(BvhImportBadInput, ClaimedFramesAreNotAllocated)
     const auto start = std::chrono::steady_clock::now();
     EXPECT_EQ(refusal(replaced(kSmall, "Frames: 3", "Frames: 1000000000")), "bad.bvh: line 21: MOTION ends after 3 frames; Frames: says 1000000000");
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+}
+
+// --fps resampling a huge Frame Time: refused with the count before anything is allocated
+// (1e30 s at 24 fps is 2.4e31 keys; the cast of that to size_t was undefined and the
+// allocation impossible). Resampling up to a million keys a channel still works.
+TEST(BvhImportBadInput, ResamplingAHugeDurationIsRefused)
+{
+    const std::string text = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n}\n"
+                             "MOTION\nFrames: 2\nFrame Time: 1e30\n0 0 0\n1 2 3\n";
+    BvhImportOptions options;
+    options.fps = 24;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        importBvhText(text, "huge.bvh", options);
+        FAIL() << "resampled 1e30 s";
+    } catch (const ImportError& e) {
+        EXPECT_STREQ(e.what(), "huge.bvh: --fps 24 over the file's 1e+30 s would make 2.4e+31 keys a channel, more than the "
+                               "1000000 Kinema makes; lower --fps or check the Frame Time");
+    }
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+    // 2 frames 10 s apart at 24 fps: keys at k / 24 for k = 0..240, 241 by hand.
+    const std::string fine = replaced(text, "Frame Time: 1e30", "Frame Time: 10");
+    const auto r = importBvhText(fine, "fine.bvh", options);
+    EXPECT_EQ(r.doc.clips.at(0)->tracks.at(0)->curves.at(0)->keys.size(), 241u);
+}
+
+// A joint name with a byte that is not UTF-8 (fuzz_bvh found it: the document could not be
+// saved, nlohmann::json threw "incomplete UTF-8 string" out of the fuzzer): read as three.js
+// reads it, the byte as U+FFFD, with a warning; the document saves and loads.
+TEST(BvhImportBadInput, ANameThatIsNotUtf8IsReadAsThreeJsReadsIt)
+{
+    const std::string text = replaced(kSmall, "JOINT Arm", "JOINT Arm\xE5");
+    const auto r = importBvhText(text, "latin1.bvh");
+    bool found = false;
+    for (const Node& n : r.doc.scene->nodes) found |= n.name == "Arm\xEF\xBF\xBD";
+    EXPECT_TRUE(found);
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_NE(r.warnings[0].find("latin1.bvh: line "), std::string::npos) << r.warnings[0];
+    EXPECT_NE(r.warnings[0].find("is not UTF-8 text"), std::string::npos) << r.warnings[0];
+    EXPECT_EQ(parseKinema(toKinemaJson(r.doc), "saved.kinema"), parseKinema(toKinemaJson(r.doc), "again.kinema"));
+    // A refusal quoting such a word is UTF-8 too (it goes into JSON reports).
+    try {
+        importBvhText(replaced(kSmall, "Yrotation Xrotation", "Yrotation W\xE5rotation"), "bad.bvh");
+        FAIL() << "read an unknown channel";
+    } catch (const ImportError& e) {
+        EXPECT_NE(std::string(e.what()).find("\"W\xEF\xBF\xBDrotation\""), std::string::npos) << e.what();
+    }
 }
 
 // 20,000 nested joints: read with an explicit stack (no recursion), one node each.

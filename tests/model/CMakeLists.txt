@@ -7,3 +7,7 @@ endforeach()
 # Counts heap bytes with a replacement operator new (bench/alloc_counter.cpp), so it is an
 # executable of its own: what a history entry costs (docs/PERFORMANCE.md "History entry cost").
 kinema_test(history_memory_test SOURCES history_memory_test.cpp ${PROJECT_SOURCE_DIR}/bench/alloc_counter.cpp LIBS kinema_model)
+# Random documents and edits for the property tests (random_edits.h).
+target_sources(history_test PRIVATE random_edits.cpp)
+# Never lose work: random edits, undo, redo and goTo at scale (docs/RELIABILITY.md).
+kinema_test(edit_property_test SOURCES edit_property_test.cpp random_edits.cpp LIBS kinema_model)
