@@ -33,8 +33,6 @@ const std::vector<std::string>& findingKinds()
 
 namespace {
 
-constexpr double kDegree = kPi / 180;
-
 std::string degrees(double radians)
 {
     std::ostringstream s;

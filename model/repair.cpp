@@ -2,48 +2,36 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
-#include "model/evaluate.h"
+#include "model/repair_driver.h"
 #include "model/repair_util.h"
-#include "model/rotation_fit.h"
 #include "model/tangents.h"
 
+// Each repair is its transform of one track; model/repair_driver.h chooses the tracks,
+// measures the deviation, replaces them and reports.
 namespace kinema {
 
 using namespace repair_detail;
 
 namespace {
 
-constexpr double kDegree = kPi / 180;
-
-
 bool isQuat(const Track& t) { return t.kind == TrackKind::QuatRotation; }
 bool isEuler(const Track& t) { return t.kind == TrackKind::EulerRotation; }
 bool hasCurves(const Track& t) { return !t.curves.empty(); }
-
-double deviationOf(const Document& doc, const Track& before, const Track& after)
-{
-    if (isQuat(before) || isEuler(before)) return rotationDeviationDegrees(before, after, restRotation(doc, before));
-    return curveDeviation(before, after);
-}
 
 }  // namespace
 
 RepairResult hemisphereContinuity(Document doc, const RepairOptions& options)
 {
-    RepairResult result;
-    for (const TrackRef& ref : chosenTracks(doc, options.tracks, isQuat, "hemisphere")) {
-        const Track& before = trackAt(doc, ref);
-        Track track = before;
-        QuatCurve curve = *track.rotation;
+    return runTrackRepair(std::move(doc), {"hemisphere", options.tracks, isQuat}, [](const Document&, TrackRef, const Track& before) -> TrackOutcome {
+        QuatCurve curve = *before.rotation;
         auto& keys = curve.keys;
-        RepairChange change{ref, "hemisphere", {}, 0, 0, ""};
+        std::vector<std::size_t> negated;
         std::size_t kept = 0;
         for (std::size_t i = 1; i < keys.size(); ++i) {
             if (dot(keys[i - 1].value, keys[i].value) >= 0) continue;
             keys[i].value = -keys[i].value;
-            change.keys.push_back(i);
+            negated.push_back(i);
             if (curve.interpolation != Interpolation::Cubic) {
                 keys[i].inTangent = -keys[i].inTangent;
                 keys[i].outTangent = -keys[i].outTangent;
@@ -66,31 +54,25 @@ RepairResult hemisphereContinuity(Document doc, const RepairOptions& options)
                 keys[i].outTangent = -keys[i].outTangent;
             }
         }
-        if (change.keys.empty()) continue;
+        if (negated.empty()) return {};
+        std::string message = std::to_string(negated.size()) + " keys negated onto the previous key's hemisphere";
+        if (kept) message += "; " + std::to_string(kept) + " kept their tangents, which already pointed along the curve (keys sign-canonicalised without their tangents)";
+        Track track = before;
         track.rotation = std::move(curve);
-        change.maxDeviation = deviationOf(doc, before, track);
-        change.message = std::to_string(change.keys.size()) + " keys negated onto the previous key's hemisphere";
-        if (kept) change.message += "; " + std::to_string(kept) + " kept their tangents, which already pointed along the curve (keys sign-canonicalised without their tangents)";
-        replaceTrack(doc, ref, std::move(track));
-        result.changes.push_back(std::move(change));
-    }
-    result.doc = std::move(doc);
-    return result;
+        return TrackRepair{std::move(track), std::move(negated), 0, plainMessage(std::move(message))};
+    });
 }
 
 RepairResult normalizeQuaternions(Document doc, const RepairOptions& options)
 {
-    RepairResult result;
-    for (const TrackRef& ref : chosenTracks(doc, options.tracks, isQuat, "normalize")) {
-        const Track& before = trackAt(doc, ref);
-        Track track = before;
-        QuatCurve curve = *track.rotation;
-        RepairChange change{ref, "normalize", {}, 0, 0, ""};
+    return runTrackRepair(std::move(doc), {"normalize", options.tracks, isQuat}, [](const Document&, TrackRef, const Track& before) -> TrackOutcome {
+        QuatCurve curve = *before.rotation;
+        std::vector<std::size_t> changed;
         for (std::size_t k = 0; k < curve.keys.size(); ++k) {
             QuatKey& key = curve.keys[k];
             const double n = norm(key.value);
             if (std::abs(n - 1) <= 1e-3) continue;
-            change.keys.push_back(k);
+            changed.push_back(k);
             if (n == 0) {
                 key.value = Quat{};
                 continue;
@@ -99,26 +81,20 @@ RepairResult normalizeQuaternions(Document doc, const RepairOptions& options)
             key.inTangent = key.inTangent * (1 / n);
             key.outTangent = key.outTangent * (1 / n);
         }
-        if (change.keys.empty()) continue;
+        if (changed.empty()) return {};
+        const std::string message = std::to_string(changed.size()) + " keys normalised (tangents scaled with them)";
+        Track track = before;
         track.rotation = std::move(curve);
-        change.maxDeviation = deviationOf(doc, before, track);
-        change.message = std::to_string(change.keys.size()) + " keys normalised (tangents scaled with them)";
-        replaceTrack(doc, ref, std::move(track));
-        result.changes.push_back(std::move(change));
-    }
-    result.doc = std::move(doc);
-    return result;
+        return TrackRepair{std::move(track), std::move(changed), 0, plainMessage(message)};
+    });
 }
 
 RepairResult eulerFilter(Document doc, const RepairOptions& options)
 {
-    RepairResult result;
-    for (const TrackRef& ref : chosenTracks(doc, options.tracks, isEuler, "euler-filter")) {
-        const Track& before = trackAt(doc, ref);
-        Track track = before;
+    return runTrackRepair(std::move(doc), {"euler-filter", options.tracks, isEuler}, [](const Document&, TrackRef, const Track& before) -> TrackOutcome {
         std::vector<Curve> curves;
-        for (const auto& c : track.curves) curves.push_back(*c);
-        RepairChange change{ref, "euler-filter", {}, 0, 0, ""};
+        for (const auto& c : before.curves) curves.push_back(*c);
+        std::vector<std::size_t> moved;
         const bool shared = curves.size() == 3 && !curves[0].keys.empty() &&
                             std::all_of(curves.begin(), curves.end(), [&](const Curve& c) {
                                 if (c.keys.size() != curves[0].keys.size()) return false;
@@ -129,13 +105,13 @@ RepairResult eulerFilter(Document doc, const RepairOptions& options)
         auto shift = [&](Key& key, double value, std::size_t k) {
             if (value == key.value) return;
             key.value = value;
-            if (std::find(change.keys.begin(), change.keys.end(), k) == change.keys.end()) change.keys.push_back(k);
+            if (std::find(moved.begin(), moved.end(), k) == moved.end()) moved.push_back(k);
         };
         if (shared) {
             glm::dvec3 previous(curves[0].keys[0].value, curves[1].keys[0].value, curves[2].keys[0].value);
             for (std::size_t k = 1; k < curves[0].keys.size(); ++k) {
                 const glm::dvec3 e(curves[0].keys[k].value, curves[1].keys[k].value, curves[2].keys[k].value);
-                const glm::dvec3 best = closestEuler(e, previous, track.order);
+                const glm::dvec3 best = closestEuler(e, previous, before.order);
                 for (int c = 0; c < 3; ++c) shift(curves[static_cast<std::size_t>(c)].keys[k], best[c], k);
                 previous = best;
             }
@@ -147,31 +123,25 @@ RepairResult eulerFilter(Document doc, const RepairOptions& options)
                     shift(c.keys[k], c.keys[k].value + 2 * kPi * std::round((previous - c.keys[k].value) / (2 * kPi)), k);
                 }
         }
-        if (change.keys.empty()) continue;
-        std::sort(change.keys.begin(), change.keys.end());
+        if (moved.empty()) return {};
+        std::sort(moved.begin(), moved.end());
+        Track track = before;
         for (std::size_t c = 0; c < curves.size(); ++c) {
             updateTangents(curves[c]);
             track.curves[c] = std::move(curves[c]);
         }
-        change.maxDeviation = deviationOf(doc, before, track);
-        change.message = std::to_string(change.keys.size()) + " keys moved to the equivalent angles closest to the previous key (order " +
-                         std::string(toString(track.order)) + ")";
-        replaceTrack(doc, ref, std::move(track));
-        result.changes.push_back(std::move(change));
-    }
-    result.doc = std::move(doc);
-    return result;
+        const std::string message = std::to_string(moved.size()) + " keys moved to the equivalent angles closest to the previous key (order " +
+                                    std::string(toString(track.order)) + ")";
+        return TrackRepair{std::move(track), std::move(moved), 0, plainMessage(message)};
+    });
 }
 
 RepairResult degreesToRadians(Document doc, const RepairOptions& options)
 {
-    RepairResult result;
     // By default only the tracks the heuristic flags: elsewhere this would break good data.
     const auto applies = [&](const Track& t) { return isEuler(t) && (!options.tracks.empty() || looksLikeDegrees(t)); };
-    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, "degrees-to-radians")) {
-        const Track& before = trackAt(doc, ref);
+    return runTrackRepair(std::move(doc), {"degrees-to-radians", options.tracks, applies}, [](const Document&, TrackRef, const Track& before) -> TrackOutcome {
         Track track = before;
-        RepairChange change{ref, "degrees-to-radians", {}, 0, 0, ""};
         std::size_t n = 0;
         for (auto& c : track.curves) {
             Curve curve = *c;
@@ -183,26 +153,20 @@ RepairResult degreesToRadians(Document doc, const RepairOptions& options)
             n = std::max(n, curve.keys.size());
             c = std::move(curve);
         }
-        for (std::size_t k = 0; k < n; ++k) change.keys.push_back(k);
-        change.maxDeviation = deviationOf(doc, before, track);
-        change.message = "angles and slopes multiplied by pi/180";
-        replaceTrack(doc, ref, std::move(track));
-        result.changes.push_back(std::move(change));
-    }
-    result.doc = std::move(doc);
-    return result;
+        std::vector<std::size_t> keys;
+        for (std::size_t k = 0; k < n; ++k) keys.push_back(k);
+        return TrackRepair{std::move(track), std::move(keys), 0, plainMessage("angles and slopes multiplied by pi/180")};
+    });
 }
 
 RepairResult zeroEndTangents(Document doc, const RepairOptions& options)
 {
-    RepairResult result;
     const auto applies = [](const Track& t) { return isQuat(t) || hasCurves(t); };
-    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, "zero-end-tangents")) {
-        const Track& before = trackAt(doc, ref);
+    return runTrackRepair(std::move(doc), {"zero-end-tangents", options.tracks, applies}, [](const Document&, TrackRef, const Track& before) -> TrackOutcome {
         Track track = before;
-        RepairChange change{ref, "zero-end-tangents", {}, 0, 0, ""};
+        std::vector<std::size_t> changed;
         auto mark = [&](std::size_t k) {
-            if (std::find(change.keys.begin(), change.keys.end(), k) == change.keys.end()) change.keys.push_back(k);
+            if (std::find(changed.begin(), changed.end(), k) == changed.end()) changed.push_back(k);
         };
         if (isQuat(track) && track.rotation->interpolation == Interpolation::Cubic && !track.rotation->keys.empty()) {
             QuatCurve curve = *track.rotation;
@@ -235,29 +199,22 @@ RepairResult zeroEndTangents(Document doc, const RepairOptions& options)
             }
             c = std::move(curve);
         }
-        if (change.keys.empty()) continue;
-        change.maxDeviation = deviationOf(doc, before, track);
-        change.message = "first in-tangent / last out-tangent set to zero (they are never played)";
-        replaceTrack(doc, ref, std::move(track));
-        result.changes.push_back(std::move(change));
-    }
-    result.doc = std::move(doc);
-    return result;
+        if (changed.empty()) return {};
+        return TrackRepair{std::move(track), std::move(changed), 0, plainMessage("first in-tangent / last out-tangent set to zero (they are never played)")};
+    });
 }
 
 RepairResult flattenConstantChannels(Document doc, const RepairOptions& options)
 {
-    RepairResult result;
     const auto applies = [](const Track& t) { return isQuat(t) || hasCurves(t); };
-    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, "flatten-constant")) {
-        const Track& before = trackAt(doc, ref);
+    return runTrackRepair(std::move(doc), {"flatten-constant", options.tracks, applies}, [](const Document&, TrackRef, const Track& before) -> TrackOutcome {
         Track track = before;
-        RepairChange change{ref, "flatten-constant", {}, 0, 0, ""};
+        std::vector<std::size_t> changed;
         std::size_t channels = 0;
         if (isQuat(track) && constantValues(*track.rotation) && hasPlayedTangents(*track.rotation)) {
             QuatCurve curve = *track.rotation;
             for (QuatKey& k : curve.keys) k.inTangent = k.outTangent = {0, 0, 0, 0};
-            for (std::size_t k = 0; k < curve.keys.size(); ++k) change.keys.push_back(k);
+            for (std::size_t k = 0; k < curve.keys.size(); ++k) changed.push_back(k);
             track.rotation = std::move(curve);
             ++channels;
         }
@@ -269,38 +226,27 @@ RepairResult flattenConstantChannels(Document doc, const RepairOptions& options)
                 k.tangentMode = TangentMode::Flat;
             }
             for (std::size_t k = 0; k < curve.keys.size(); ++k)
-                if (std::find(change.keys.begin(), change.keys.end(), k) == change.keys.end()) change.keys.push_back(k);
+                if (std::find(changed.begin(), changed.end(), k) == changed.end()) changed.push_back(k);
             c = std::move(curve);
             ++channels;
         }
-        if (!channels) continue;
-        std::sort(change.keys.begin(), change.keys.end());
-        change.maxDeviation = deviationOf(doc, before, track);
-        change.message = std::to_string(channels) + " constant channels flattened (tangents zero: no more rocking)";
-        replaceTrack(doc, ref, std::move(track));
-        result.changes.push_back(std::move(change));
-    }
-    result.doc = std::move(doc);
-    return result;
+        if (!channels) return {};
+        std::sort(changed.begin(), changed.end());
+        const std::string message = std::to_string(channels) + " constant channels flattened (tangents zero: no more rocking)";
+        return TrackRepair{std::move(track), std::move(changed), 0, plainMessage(message)};
+    });
 }
 
 RepairResult reinterpretEulerOrder(Document doc, EulerOrder order, const RepairOptions& options)
 {
-    RepairResult result;
-    for (const TrackRef& ref : chosenTracks(doc, options.tracks, isEuler, "reinterpret-order")) {
-        const Track& before = trackAt(doc, ref);
-        if (before.order == order) continue;
+    return runTrackRepair(std::move(doc), {"reinterpret-order", options.tracks, isEuler}, [order](const Document&, TrackRef, const Track& before) -> TrackOutcome {
+        if (before.order == order) return {};
         Track track = before;
         track.order = order;
-        RepairChange change{ref, "reinterpret-order", {}, 0, 0, ""};
-        change.maxDeviation = deviationOf(doc, before, track);
-        change.message = "order " + std::string(toString(before.order)) + " reinterpreted as " + std::string(toString(order)) +
-                         " (the angles are kept)";
-        replaceTrack(doc, ref, std::move(track));
-        result.changes.push_back(std::move(change));
-    }
-    result.doc = std::move(doc);
-    return result;
+        const std::string message = "order " + std::string(toString(before.order)) + " reinterpreted as " + std::string(toString(order)) +
+                                    " (the angles are kept)";
+        return TrackRepair{std::move(track), {}, 0, plainMessage(message)};
+    });
 }
 
 }  // namespace kinema

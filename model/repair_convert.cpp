@@ -7,6 +7,7 @@
 
 #include "model/evaluate.h"
 #include "model/repair.h"
+#include "model/repair_driver.h"
 #include "model/repair_util.h"
 #include "model/rotation_fit.h"
 
@@ -15,9 +16,6 @@ namespace kinema {
 using namespace repair_detail;
 
 namespace {
-
-constexpr double kDegree = kPi / 180;
-
 
 // Indices in `times` of the values in `added`.
 std::vector<std::size_t> indicesOf(const std::vector<double>& times, const std::set<double>& added)
@@ -56,10 +54,12 @@ double eulerSpan(const Track& track, const std::vector<double>& rest, double a, 
     return span;
 }
 
-RepairChange densifyEuler(Document& doc, TrackRef ref, double maxStep)
+TrackOutcome densifyEuler(const Document& doc, TrackRef ref, const Track& before, double maxStep)
 {
-    const Track before = trackAt(doc, ref);
     const std::vector<double> rest = restAngles(doc, before);
+    // The keys go in with the curve edit that splits a piece exactly (model/edits.h), on a
+    // copy of the document the driver's replaces the track of.
+    Document scratch = doc;
     std::set<double> added;
     std::function<void(double, double, int)> split = [&](double a, double b, int depth) {
         if (depth >= 20 || eulerSpan(before, rest, a, b) <= maxStep) return;
@@ -69,7 +69,7 @@ RepairChange densifyEuler(Document& doc, TrackRef ref, double maxStep)
             const auto& keys = before.curves[c]->keys;
             // A Hermite (or linear) piece split at m with its value and slope there is the
             // same piece, so the motion does not change.
-            if (keys.size() >= 2 && keys.front().time < m && m < keys.back().time) doc = insertKeyOnCurve(std::move(doc), {ref.clip, ref.track, c}, m);
+            if (keys.size() >= 2 && keys.front().time < m && m < keys.back().time) scratch = insertKeyOnCurve(std::move(scratch), {ref.clip, ref.track, c}, m);
         }
         added.insert(m);
         split(a, m, depth + 1);
@@ -77,14 +77,12 @@ RepairChange densifyEuler(Document& doc, TrackRef ref, double maxStep)
     };
     const std::vector<double> times = mergedKeyTimes(before);
     for (std::size_t i = 0; i + 1 < times.size(); ++i) split(times[i], times[i + 1], 0);
-    RepairChange change{ref, "densify", {}, added.size(), 0, ""};
-    if (added.empty()) return change;
-    const Track& after = trackAt(doc, ref);
-    change.keys = indicesOf(mergedKeyTimes(after), added);
-    change.maxDeviation = rotationDeviationDegrees(before, after, restRotation(doc, before));
-    change.message = std::to_string(added.size()) + " keys inserted on the Euler curves so no angle moves more than " +
-                     std::to_string(maxStep / kDegree) + " degrees between keys";
-    return change;
+    if (added.empty()) return {};
+    const Track& after = trackAt(scratch, ref);
+    std::vector<std::size_t> keys = indicesOf(mergedKeyTimes(after), added);
+    const std::string message = std::to_string(added.size()) + " keys inserted on the Euler curves so no angle moves more than " +
+                                std::to_string(maxStep / kDegree) + " degrees between keys";
+    return TrackRepair{after, std::move(keys), added.size(), plainMessage(message)};
 }
 
 QuatKey toQuatKey(const RotKey& k) { return {k.t, k.q, k.in, k.out}; }
@@ -120,12 +118,10 @@ Quat playCubic(const RotKey& a, const RotKey& b, double s)
                           hermite(a.q.z, a.out.z, b.q.z, b.in.z, td, s), hermite(a.q.w, a.out.w, b.q.w, b.in.w, td, s)});
 }
 
-RepairChange densifyQuat(Document& doc, TrackRef ref, double maxStep, double tolerance)
+TrackOutcome densifyQuat(const Track& before, double maxStep, double tolerance)
 {
-    const Track before = trackAt(doc, ref);
     const QuatCurve& curve = *before.rotation;
-    RepairChange change{ref, "densify", {}, 0, 0, ""};
-    if (curve.keys.size() < 2 || curve.interpolation == Interpolation::Constant) return change;
+    if (curve.keys.size() < 2 || curve.interpolation == Interpolation::Constant) return {};
     std::vector<RotKey> keys;
     for (const QuatKey& k : curve.keys) keys.push_back(toRotKey(k));
     std::vector<RotKey> out;
@@ -156,7 +152,7 @@ RepairChange densifyQuat(Document& doc, TrackRef ref, double maxStep, double tol
             out.push_back(keys[i]);
         }
     }
-    if (!added) return change;
+    if (!added) return {};
     Track track = before;
     QuatCurve result = curve;
     result.keys.clear();
@@ -169,13 +165,9 @@ RepairChange densifyQuat(Document& doc, TrackRef ref, double maxStep, double tol
         if (!original.count(k.t)) addedTimes.insert(k.t);
     }
     track.rotation = std::move(result);
-    change.keysAdded = static_cast<std::size_t>(added);
-    change.keys = indicesOf(times, addedTimes);
-    change.maxDeviation = rotationDeviationDegrees(before, track, restRotation(doc, before));
-    change.message = std::to_string(added) + " keys inserted where keys were more than " + std::to_string(maxStep / kDegree) +
-                     " degrees apart, on the path the track plays";
-    replaceTrack(doc, ref, std::move(track));
-    return change;
+    const std::string message = std::to_string(added) + " keys inserted where keys were more than " + std::to_string(maxStep / kDegree) +
+                                " degrees apart, on the path the track plays";
+    return TrackRepair{std::move(track), indicesOf(times, addedTimes), static_cast<std::size_t>(added), plainMessage(message)};
 }
 
 // --- Euler from any rotation track ---
@@ -281,54 +273,40 @@ Track fitEuler(const Track& source, const Quat& rest, EulerOrder order, double t
     return track;
 }
 
-RepairResult toEuler(Document doc, EulerOrder order, const RepairOptions& options, const std::function<bool(const Track&)>& applies,
-                     const char* operation)
+// The transform of to-euler and change-order.
+TrackTransform toEuler(EulerOrder order, double tolerance)
 {
-    RepairResult result;
-    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, operation)) {
-        const Track before = trackAt(doc, ref);
-        if (mergedKeyTimes(before).empty()) continue;
-        const Quat rest = restRotation(doc, before);
+    return [order, tolerance](const Document& doc, TrackRef, const Track& before) -> TrackOutcome {
+        if (mergedKeyTimes(before).empty()) return {};
         std::size_t added = 0;
-        Track track = fitEuler(before, rest, order, options.toleranceDegrees * kDegree, added);
-        RepairChange change{ref, operation, {}, added, 0, ""};
-        for (std::size_t k = 0; k < track.curves[0]->keys.size(); ++k) change.keys.push_back(k);
-        change.maxDeviation = rotationDeviationDegrees(before, track, rest);
-        change.message = std::string(before.kind == TrackKind::QuatRotation ? "quaternion" : "Euler " + std::string(toString(before.order))) +
-                         " track rewritten as Euler " + std::string(toString(order)) + " cubic curves (" + std::to_string(added) +
-                         " keys added), within " + std::to_string(change.maxDeviation) + " degrees";
-        replaceTrack(doc, ref, std::move(track));
-        result.changes.push_back(std::move(change));
-    }
-    result.doc = std::move(doc);
-    return result;
+        Track track = fitEuler(before, restRotation(doc, before), order, tolerance, added);
+        std::vector<std::size_t> keys;
+        for (std::size_t k = 0; k < track.curves[0]->keys.size(); ++k) keys.push_back(k);
+        const std::string what = std::string(before.kind == TrackKind::QuatRotation ? "quaternion" : "Euler " + std::string(toString(before.order))) +
+                                 " track rewritten as Euler " + std::string(toString(order)) + " cubic curves (" + std::to_string(added) +
+                                 " keys added), within ";
+        return TrackRepair{std::move(track), std::move(keys), added, [what](double deviation) { return what + std::to_string(deviation) + " degrees"; }};
+    };
 }
 
 }  // namespace
 
 RepairResult densifyRotations(Document doc, const RepairOptions& options)
 {
-    RepairResult result;
     const auto applies = [](const Track& t) { return t.kind == TrackKind::EulerRotation || t.kind == TrackKind::QuatRotation; };
-    const double maxStep = options.maxStepDegrees * kDegree;
-    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, "densify")) {
-        RepairChange change = trackAt(doc, ref).kind == TrackKind::EulerRotation ? densifyEuler(doc, ref, maxStep)
-                                                                                  : densifyQuat(doc, ref, maxStep, options.toleranceDegrees * kDegree);
-        if (change.keysAdded) result.changes.push_back(std::move(change));
-    }
-    result.doc = std::move(doc);
-    return result;
+    const double maxStep = options.maxStepDegrees * kDegree, tolerance = options.toleranceDegrees * kDegree;
+    return runTrackRepair(std::move(doc), {"densify", options.tracks, applies}, [=](const Document& d, TrackRef ref, const Track& before) {
+        return before.kind == TrackKind::EulerRotation ? densifyEuler(d, ref, before, maxStep) : densifyQuat(before, maxStep, tolerance);
+    });
 }
 
 RepairResult eulerToQuaternion(Document doc, const RepairOptions& options)
 {
-    RepairResult result;
     const auto applies = [](const Track& t) { return t.kind == TrackKind::EulerRotation; };
-    for (const TrackRef& ref : chosenTracks(doc, options.tracks, applies, "to-quaternion")) {
-        const Track before = trackAt(doc, ref);
+    return runTrackRepair(std::move(doc), {"to-quaternion", options.tracks, applies}, [&options](const Document& d, TrackRef, const Track& before) -> TrackOutcome {
         const std::vector<double> times = mergedKeyTimes(before);
-        if (times.empty()) continue;
-        const std::vector<double> rest = restAngles(doc, before);
+        if (times.empty()) return {};
+        const std::vector<double> rest = restAngles(d, before);
         QuatCurve curve;
         std::vector<std::string> notes;
         if (times.size() == 1 || allSegments(before, Interpolation::Constant)) {
@@ -348,32 +326,28 @@ RepairResult eulerToQuaternion(Document doc, const RepairOptions& options)
         track.name = before.name;
         const std::size_t keyCount = curve.keys.size();
         track.rotation = std::move(curve);
-        RepairChange change{ref, "to-quaternion", {}, keyCount > times.size() ? keyCount - times.size() : 0, 0, ""};
-        for (std::size_t k = 0; k < keyCount; ++k) change.keys.push_back(k);
-        change.maxDeviation = rotationDeviationDegrees(before, track, restRotation(doc, before));
-        change.message = "Euler " + std::string(toString(before.order)) + " track rewritten as " + std::to_string(keyCount) +
-                         " quaternion keys, within " + std::to_string(change.maxDeviation) + " degrees";
-        for (const std::string& n : notes) change.message += "; " + n;
-        replaceTrack(doc, ref, std::move(track));
-        result.changes.push_back(std::move(change));
-    }
-    result.doc = std::move(doc);
-    return result;
+        std::vector<std::size_t> keys;
+        for (std::size_t k = 0; k < keyCount; ++k) keys.push_back(k);
+        const std::string what = "Euler " + std::string(toString(before.order)) + " track rewritten as " + std::to_string(keyCount) + " quaternion keys, within ";
+        return TrackRepair{std::move(track), std::move(keys), keyCount > times.size() ? keyCount - times.size() : 0, [what, notes](double deviation) {
+                               std::string message = what + std::to_string(deviation) + " degrees";
+                               for (const std::string& n : notes) message += "; " + n;
+                               return message;
+                           }};
+    });
 }
 
 RepairResult quaternionToEuler(Document doc, EulerOrder order, const RepairOptions& options)
 {
-    return toEuler(std::move(doc), order, options, [](const Track& t) { return t.kind == TrackKind::QuatRotation; }, "to-euler");
+    const auto applies = [](const Track& t) { return t.kind == TrackKind::QuatRotation; };
+    return runTrackRepair(std::move(doc), {"to-euler", options.tracks, applies}, toEuler(order, options.toleranceDegrees * kDegree));
 }
 
 RepairResult changeEulerOrder(Document doc, EulerOrder order, const RepairOptions& options)
 {
-    RepairOptions chosen = options;
-    if (chosen.tracks.empty())
-        for (const TrackRef& ref : chosenTracks(doc, options.tracks, [](const Track& t) { return t.kind == TrackKind::EulerRotation; }, "change-order"))
-            if (trackAt(doc, ref).order != order) chosen.tracks.push_back(ref);
-    if (chosen.tracks.empty()) return {std::move(doc), {}};
-    return toEuler(std::move(doc), order, chosen, [](const Track& t) { return t.kind == TrackKind::EulerRotation; }, "change-order");
+    // Every Euler track not in `order` already; a named track is refitted even in its own order.
+    const auto applies = [&](const Track& t) { return t.kind == TrackKind::EulerRotation && (!options.tracks.empty() || t.order != order); };
+    return runTrackRepair(std::move(doc), {"change-order", options.tracks, applies}, toEuler(order, options.toleranceDegrees * kDegree));
 }
 
 }  // namespace kinema

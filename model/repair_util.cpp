@@ -10,32 +10,6 @@
 
 namespace kinema::repair_detail {
 
-std::vector<TrackRef> chosenTracks(const Document& doc, const std::vector<TrackRef>& named,
-                                   const std::function<bool(const Track&)>& applies, const char* operation)
-{
-    std::vector<TrackRef> out;
-    if (!named.empty()) {
-        for (const TrackRef& ref : named) {
-            if (!applies(trackAt(doc, ref)))
-                throw EditError(std::string(operation) + ": clip " + std::to_string(ref.clip) + " track " + std::to_string(ref.track) +
-                                " is not a track this repair works on");
-            out.push_back(ref);
-        }
-        return out;
-    }
-    for (std::size_t c = 0; c < doc.clips.size(); ++c)
-        for (std::size_t t = 0; t < doc.clips[c]->tracks.size(); ++t)
-            if (applies(*doc.clips[c]->tracks[t])) out.push_back({c, t});
-    return out;
-}
-
-void replaceTrack(Document& doc, TrackRef ref, Track track)
-{
-    Clip& clip = doc.clips[ref.clip].edit();
-    track.id = clip.tracks[ref.track]->id;  // a repaired track is the same track to the views
-    clip.tracks[ref.track] = std::move(track);
-}
-
 std::array<int, 3> axesOf(EulerOrder order)
 {
     const std::string_view s = toString(order);

@@ -15,12 +15,7 @@
 namespace kinema::repair_detail {
 
 inline constexpr double kPi = 3.14159265358979323846;
-
-// The tracks a repair works on: the named ones (each must be one it applies to, or
-// EditError naming `operation`), or, when none are named, every track it applies to.
-std::vector<TrackRef> chosenTracks(const Document& doc, const std::vector<TrackRef>& named,
-                                   const std::function<bool(const Track&)>& applies, const char* operation);
-void replaceTrack(Document& doc, TrackRef ref, Track track);
+inline constexpr double kDegree = kPi / 180;
 
 // The axes (0 = X, 1 = Y, 2 = Z) of an order, first to last: "ZXY" gives {2, 0, 1}.
 std::array<int, 3> axesOf(EulerOrder order);
