@@ -30,3 +30,5 @@ kinema_test(input_limits_test SOURCES input_limits_test.cpp LIBS kinema_io)
 kinema_test(numbers_test SOURCES numbers_test.cpp LIBS kinema_io)
 # Inputs the fuzzers found (fuzz/regressions, docs/FUZZING.md), under the same sanitizers.
 target_sources(gltf_bad_input_test PRIVATE fuzz_regression_test.cpp)
+# The structural rules of glTF (io/detail/gltf_check.h), each against the spec's schema.
+kinema_test(gltf_check_test SOURCES gltf_check_test.cpp LIBS kinema_io nlohmann_json::nlohmann_json)
