@@ -1,5 +1,7 @@
 #include "cli/args.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 
@@ -45,6 +47,13 @@ std::optional<std::string> Args::value(const std::string& option) const
     auto it = values_.find(option);
     if (it == values_.end()) return std::nullopt;
     return it->second;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix)
+{
+    return s.size() >= suffix.size() && std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
+               return std::tolower(static_cast<unsigned char>(b)) == a;
+           });
 }
 
 double parseNumber(const std::string& text, const std::string& option)

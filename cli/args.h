@@ -29,6 +29,9 @@ private:
     std::map<std::string, std::string> values_;
 };
 
+// Whether `s` ends with `suffix` (given in lower case), in any case: "Walk.KINEMA" ends with ".kinema".
+bool endsWith(const std::string& s, const std::string& suffix);
+
 double parseNumber(const std::string& text, const std::string& option);
 std::vector<double> parseNumberList(const std::string& text, const std::string& option);
 

@@ -59,7 +59,7 @@ and the largest deviation from the document (units; degrees for rotations).
 
 bool isJsonPath(const std::string& path)
 {
-    return path.size() > 5 && std::equal(path.end() - 5, path.end(), ".json", [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+    return endsWith(path, ".json");
 }
 
 nlohmann::json reportJson(const GltfExportReport& report)

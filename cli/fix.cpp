@@ -48,12 +48,6 @@ std::vector<std::string> splitList(const std::string& text)
     return out;
 }
 
-bool endsWith(const std::string& s, const std::string& suffix)
-{
-    return s.size() >= suffix.size() && std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
-               return std::tolower(static_cast<unsigned char>(a)) == b;
-           });
-}
 }  // namespace
 
 // Shared with convert.cpp (export --repair).

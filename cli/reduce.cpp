@@ -52,7 +52,7 @@ int runReduce(const std::vector<std::string>& argv)
     if (args.positional().size() != 1 || !args.has("output")) throw UsageError("reduce takes IN and -o OUT\n" + std::string(kReduceHelp));
     const std::string out = *args.value("output");
     const bool gltfOut = isGltfPath(out);
-    if (!gltfOut && !(out.size() > 7 && out.substr(out.size() - 7) == ".kinema")) throw UsageError(out + ": reduce writes .kinema, .glb or .gltf");
+    if (!gltfOut && !endsWith(out, ".kinema")) throw UsageError(out + ": reduce writes .kinema, .glb or .gltf");
     ReduceOptions options;
     options.positionTolerance = positive(args, "position-tolerance", options.positionTolerance);
     options.rotationToleranceDeg = positive(args, "rotation-tolerance-deg", options.rotationToleranceDeg);

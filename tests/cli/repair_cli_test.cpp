@@ -207,4 +207,17 @@ TEST(RepairCli, BadArgumentsExitWithStatus2AndSayWhy)
     EXPECT_EQ(r.status, 2);
 }
 
+// The output's extension is read in any case, as .gltf/.glb are (cli/args.h endsWith):
+// fix refused "X.KINEMA" before, reduce took it; both write a document info can read.
+TEST(RepairCli, TheKinemaExtensionIsReadInAnyCase)
+{
+    for (const std::string command : {"fix", "reduce"}) {
+        const std::string out = temp(command + "-upper.KINEMA");
+        const Result r = cli(command + " " + kTriangle + " -o " + out);
+        EXPECT_EQ(r.status, 0) << command << ": " << r.err;
+        EXPECT_EQ(cli("info " + out).status, 0) << command;
+        EXPECT_EQ(cli(command + " " + kTriangle + " -o " + temp(command + ".txt")).status, 2) << command;
+    }
+}
+
 }  // namespace
