@@ -20,9 +20,9 @@
 #include <cmath>
 #include <fstream>
 
-#include "io/detail/base64.h"
 #include "io/gltf_import.h"
 #include "model/quat_curve.h"
+#include "cubic_rotation_gltf.h"
 #include "run_command.h"
 #include "sample_compare.h"
 
@@ -34,64 +34,9 @@ using nlohmann::json;
 constexpr double kPi = 3.14159265358979323846;
 const std::string kAssets = std::string(KINEMA_SHARED_DIR) + "/assets/";
 
-std::string temp(const std::string& name)
-{
-    return ::testing::TempDir() + "/cubic-exact-" + std::to_string(::getpid()) + "-" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" + name;
-}
+std::string temp(const std::string& name) { return testTemp("cubic-exact", name); }
 
-json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return json::parse(r.out);
-}
-
-std::string timesList(double t0, double t1, int n)
-{
-    std::string s;
-    for (int i = 0; i < n; ++i) {
-        char buffer[32];
-        std::snprintf(buffer, sizeof buffer, "%.17g", t0 + (t1 - t0) * i / (n - 1));
-        s += (i ? "," : "") + std::string(buffer);
-    }
-    return s;
-}
-
-// One node, one CUBICSPLINE rotation sampler, the keys as given (float32), data: URI.
-void writeCubicRotation(const QuatCurve& curve, const std::string& path)
-{
-    std::string bytes;
-    auto put = [&](double v) {
-        const float f = static_cast<float>(v);
-        bytes.append(reinterpret_cast<const char*>(&f), sizeof f);
-    };
-    for (const QuatKey& k : curve.keys) put(k.time);
-    const std::size_t timesBytes = bytes.size();
-    for (const QuatKey& k : curve.keys)
-        for (const Quat& q : {k.inTangent, k.value, k.outTangent}) {
-            put(q.x);
-            put(q.y);
-            put(q.z);
-            put(q.w);
-        }
-    const std::size_t n = curve.keys.size();
-    const json gltf = {
-        {"asset", {{"version", "2.0"}}},
-        {"scene", 0},
-        {"scenes", {{{"nodes", {0}}}}},
-        {"nodes", {{{"name", "Cube"}}}},
-        {"buffers", {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64Encode(bytes)}}}},
-        {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", timesBytes}},
-                         {{"buffer", 0}, {"byteOffset", timesBytes}, {"byteLength", bytes.size() - timesBytes}}}},
-        {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "SCALAR"},
-                        {"min", {static_cast<float>(curve.keys.front().time)}}, {"max", {static_cast<float>(curve.keys.back().time)}}},
-                       {{"bufferView", 1}, {"componentType", 5126}, {"count", 3 * n}, {"type", "VEC4"}}}},
-        {"animations", {{{"name", "CubeAction"},
-                         {"samplers", {{{"input", 0}, {"output", 1}, {"interpolation", "CUBICSPLINE"}}}},
-                         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "rotation"}}}}}}}}}};
-    std::ofstream(path) << gltf.dump();
-}
+void writeCubicRotation(const QuatCurve& curve, const std::string& path) { writeCubicRotationGltf(curve, path, {"Cube", "CubeAction", ""}); }
 
 // Blender 3.4's 01_cs_rotate keys (identity, 90 degrees about X, identity; zero tangents),
 // the middle one negated.

@@ -20,6 +20,7 @@
 #include "model/rotation.h"
 #include "model/tangents.h"
 #include "model/track.h"
+#include "cubic_rotation_gltf.h"
 #include "run_command.h"
 #include "sample_compare.h"
 
@@ -31,18 +32,7 @@ using nlohmann::json;
 constexpr double kPi = 3.14159265358979323846;
 const std::string kAssets = std::string(KINEMA_SHARED_DIR) + "/assets/";
 
-std::string temp(const std::string& name)
-{
-    return ::testing::TempDir() + "/repair-conf-" + std::to_string(::getpid()) + "-" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" + name;
-}
-
-json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return json::parse(r.out);
-}
+std::string temp(const std::string& name) { return testTemp("repair-conf", name); }
 
 json three(const std::string& file, const std::string& timing) { return runJson(nodeScript("sample_gltf.mjs", shellQuote(file) + " " + timing)); }
 
@@ -57,17 +47,6 @@ double degreesBetween(const Quat& a, const Quat& b)
 }
 
 Quat aboutZ(double angle) { return {0, 0, std::sin(angle / 2), std::cos(angle / 2)}; }
-
-std::string timesList(double t0, double t1, int n)
-{
-    std::string s;
-    for (int i = 0; i < n; ++i) {
-        char buffer[32];
-        std::snprintf(buffer, sizeof buffer, "%.17g", t0 + (t1 - t0) * i / (n - 1));
-        s += (i ? "," : "") + std::string(buffer);
-    }
-    return s;
-}
 
 Document oneNode(Track track)
 {
@@ -133,25 +112,6 @@ TEST(RepairConformance, Euler720DegreeSpinInTwoCubicKeysPlaysAsTwoTurnsAfterFix)
 
 // --- a Blender-style CUBICSPLINE file whose keys were sign-canonicalised (w >= 0) ---
 
-std::string base64(const std::string& bytes)
-{
-    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    std::size_t i = 0;
-    for (; i + 2 < bytes.size(); i += 3) {
-        const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) | static_cast<unsigned char>(bytes[i + 2]);
-        out += {table[(v >> 18) & 63], table[(v >> 12) & 63], table[(v >> 6) & 63], table[v & 63]};
-    }
-    if (i + 1 == bytes.size()) {
-        const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-        out += {table[(v >> 18) & 63], table[(v >> 12) & 63], '=', '='};
-    } else if (i + 2 == bytes.size()) {
-        const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8);
-        out += {table[(v >> 18) & 63], table[(v >> 12) & 63], table[(v >> 6) & 63], '='};
-    }
-    return out;
-}
-
 // A turn about Z of pi per second over 2 s, keyed every half second with the exact
 // tangents q'(t) = pi/2 (0, 0, cos(theta/2), -sin(theta/2)); unplayed end tangents zero.
 QuatCurve intendedTurn()
@@ -166,39 +126,7 @@ QuatCurve intendedTurn()
     return c;
 }
 
-void writeCubicRotationGltf(const QuatCurve& curve, const std::string& path)
-{
-    std::string bytes;
-    auto put = [&](double v) {
-        const float f = static_cast<float>(v);
-        bytes.append(reinterpret_cast<const char*>(&f), sizeof f);
-    };
-    for (const QuatKey& k : curve.keys) put(k.time);
-    const std::size_t timesBytes = bytes.size();
-    for (const QuatKey& k : curve.keys)
-        for (const Quat& q : {k.inTangent, k.value, k.outTangent}) {
-            put(q.x);
-            put(q.y);
-            put(q.z);
-            put(q.w);
-        }
-    const std::size_t n = curve.keys.size();
-    const json gltf = {
-        {"asset", {{"version", "2.0"}, {"generator", "Blender-style test file (keys sign-canonicalised without their tangents)"}}},
-        {"scene", 0},
-        {"scenes", {{{"nodes", {0}}}}},
-        {"nodes", {{{"name", "spinner"}}}},
-        {"buffers", {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}}},
-        {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", timesBytes}},
-                         {{"buffer", 0}, {"byteOffset", timesBytes}, {"byteLength", bytes.size() - timesBytes}}}},
-        {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "SCALAR"},
-                        {"min", {static_cast<float>(curve.keys.front().time)}}, {"max", {static_cast<float>(curve.keys.back().time)}}},
-                       {{"bufferView", 1}, {"componentType", 5126}, {"count", 3 * n}, {"type", "VEC4"}}}},
-        {"animations", {{{"name", "spin"},
-                         {"samplers", {{{"input", 0}, {"output", 1}, {"interpolation", "CUBICSPLINE"}}}},
-                         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "rotation"}}}}}}}}}};
-    std::ofstream(path) << gltf.dump();
-}
+const CubicRotationNames kSpinner{"spinner", "spin", "Blender-style test file (keys sign-canonicalised without their tangents)"};
 
 struct Playback {
     double worstDegrees = 0;  // against the intended curve
@@ -227,7 +155,7 @@ TEST(RepairConformance, SignCanonicalisedCubicFilePlaysSmoothlyAfterFix)
     for (QuatKey& k : broken.keys)
         if (k.value.w < 0) k.value = -k.value;  // 270 and 360 degrees; tangents left as they were
     const std::string source = temp("canonical.gltf"), out = temp("canonical-fixed.glb");
-    writeCubicRotationGltf(broken, source);
+    writeCubicRotationGltf(broken, source, kSpinner);
     const int n = 401;
     const std::string timing = "--times " + timesList(0, 2, n);
 
