@@ -14,34 +14,19 @@
 #include "editor/graph_items.h"
 #include "editor/graph_view.h"
 #include "editor/problems_panel.h"
+#include "graph_test_document.h"
 #include "model/blend_graph_edits.h"
 #include "model/edits.h"
 
 using namespace kinema;
 using namespace kinema::editor;
+using namespace kinema::editor::test;
 
 namespace {
-
-GraphNode placed(GraphNodeId id, GraphNodeParams params, double x, double y)
-{
-    GraphNode n;
-    n.id = id;
-    n.params = std::move(params);
-    n.x = x;
-    n.y = y;
-    return n;
-}
 
 // walk (3 s) -> fade a, run (1.5 s) -> fade b, fade -> out; the fade is timed from 1 s over 2 s.
 Document makeDocument()
 {
-    Document doc;
-    for (const auto& [name, duration] : {std::pair{"walk", 3.0}, std::pair{"run", 1.5}}) {
-        Clip clip;
-        clip.name = name;
-        clip.duration = duration;
-        doc = addClip(doc, clip);
-    }
     CrossfadeNode fade;
     fade.mode = CrossfadeMode::Timed;
     fade.start = 1;
@@ -53,7 +38,7 @@ Document makeDocument()
     g.name = "fade";
     g.nodes = {placed(1, walk, 10, 10), placed(2, run, 10, 200), placed(3, fade, 300, 80), placed(4, OutputNode{}, 560, 80)};
     g.edges = {{1, 0, 3, 0}, {2, 0, 3, 1}, {3, 0, 4, 0}};
-    return addGraph(doc, g);
+    return clipsAndGraph({{"walk", 3.0}, {"run", 1.5}}, g);
 }
 
 }  // namespace
@@ -84,11 +69,8 @@ private slots:
     {
         model = new DocumentModel;
         model->reset(makeDocument());
-        model->setCurrentGraph(model->document().graphs[0]->id);
-        view = new GraphView(*model);
-        view->resize(900, 500);
-        view->show();
-        QVERIFY(QTest::qWaitForWindowExposed(view));
+        view = showGraphView(*model, {900, 500});
+        QVERIFY(view->isVisible());
     }
     void cleanup()
     {

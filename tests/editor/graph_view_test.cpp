@@ -19,46 +19,24 @@
 #include "io/kinema_file.h"
 #include "model/blend_graph_edits.h"
 #include "model/edits.h"
+#include "graph_test_document.h"
 
 using namespace kinema;
 using namespace kinema::editor;
+using namespace kinema::editor::test;
 
 namespace {
-
-GraphNode placed(GraphNodeId id, GraphNodeParams params, double x, double y)
-{
-    GraphNode n;
-    n.id = id;
-    n.params = std::move(params);
-    n.x = x;
-    n.y = y;
-    return n;
-}
-
-ClipNode clipNode(const char* clip)
-{
-    ClipNode c;
-    c.clip = clip;
-    return c;
-}
 
 // walk (1) and run (2) clips; 1 -> fade (3) input a; fade -> slow (5, time scale) -> out (4).
 // Fade's input b is free.
 Document makeDocument()
 {
-    Document doc;
-    for (const char* name : {"walk", "run"}) {
-        Clip clip;
-        clip.name = name;
-        clip.duration = 1;
-        doc = addClip(doc, clip);
-    }
     BlendGraph g;
     g.name = "main";
     g.nodes = {placed(1, clipNode("walk"), 10, 10), placed(2, clipNode("run"), 10, 160), placed(3, CrossfadeNode{}, 260, 60),
                placed(4, OutputNode{}, 740, 60), placed(5, TimeScaleNode{}, 500, 60)};
     g.edges = {{1, 0, 3, 0}, {3, 0, 5, 0}, {5, 0, 4, 0}};
-    return addGraph(doc, g);
+    return clipsAndGraph({{"walk", 1.0}, {"run", 1.0}}, g);
 }
 
 }  // namespace
@@ -93,12 +71,9 @@ private slots:
     {
         model = new DocumentModel;
         model->reset(makeDocument());
-        model->setCurrentGraph(model->document().graphs[0]->id);
+        view = showGraphView(*model, {1100, 600});
         original = model->document();
-        view = new GraphView(*model);
-        view->resize(1100, 600);
-        view->show();
-        QVERIFY(QTest::qWaitForWindowExposed(view));
+        QVERIFY(view->isVisible());
     }
     void cleanup()
     {
