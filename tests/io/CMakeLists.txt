@@ -42,3 +42,5 @@ kinema_test(kinema_format_test SOURCES kinema_format_test.cpp LIBS kinema_io)
 # Subdivision with OpenSubdiv (io/subdivide.h): hand-countable faces and vertices, limits.
 kinema_test(subdivide_test SOURCES subdivide_test.cpp LIBS kinema_io)
 kinema_test(subdivision_mark_test SOURCES subdivision_mark_test.cpp LIBS kinema_io nlohmann_json::nlohmann_json)
+# The structural rules of glTF (io/detail/gltf_check.h), each against the spec's schema.
+kinema_test(gltf_check_test SOURCES gltf_check_test.cpp LIBS kinema_io nlohmann_json::nlohmann_json)
