@@ -29,11 +29,15 @@ find_package(nlohmann_json CONFIG REQUIRED)
 # What the readers run: every source of model/, graph/ and io/ (new importers included).
 file(GLOB kinema_sources CONFIGURE_DEPENDS
   ${KINEMA_ROOT}/model/*.cpp ${KINEMA_ROOT}/graph/*.cpp ${KINEMA_ROOT}/io/*.cpp ${KINEMA_ROOT}/io/detail/*.cpp)
+# The three.js preview's server and site read no file a user brings (and the site needs
+# the main build's generated page): not fuzzed here.
+list(FILTER kinema_sources EXCLUDE REGEX "/io/(http_server|preview_site)\\.cpp$")
+find_library(KINEMA_OSD_CPU osdCPU REQUIRED)  # io/subdivide.cpp (export --subdivide)
 
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_library(kinema_fuzz_code STATIC ${kinema_sources} tinygltf_impl.cpp)
 target_include_directories(kinema_fuzz_code PUBLIC ${KINEMA_ROOT})
-target_link_libraries(kinema_fuzz_code PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_link_libraries(kinema_fuzz_code PUBLIC glm::glm nlohmann_json::nlohmann_json ${KINEMA_OSD_CPU})
 # The same in every file that includes tiny_gltf.h, or the TinyGLTF class differs between
 # them (its image callbacks' defaults); only those, so the rest keep their objects.
 set(tinygltf_users tinygltf_impl.cpp)

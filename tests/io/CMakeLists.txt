@@ -13,7 +13,11 @@ foreach(lib kinema_model kinema_graph kinema_io)
   get_target_property(srcs ${lib} SOURCES)
   get_target_property(dir ${lib} SOURCE_DIR)
   foreach(s ${srcs})
-    list(APPEND kinema_sanitized_sources ${dir}/${s})
+    if(IS_ABSOLUTE ${s})
+      list(APPEND kinema_sanitized_sources ${s})  # generated (io/preview_page.cpp)
+    else()
+      list(APPEND kinema_sanitized_sources ${dir}/${s})
+    endif()
   endforeach()
 endforeach()
 kinema_test(gltf_bad_input_test WHOLE SOURCES gltf_bad_input_test.cpp ${kinema_sanitized_sources}
@@ -22,6 +26,9 @@ kinema_test(gltf_bad_input_test WHOLE SOURCES gltf_bad_input_test.cpp ${kinema_s
 target_compile_options(gltf_bad_input_test PRIVATE ${kinema_sanitize} -Wno-maybe-uninitialized)
 target_link_options(gltf_bad_input_test PRIVATE ${kinema_sanitize})
 target_link_libraries(gltf_bad_input_test PRIVATE ${KINEMA_OSD_CPU})  # io/subdivide.cpp
+# io/preview_site.cpp's definition is a source property of io/'s directory only.
+target_compile_definitions(gltf_bad_input_test PRIVATE
+  KINEMA_DEFAULT_THREE_DIR="${PROJECT_SOURCE_DIR}/tests/conformance/node_modules/three")
 kinema_test(gltf_uri_test SOURCES gltf_uri_test.cpp LIBS kinema_io)
 # Export details the import-export fixed-point test found (docs/RELIABILITY.md).
 kinema_test(gltf_export_test SOURCES gltf_export_test.cpp LIBS kinema_io)
