@@ -11,28 +11,13 @@
 #include "editor/graph_view.h"
 #include "model/blend_graph_edits.h"
 #include "model/edits.h"
+#include "graph_test_document.h"
 
 using namespace kinema;
 using namespace kinema::editor;
+using namespace kinema::editor::test;
 
 namespace {
-
-GraphNode placed(GraphNodeId id, GraphNodeParams params, double x, double y)
-{
-    GraphNode n;
-    n.id = id;
-    n.params = std::move(params);
-    n.x = x;
-    n.y = y;
-    return n;
-}
-
-ClipNode clipNode(const char* clip)
-{
-    ClipNode c;
-    c.clip = clip;
-    return c;
-}
 
 // walk (1) at (10, 10) and run (2) at (10, 160) inside frame 1 "inputs" (-20, -30, 230 x 310);
 // a crossfade (3) at (260, 60) outside it; an output (4).

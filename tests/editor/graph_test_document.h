@@ -1,6 +1,7 @@
 #pragma once
-// What the graph editor's tests share (graph_view_test, graph_overlay_test): nodes placed
-// on the canvas, documents of empty clips to wire into a graph, and the view shown on them.
+// What the graph editor's tests share (graph_view, graph_overlay, graph_frames,
+// graph_controls, graph_watch): nodes placed on the canvas, documents of empty clips to
+// wire into a graph, and the view shown on them.
 #include <QtTest>
 
 #include <initializer_list>

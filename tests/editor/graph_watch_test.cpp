@@ -17,21 +17,13 @@
 #include "model/blend_graph_edits.h"
 #include "model/edits.h"
 #include "model/evaluate.h"
+#include "graph_test_document.h"
 
 using namespace kinema;
 using namespace kinema::editor;
+using namespace kinema::editor::test;
 
 namespace {
-
-GraphNode placed(GraphNodeId id, GraphNodeParams params, double x, double y)
-{
-    GraphNode n;
-    n.id = id;
-    n.params = std::move(params);
-    n.x = x;
-    n.y = y;
-    return n;
-}
 
 Curve line(double t0, double v0, double t1, double v1)
 {
