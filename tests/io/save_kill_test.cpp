@@ -4,9 +4,12 @@
 // has existed it must never be missing. The temporary files killed saves leave behind are
 // removed by the next save, so they never pile up.
 //
-// Kills: 50 by default (each round forks a child, lets it run for a random part of one and a
-// half save cycles and loads the result: 3-6 s here, most of it fsync), 1,000 with KINEMA_STRESS=1. The seed is
-// printed; KINEMA_SEED=<n> repeats a run.
+// Kills: 50 by default, 1,000 with KINEMA_STRESS=1. Each round forks a child, waits until it
+// reports a random number (0-3) of finished saves through a pipe, lets it run for a random part
+// of one and a half save cycles more and kills it. Waiting on the child's own reports, not on a
+// clock, is what makes both documents turn up on any machine: a kill delay taken from a cycle
+// timed in the parent alone saw only A on a CI machine whose forked child saved more slowly.
+// The seed is printed; KINEMA_SEED=<n> repeats a run.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -116,20 +119,34 @@ TEST(SaveKill, AKilledSaveLeavesTheOldDocumentOrTheNewOneNeverABrokenOne)
     std::size_t mostTemporaries = 0;
     for (int round = 0; round < kills; ++round) {
         SCOPED_TRACE("kill " + std::to_string(round));
+        int reports[2];
+        ASSERT_EQ(::pipe(reports), 0) << "pipe failed";
         const pid_t child = ::fork();
         ASSERT_GE(child, 0) << "fork failed";
         if (child == 0) {
+            ::close(reports[0]);
             try {
                 for (;;) {
                     saveKinema(a, path);
+                    if (::write(reports[1], "a", 1) != 1) break;
                     saveKinema(b, path);
+                    if (::write(reports[1], "b", 1) != 1) break;
                 }
             } catch (...) {
             }
             ::_exit(3);  // a save threw: the parent reports it
         }
+        ::close(reports[1]);
+        // Let the child finish 0-3 saves (so the file holds A or B, either way round), then
+        // kill it at a random moment of the saves after those.
+        const int finished = std::uniform_int_distribution<int>(0, 3)(rng);
+        for (int n = 0; n < finished; ++n) {
+            char c = 0;
+            if (::read(reports[0], &c, 1) != 1) break;  // the child ended: the check below says so
+        }
         std::this_thread::sleep_for(std::chrono::microseconds(delay(rng)));
         ::kill(child, SIGKILL);
+        ::close(reports[0]);
         int status = 0;
         ASSERT_EQ(::waitpid(child, &status, 0), child);
         ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the saving child ended by itself: a save failed";
@@ -157,7 +174,8 @@ TEST(SaveKill, AKilledSaveLeavesTheOldDocumentOrTheNewOneNeverABrokenOne)
         sawA += isA;
         sawB += isB;
     }
-    // Kills at different moments saw both documents (each round shows A or B at random).
+    // Kills after an odd or even number of finished saves saw both documents (each round
+    // has about an even chance of either, so 50 rounds without a B means a broken save).
     EXPECT_GT(sawA, 0);
     EXPECT_GT(sawB, 0);
     // A save after all this leaves only the document: the last killed save's temporary goes.
