@@ -32,7 +32,7 @@ target_sources(kinema_io PRIVATE http_server.cpp preview_site.cpp ${CMAKE_CURREN
 set_source_files_properties(preview_site.cpp PROPERTIES COMPILE_DEFINITIONS
   KINEMA_DEFAULT_THREE_DIR="${PROJECT_SOURCE_DIR}/tests/conformance/node_modules/three")
 # The .kinema reader's SAX parse (io/detail/kinema_sax.h).
-target_sources(kinema_io PRIVATE detail/kinema_sax.cpp)
+target_sources(kinema_io PRIVATE detail/kinema_sax.cpp detail/json_sax.cpp)
 # Subdivision surfaces with OpenSubdiv Far (docs/VIEWPORT.md, "Subdivision"). Found by
 # name: Debian's OpenSubdivConfig.cmake also names static libraries the package lacks.
 find_library(KINEMA_OSD_CPU osdCPU REQUIRED)

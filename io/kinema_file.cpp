@@ -275,9 +275,11 @@ Curve readCurveColumns(const Reader& r, const json& j, const std::string& path, 
     const NameColumn tangent(r, r.optional(j, "tangent"), Reader::join(path, "tangent"), n, TangentMode::AutoClamped,
                              kTangentModes);
     Curve curve;
-    curve.keys.resize(n);
+    // reserve and push_back, not resize: each key is written once (a resize zeroes the
+    // memory first, a tenth of loading a large document).
+    curve.keys.reserve(n);
     for (std::size_t k = 0; k < n; ++k) {
-        Key& key = curve.keys[k];
+        Key key;
         key.time = time[k];
         if (k > 0 && !(key.time > curve.keys[k - 1].time)) r.fail(Reader::at(time.path(), k), "not greater than the previous key");
         key.value = value[k];
@@ -287,6 +289,7 @@ Curve readCurveColumns(const Reader& r, const json& j, const std::string& path, 
         if (out) key.outSlope = (*out)[k];
         if (key.tangentMode == TangentMode::Free && !in) key.inSlope = key.outSlope;
         if (key.tangentMode == TangentMode::Free && !out) key.outSlope = key.inSlope;
+        curve.keys.push_back(key);
     }
     updateTangents(curve);
     return curve;
@@ -307,9 +310,10 @@ QuatCurve readQuatColumns(const Reader& r, const json& j, const std::string& pat
     if (jin) in.emplace(r, *jin, Reader::join(path, "in"), f32).expect(n, 4, time);
     if (jout) out.emplace(r, *jout, Reader::join(path, "out"), f32).expect(n, 4, time);
     const auto quatAt = [](const Column& c, std::size_t k) { return Quat{c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3]}; };
-    curve.keys.resize(n);
+    curve.keys.clear();
+    curve.keys.reserve(n);
     for (std::size_t k = 0; k < n; ++k) {
-        QuatKey& key = curve.keys[k];
+        QuatKey key;
         key.time = time[k];
         if (k > 0 && !(key.time > curve.keys[k - 1].time)) r.fail(Reader::at(time.path(), k), "not greater than the previous key");
         key.value = quatAt(value, k);
@@ -317,6 +321,7 @@ QuatCurve readQuatColumns(const Reader& r, const json& j, const std::string& pat
             r.fail(value.path(), "key " + std::to_string(k) + ": a zero quaternion is not a rotation");
         if (in) key.inTangent = quatAt(*in, k);
         if (out) key.outTangent = quatAt(*out, k);
+        curve.keys.push_back(key);
     }
     return curve;
 }
@@ -714,7 +719,7 @@ json writeVec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 Document parseKinema(const std::string& text, const std::string& source, const JsonLimits& limits)
 {
     const Reader r(source);
-    if (const auto problem = scanJsonLimits(text, limits)) r.fail(problem->where, problem->what);
+    if (text.size() > limits.maxBytes) r.fail("", scanJsonLimits(text, limits)->what);
 
     // The parse is SAX (io/detail/kinema_sax.h): key columns stay packed doubles, and once
     // "format", "version" and "scene" have been read (the writer puts them first), each track
@@ -746,7 +751,13 @@ Document parseKinema(const std::string& text, const std::string& source, const J
         return true;
     };
     json doc;
-    if (const auto error = detail::parseKinemaTree(text, hooks, doc)) {
+    // The parse counts depth and values itself (one pass over the text, not two); the path
+    // of a limit it meets comes from scanJsonLimits, run on the refused text only.
+    if (const auto error = detail::parseKinemaTree(text, hooks, doc, limits.maxDepth, limits.maxValues)) {
+        if (error->limit) {
+            if (const auto problem = scanJsonLimits(text, limits)) r.fail(problem->where, problem->what);
+            r.fail("", "JSON " + error->what);
+        }
         if (error->overflow) {
             // nlohmann reports numbers beyond double's range (1e999) this way.
             const auto bracket = error->what.find("] ");

@@ -1,5 +1,7 @@
 #include "io/detail/kinema_sax.h"
 
+#include "io/detail/json_sax.h"
+
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -16,8 +18,6 @@ bool isColumnKey(const std::string& key) { return key == "time" || key == "value
 class TreeBuilder : public nlohmann::json_sax<json> {
 public:
     TreeBuilder(json& root, const KinemaSaxHooks& hooks) : root_(root), hooks_(hooks) {}
-
-    std::optional<KinemaSaxError> error;
 
     bool null() override { return scalar(json(nullptr)); }
     bool boolean(bool v) override { return scalar(json(v)); }
@@ -65,11 +65,7 @@ public:
         close();
         return true;
     }
-    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override
-    {
-        error = KinemaSaxError{position, ex.id == 406, ex.what()};
-        return false;
-    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
 
 private:
     struct Frame {
@@ -148,13 +144,13 @@ private:
 
 }  // namespace
 
-std::optional<KinemaSaxError> parseKinemaTree(std::string_view text, const KinemaSaxHooks& hooks, json& out)
+std::optional<KinemaSaxError> parseKinemaTree(std::string_view text, const KinemaSaxHooks& hooks, json& out,
+                                              std::size_t maxDepth, std::size_t maxValues)
 {
     TreeBuilder builder(out, hooks);
-    const bool ok = json::sax_parse(text.data(), text.data() + text.size(), &builder, json::input_format_t::json, true);
-    if (ok) return std::nullopt;
-    if (builder.error) return builder.error;
-    return KinemaSaxError{text.size(), false, "the parse stopped"};
+    auto error = parseJsonSax(text, builder, JsonSaxLimits{maxDepth, maxValues});
+    if (!error) return std::nullopt;
+    return KinemaSaxError{error->byte, error->overflow, error->limit, std::move(error->what)};
 }
 
 double packedAt(const json& j, std::size_t i)

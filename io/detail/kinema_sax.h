@@ -1,6 +1,7 @@
 #pragma once
-// The .kinema reader's parse (io/kinema_file.cpp): nlohmann::json::sax_parse into a JSON
-// tree that never holds a document's keys as JSON values.
+// The .kinema reader's parse (io/kinema_file.cpp): a SAX read (io/detail/json_sax.h, which
+// reads numbers straight from the text) into a nlohmann::json tree that never holds a
+// document's keys as JSON values.
 //
 // - Under "clips", an array that is the value of "time", "value", "in" or "out" and holds
 //   only numbers (format 4's key columns, and format 3's quaternions) is kept as a json
@@ -30,12 +31,14 @@ struct KinemaSaxHooks {
 
 struct KinemaSaxError {
     std::size_t byte = 0;     // where the parser stopped (chars read)
-    bool overflow = false;    // a number beyond double's range (nlohmann's out_of_range 406)
-    std::string what;         // nlohmann's message
+    bool overflow = false;    // a number beyond double's range (1e999)
+    bool limit = false;       // past `limits` (depth or values): scanJsonLimits words it
+    std::string what;         // what is wrong ("unexpected ','; expected a key in quotes")
 };
 
 // Parses `text` (strict: nothing may follow the value). nullopt and `out` set, or the error.
-std::optional<KinemaSaxError> parseKinemaTree(std::string_view text, const KinemaSaxHooks& hooks, nlohmann::json& out);
+std::optional<KinemaSaxError> parseKinemaTree(std::string_view text, const KinemaSaxHooks& hooks, nlohmann::json& out,
+                                              std::size_t maxDepth, std::size_t maxValues);
 
 // The numbers of an array kept as binary by parseKinemaTree.
 inline std::size_t packedCount(const nlohmann::json& j) { return j.get_binary().size() / sizeof(double); }

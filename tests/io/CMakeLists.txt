@@ -1,4 +1,6 @@
 kinema_test(kinema_file_test SOURCES kinema_file_test.cpp LIBS kinema_io)
+# The .kinema reader's JSON reader (io/detail/json_sax.h) against nlohmann's.
+kinema_test(json_sax_test SOURCES json_sax_test.cpp LIBS kinema_io)
 kinema_test(kinema_graphs_test SOURCES kinema_graphs_test.cpp LIBS kinema_io)
 kinema_test(atomic_file_test SOURCES atomic_file_test.cpp LIBS kinema_io)
 # Never lose work: saves killed with SIGKILL at random moments (docs/RELIABILITY.md).

@@ -41,6 +41,12 @@ TEST(Base64, RoundTripsEveryLength)
     EXPECT_EQ(base64Encode("Man"), "TWFu");  // RFC 4648's example
     EXPECT_EQ(base64Encode("Ma"), "TWE=");
     EXPECT_FALSE(base64Decode("TW!u").has_value());
+    // RFC 4648 section 10's vectors, decoded.
+    const std::pair<const char*, const char*> vectors[] = {{"", ""}, {"Zg==", "f"}, {"Zm8=", "fo"}, {"Zm9v", "foo"},
+                                                           {"Zm9vYg==", "foob"}, {"Zm9vYmE=", "fooba"}, {"Zm9vYmFy", "foobar"}};
+    for (const auto& [text, decoded] : vectors) EXPECT_EQ(base64Decode(text).value(), decoded) << text;
+    EXPECT_FALSE(base64Decode("Zm9vY!==").has_value());  // a bad character in the last group
+    EXPECT_FALSE(base64Decode("Zm9vY").has_value());     // one character past a group is no byte
 }
 
 // A one-key translation animation whose buffer is `uri`.

@@ -246,6 +246,23 @@ TEST(InputLimits, KinemaNestedTwentyThousandDeepIsRefusedWithItsPath)
     EXPECT_LT(r.seconds, 1.0);
 }
 
+TEST(InputLimits, KinemaValuesPastTheLimitAreRefusedWithTheirPath)
+{
+    // 18 values by hand (keys are not values): the root object, "kinema", 3, the scene and
+    // its node list, the clips array, the clip, its name and duration, its tracks array, and
+    // 8 numbers.
+    const std::string text = R"({"format":"kinema","version":3,"scene":{"nodes":[]},"clips":[{"name":"c","duration":1,)"
+                             R"("tracks":[1,2,3,4,5,6,7,8]}]})";
+    JsonLimits limits;
+    limits.maxValues = 18;
+    // At the limit the read goes past the JSON (to the model's complaint about the tracks).
+    const Refusal atLimit = refusal<LoadError>([&] { parseKinema(text, "many.kinema", limits); });
+    EXPECT_EQ(atLimit.message.find("JSON values"), std::string::npos) << atLimit.message;
+    limits.maxValues = 17;
+    const Refusal r = refusal<LoadError>([&] { parseKinema(text, "many.kinema", limits); });
+    EXPECT_EQ(r.message, "many.kinema: clips[0].tracks[7]: more than 17 JSON values (numbers, strings, arrays, objects) in one file");
+}
+
 TEST(InputLimits, KinemaFilesOverTheSizeLimitAreRefused)
 {
     const std::string path = temp("big.kinema");
