@@ -82,7 +82,7 @@ clean:
 # of `make test`. Installs clang-14 and its runtime only here, when missing.
 FUZZ_SECONDS ?= 60
 FUZZ_DIR ?= build-fuzz
-FUZZ_TARGETS ?= gltf glb kinema bvh three_json
+FUZZ_TARGETS ?= gltf glb kinema bvh three_json json_sax
 FUZZ_APT := clang-14 libclang-rt-14-dev llvm-14
 .PHONY: fuzz fuzz-build
 fuzz-build:

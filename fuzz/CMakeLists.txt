@@ -21,6 +21,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # stack traces with file:line).
 set(CMAKE_BUILD_TYPE Fuzz)
 set(CMAKE_CXX_FLAGS_FUZZ "-O1 -gline-tables-only")
+find_program(KINEMA_CCACHE ccache)
+if(KINEMA_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${KINEMA_CCACHE})
+endif()
 
 get_filename_component(KINEMA_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 find_package(glm CONFIG REQUIRED)
@@ -53,7 +57,7 @@ set_source_files_properties(${tinygltf_users} PROPERTIES
 target_compile_options(kinema_fuzz_code PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
   -fno-omit-frame-pointer)
 
-foreach(target gltf glb kinema bvh three_json)
+foreach(target gltf glb kinema bvh three_json json_sax)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE kinema_fuzz_code)
   target_compile_options(fuzz_${target} PRIVATE ${fuzz_flags})
