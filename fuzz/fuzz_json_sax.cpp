@@ -44,8 +44,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto error = kinema::detail::parseJsonSax(text, dom, {256, 1'000'000});
     const json theirs = json::parse(text, nullptr, false);
     if (error) {
-        // A refusal for a limit may be good JSON to nlohmann; any other must be nlohmann's too.
-        if (!error->limit && !theirs.is_discarded()) __builtin_trap();
+        // A refusal for a limit may be good JSON to nlohmann; any other must be nlohmann's
+        // too, but for a NUL byte: nlohmann takes one as the end of the text (after a
+        // value, "1\0x" reads as 1), where RFC 8259 and this reader refuse it.
+        const bool atNul = error->byte >= 1 && error->byte <= text.size() && text[error->byte - 1] == '\0';
+        if (!error->limit && !atNul && !theirs.is_discarded()) __builtin_trap();
         return 0;
     }
     if (theirs.is_discarded()) __builtin_trap();  // we accepted what nlohmann refuses

@@ -14,8 +14,10 @@ for t in "$@"; do
   case $t in
     gltf) find "$assets" -name '*.gltf' -size -256k -exec cp -n {} "$corpus/" \; ;;
     glb) find "$assets" -name '*.glb' -size -256k -exec cp -n {} "$corpus/" \; ;;
-    kinema|json_sax) cp -n "$root"/resources/*.kinema "$corpus/" 2>/dev/null
+    kinema) cp -n "$root"/resources/*.kinema "$corpus/" 2>/dev/null
             find "$root/docs" -name '*.kinema' -exec cp -n {} "$corpus/" \; ;;
+    json_sax) cp -n "$root"/resources/*.kinema "$corpus/" 2>/dev/null
+              find "$assets" -name '*.gltf' -size -64k -exec cp -n {} "$corpus/" \; ;;
     bvh) cp -n "$root"/tests/data/bvh/*.bvh "$corpus/" ;;
     # Clips, a single clip and an ObjectLoader scene written by three.js itself (needs node
     # and tests/conformance/node_modules; without them the corpus starts from regressions).

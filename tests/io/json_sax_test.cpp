@@ -4,6 +4,8 @@
 // every prefix and every one-byte change of a small document with all of JSON's parts.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -118,6 +120,43 @@ TEST(JsonSax, EveryPrefixAndEveryOneByteChangeOfADocument)
     }
     // The changes are not all refusals (a digit for a digit, a space for a space, ...).
     EXPECT_GT(accepted, 100u);
+}
+
+TEST(JsonSax, ANulByteIsAnErrorWhereNlohmannEndsTheText)
+{
+    // fuzz_json_sax's first find: nlohmann reads "55\0..." as 55, having taken the NUL for
+    // the end of the input. RFC 8259 allows no NUL outside a string (and none unescaped
+    // inside one), so this reader refuses it, at the NUL.
+    const std::string text("55\0garbage", 10);
+    EXPECT_TRUE(theirs(text).ok);
+    const Read r = ours(text);
+    ASSERT_FALSE(r.ok);
+    EXPECT_EQ(r.error->byte, 3u);
+    EXPECT_FALSE(ours(std::string("[1,\0]", 5)).ok);
+    EXPECT_FALSE(ours(std::string("\"a\0b\"", 5)).ok);
+}
+
+// Inputs fuzz_json_sax found (fuzz/regressions/json_sax): each read as its fuzzer reads it.
+TEST(JsonSax, TheFuzzersFindsReadAsTheFuzzerWants)
+{
+    namespace fs = std::filesystem;
+    const fs::path folder = fs::path(KINEMA_SOURCE_DIR) / "fuzz" / "regressions" / "json_sax";
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(folder)) {
+        std::ifstream in(e.path(), std::ios::binary);
+        const std::string text(std::istreambuf_iterator<char>(in), {});
+        SCOPED_TRACE(e.path().string());
+        const Read a = ours(text), b = theirs(text);
+        if (a.ok) {
+            EXPECT_TRUE(b.ok);
+            EXPECT_EQ(a.dump, b.dump);
+        } else if (b.ok) {
+            ASSERT_LE(a.error->byte, text.size());
+            EXPECT_EQ(text[a.error->byte - 1], '\0') << "refused what nlohmann reads, not at a NUL: " << a.error->what;
+        }
+        ++n;
+    }
+    EXPECT_GE(n, 1u);
 }
 
 TEST(JsonSax, PositionsAndOverflow)
