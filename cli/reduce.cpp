@@ -22,7 +22,7 @@ const char* kReduceHelp = R"(usage: kinema-cli reduce IN -o OUT(.kinema|.glb|.gl
            [--mode cubic|linear] [--clip NAME] [--json]
 
 Fits the fewest keys that keep every track within the tolerance of its motion, measured
-at every key and at 4 points inside each interval between keys (docs/REDUCE.md): cubic
+at every key and at 7 points inside each interval between keys (docs/REDUCE.md): cubic
 Hermite keys (--mode cubic, the default) or lines (--mode linear). Rotations are
 measured as the angle between quaternions, positions and scales as distances. Channels
 that stay within the tolerance of one value become one key; steps and kinks that no fit

@@ -15,7 +15,14 @@ namespace {
 using detail::FitInput;
 using detail::FitModel;
 
-constexpr int kInside = 4;  // measured points inside each interval between key times
+// Measured points inside each interval between key times: an odd count, so the middle is
+// one of them, where a cubic departs most from the line a LINEAR bake plays between two
+// keys (with 4, three.js measured 2% over the tolerance at the midpoints).
+constexpr int kInside = 7;
+// The fit aims at this share of the tolerance on the measured points: between them a
+// cubic segment can depart a little more from the input (three.js measured 0.7% more at
+// 31 points per interval than at the 7 measured, on a fit that used all the tolerance).
+constexpr double kAim = 0.98;
 
 double euclidean(const double* a, const double* b, std::size_t d)
 {
@@ -117,7 +124,7 @@ Track reduceCurves(const Track& track, const ReduceOptions& o, TrackReduction& r
         for (std::size_t c : used) in.v.push_back(evaluate(*track.curves[c], t));
     in.slope = slopes(in.t, in.v, in.dim);
     in.model = o.mode == ReduceOptions::Mode::Cubic ? FitModel::Hermite : FitModel::Lerp;
-    in.tolerance = report.tolerance;
+    in.tolerance = report.tolerance * kAim;
     const EulerOrder order = track.order;
     const std::size_t d = in.dim;
     in.distance = euler ? std::function<double(const double*, const double*)>([order](const double* a, const double* b) { return eulerAngle(a, b, order); })
@@ -187,7 +194,7 @@ Track reduceCurves(const Track& track, const ReduceOptions& o, TrackReduction& r
                     const long seg = segmentFrom(src, in.t[a]);
                     k.inSlope = seg < 0 ? 0.0 : segmentSlope(src, static_cast<std::size_t>(seg), k.time);
                 } else {
-                    k.inSlope = o.mode == ReduceOptions::Mode::Cubic ? in.slope[m * d + i] : 0.0;
+                    k.inSlope = o.mode == ReduceOptions::Mode::Cubic ? fit.endSlope[(s - 1) * d + i] : 0.0;
                 }
             }
             if (s + 1 < fit.keys.size()) {
@@ -197,7 +204,7 @@ Track reduceCurves(const Track& track, const ReduceOptions& o, TrackReduction& r
                     k.outSlope = seg < 0 ? 0.0 : segmentSlope(src, static_cast<std::size_t>(seg), k.time);
                 } else if (o.mode == ReduceOptions::Mode::Cubic) {
                     k.interpolation = Interpolation::Cubic;
-                    k.outSlope = in.slope[m * d + i];
+                    k.outSlope = fit.startSlope[s * d + i];
                 } else {
                     k.interpolation = Interpolation::Linear;
                 }
@@ -235,27 +242,23 @@ Track reduceQuats(const Track& track, const ReduceOptions& o, TrackReduction& re
     in.anchors = keyIndices;
     in.model = o.mode == ReduceOptions::Mode::Cubic ? FitModel::NormalisedHermite : FitModel::Slerp;
     if (src.interpolation == Interpolation::Constant) return track;  // steps: see reduceCurves
-    in.tolerance = report.tolerance;
+    in.tolerance = report.tolerance * kAim;
     in.distance = quatAngle;
 
     Track out = track;
     QuatCurve curve;
     curve.interpolation = o.mode == ReduceOptions::Mode::Cubic ? Interpolation::Cubic : Interpolation::Linear;
-    auto keyAt = [&](std::size_t m, bool tangents) {
+    auto keyAt = [&](std::size_t m) {
         QuatKey k;
         k.time = in.t[m];
         k.value = {in.v[4 * m], in.v[4 * m + 1], in.v[4 * m + 2], in.v[4 * m + 3]};
-        if (tangents) {
-            const double* s = in.slope.data() + 4 * m;
-            k.inTangent = k.outTangent = {s[0], s[1], s[2], s[3]};
-        }
         return k;
     };
     bool constant = true;
     for (std::size_t m = 1; m < in.t.size() && constant; ++m) constant = quatAngle(in.v.data(), in.v.data() + 4 * m) <= in.tolerance;
     if (constant) {
         curve.interpolation = Interpolation::Linear;
-        curve.keys.push_back(keyAt(0, false));
+        curve.keys.push_back(keyAt(0));
         out.rotation = curve;
         report.keysAfter = 1;
         return out;
@@ -273,7 +276,20 @@ Track reduceQuats(const Track& track, const ReduceOptions& o, TrackReduction& re
         }
     }
     if (fit.keys.size() == in.anchors.size()) return track;  // no key could go
-    for (std::size_t m : fit.keys) curve.keys.push_back(keyAt(m, curve.interpolation == Interpolation::Cubic));
+    const std::size_t segments = fit.keys.size() - 1;
+    for (std::size_t s = 0; s < fit.keys.size(); ++s) {
+        QuatKey k = keyAt(fit.keys[s]);
+        if (curve.interpolation == Interpolation::Cubic) {
+            // Each segment's own fitted end slopes (tangents broken at the keys); the
+            // first key's in-tangent and the last's out-tangent, which nothing plays,
+            // repeat the other side.
+            auto slope = [](const std::vector<double>& v, std::size_t seg) { return Quat{v[4 * seg], v[4 * seg + 1], v[4 * seg + 2], v[4 * seg + 3]}; };
+            k.outTangent = slope(fit.startSlope, std::min(s, segments - 1));
+            k.inTangent = s > 0 ? slope(fit.endSlope, s - 1) : k.outTangent;
+            if (s == segments) k.outTangent = k.inTangent;
+        }
+        curve.keys.push_back(k);
+    }
     out.rotation = curve;
     report.keysAfter = fit.keys.size();
     return out;

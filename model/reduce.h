@@ -2,7 +2,7 @@
 // Keyframe reduction: the fewest keys that stay within a tolerance of a track's motion.
 //
 // The input is measured densely: at every key of the track (the union of its curves'
-// key times) and at 4 points inside every interval between them. A track is reduced as
+// key times) and at 7 points inside every interval between them. A track is reduced as
 // one: the curves of a translation, scale or Euler track keep shared key times (glTF
 // writes one time accessor per track), and the deviation is the distance between the
 // vectors (translation, scale, weights and properties per value) or the angle between
@@ -11,9 +11,13 @@
 // does not).
 //
 // Keys go at measured points, greedily as far as the fit holds (probing 1, 2, 4, ...
-// then bisecting): cubic mode fits Hermite segments with the input's slope there
-// (central differences of the measured values; normalised Hermite for quaternions, as
-// three.js plays CUBICSPLINE), linear mode fits lerp or slerpFlat. Where even one
+// then bisecting), aiming at 98% of the tolerance on the measured points so that the
+// points between them hold too. Cubic mode fits Hermite segments (normalised Hermite for
+// quaternions, as three.js plays CUBICSPLINE) whose end slopes are fitted to the measured
+// values of that segment alone: least squares, then Lawson's reweighting towards the
+// minimax slopes, then central differences of the measured values. Each segment keeps
+// its own slopes, so tangents are broken at the keys (glTF CUBICSPLINE stores an in and
+// an out tangent per key). Linear mode fits lerp or slerpFlat. Where even one
 // interval cannot be fitted (a step, a kink sharper than the tolerance), a scalar track
 // keeps that interval exactly: same interpolation, its values and one-sided slopes at
 // the ends. A track whose motion stays within the tolerance of its first value becomes

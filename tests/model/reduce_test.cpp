@@ -114,6 +114,26 @@ TEST(Reduce, LinearModeFindsThePolylineUnderDenseSamples)
     EXPECT_LE(worstVectorError(in, out), 1e-9);
 }
 
+TEST(Reduce, CubicModeFitsABakedEaseWithAboutItsOwnKeys)
+{
+    // Blender's default Bezier keys (flat handles a third of the way) are cubics in time:
+    // a hump 0 -> 1 -> 0 eased in and out over 1 s each is 3s^2 - 2s^3 and back, so 3 keys
+    // hold it exactly. Baked at 120 fps, the LINEAR chords depart from it by at most
+    // v''h^2/8 = 6/120^2/8 = 5.2e-5, inside the tolerance, so a fit should need about 3
+    // keys. Central differences of the samples miss the flat ends (the first chord's slope
+    // is 0.025/s), so the end slopes are fitted to the samples instead.
+    auto ease = [](double s) { return 3 * s * s - 2 * s * s * s; };
+    auto hump = [&](double t) { return t < 1 ? ease(t) : ease(2 - t); };
+    const Track in = vectorTrack(TrackKind::Translation, baked(hump, 2, 120), baked([](double) { return 0.0; }, 2, 120),
+                                 baked([](double) { return 0.0; }, 2, 120));
+    TrackReduction r;
+    const Track out = reduceTrack(in, {}, r);
+    EXPECT_EQ(r.keysBefore, 241u);
+    EXPECT_EQ(r.keysAfter, 3u);  // central differences at the keys needed 5
+    EXPECT_LE(r.largestError, 1e-4);
+    EXPECT_LE(worstVectorError(in, out), 1e-4 * 1.05);
+}
+
 TEST(Reduce, AConstantChannelCollapsesToOneKey)
 {
     const Track in = vectorTrack(TrackKind::Scale, baked([](double t) { return 1 + 1e-6 * std::sin(t); }, 2, 30),
