@@ -47,6 +47,9 @@ add_dependencies(conformance_bvh_import_test kinema-cli)
 # Keyframe reduction: three.js plays what kinema-cli reduce wrote within the tolerance.
 kinema_test(conformance_reduce_test SOURCES reduce_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
 add_dependencies(conformance_reduce_test kinema-cli)
+# Keyframe reduction against glTF-Transform's resample(), as three.js plays both (issue 13).
+kinema_test(conformance_reduce_vs_resample_test SOURCES reduce_vs_resample_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(conformance_reduce_vs_resample_test kinema-cli)
 # Cubic export is exact: no hemisphere negation of CUBICSPLINE keys (docs/EXPORT.md).
 kinema_test(conformance_cubic_exact_test SOURCES cubic_exact_test.cpp LIBS kinema_sample_compare kinema_io kinema_model nlohmann_json::nlohmann_json)
 add_dependencies(conformance_cubic_exact_test kinema-cli)

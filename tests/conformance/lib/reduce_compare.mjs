@@ -1,0 +1,174 @@
+// Keyframe reduction side by side (issue 13): glTF-Transform's resample() and a file that
+// `kinema-cli reduce` wrote, both measured against their input as three.js plays them
+// (GLTFLoader + AnimationMixer, lib/mixer_sample.mjs). Used by reduce_vs_resample.mjs
+// (the conformance test's script) and bench/reduce_side_by_side.sh.
+//
+// The tolerance mapping (docs/REDUCE.md, "Against glTF-Transform"): resample(tolerance e)
+// keeps a key when one component of the value differs by more than e from the lerp (or,
+// for rotations, the slerp of the quaternions) of the last kept key and the next input
+// key. Kinema is given the bound that implies it everywhere: positions, scales and weights
+// within e as a distance (a distance of e bounds every component by e), rotations within
+// the angle 4 asin(e / 2), whose quaternions are e apart (|q1 - q2| = 2 sin(angle / 4)).
+import { statSync } from 'node:fs';
+
+import { NodeIO } from '@gltf-transform/core';
+import { resample } from '@gltf-transform/functions';
+
+import { buildAnimationGltf } from './gltf_build.mjs';
+import { sampleClip } from './mixer_sample.mjs';
+import { loadGltfFile, objectsByNodeIndex, THREE } from './three_node.mjs';
+
+// Kinema's tolerances for resample()'s `e`, as `kinema-cli reduce` options.
+export function kinemaTolerances(e) {
+    const degrees = (4 * Math.asin(e / 2) * 180) / Math.PI;
+    return { position: e, scale: e, weight: e, rotationDeg: degrees };
+}
+
+// A dense bake of smooth motion, written without Kinema: 4 joints x translation, rotation
+// (three.js's Quaternion.setFromEuler of smooth angles) and scale, LINEAR keys at 60 fps
+// for 6 s (361 keys a channel), each channel on a node of its own (gltf_build.mjs).
+export async function writeDenseMotion(file) {
+    const rate = 60, seconds = 6, n = rate * seconds + 1;
+    const times = Array.from({ length: n }, (_, i) => i / rate);
+    const channels = [];
+    const q = new THREE.Quaternion(), e = new THREE.Euler();
+    for (let j = 1; j <= 4; j++) {
+        const f = 0.3 + 0.2 * j;
+        const t = [], r = [], s = [];
+        for (const x of times) {
+            t.push(Math.sin(f * x), 0.5 * Math.cos(1.7 * f * x), 0.2 * x + 0.1 * Math.sin(2.3 * f * x));
+            e.set(0.4 * Math.sin(f * x), 0.8 * Math.sin(0.5 * x + j), 0.3 * Math.cos(1.3 * f * x), 'XYZ');
+            r.push(...q.setFromEuler(e).toArray());
+            s.push(1 + 0.2 * Math.sin(0.7 * f * x), 1 + 0.1 * Math.cos(1.1 * f * x), 1);
+        }
+        channels.push({ path: 'translation', interpolation: 'LINEAR', times, values: t });
+        channels.push({ path: 'rotation', interpolation: 'LINEAR', times, values: r });
+        channels.push({ path: 'scale', interpolation: 'LINEAR', times, values: s });
+    }
+    const gltf = buildAnimationGltf(channels, 'dense60');
+    const io = new NodeIO();
+    const doc = await io.readJSON({ json: gltf, resources: {} });
+    await io.write(file, doc);
+}
+
+// glTF-Transform's resample() at tolerance e, from `input` to `output` (.glb or .gltf).
+export async function resampleFile(input, output, e) {
+    const io = new NodeIO();
+    const doc = await io.read(input);
+    await doc.transform(resample({ tolerance: e }));
+    await io.write(output, doc);
+}
+
+const COMPONENTS = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4 };
+const COMPONENT_BYTES = { 5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4 };
+
+// Keys (every sampler's key times, summed), the file's bytes and the bytes of the
+// animation accessors (each counted once, as tightly packed).
+export function keysAndBytes(file, json) {
+    let keys = 0;
+    const used = new Set();
+    for (const animation of json.animations || []) {
+        for (const sampler of animation.samplers) {
+            keys += json.accessors[sampler.input].count;
+            used.add(sampler.input);
+            used.add(sampler.output);
+        }
+    }
+    let animationBytes = 0;
+    for (const a of used) {
+        const accessor = json.accessors[a];
+        animationBytes += accessor.count * COMPONENTS[accessor.type] * COMPONENT_BYTES[accessor.componentType];
+    }
+    return { keys, bytes: statSync(file).size, animationBytes };
+}
+
+// The times to measure an animation at: every key time of the input's clip and `inside`
+// evenly spaced points inside each interval between them.
+export function denseTimes(clip, inside) {
+    const keyTimes = [...new Set(clip.tracks.flatMap((track) => Array.from(track.times)))].sort((a, b) => a - b);
+    const times = [];
+    keyTimes.forEach((t, i) => {
+        times.push(t);
+        if (i + 1 === keyTimes.length) return;
+        for (let k = 1; k <= inside; k++) times.push(t + ((keyTimes[i + 1] - t) * k) / (inside + 1));
+    });
+    return times;
+}
+
+function distance(a, b) {
+    let sum = 0;
+    for (let i = 0; i < a.length; i++) sum += (a[i] - b[i]) ** 2;
+    return Math.sqrt(sum);
+}
+
+// The angle between two rotations, 4 atan2(|a - b|, |a + b|) with b on a's hemisphere: it
+// stays exact for tiny angles, where 2 acos |a.b| reads float noise as 0.02 degrees.
+// Also the largest component of a - b: resample()'s own measure.
+function rotationError(a, b) {
+    const sign = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] < 0 ? -1 : 1;
+    let minus = 0, plus = 0, component = 0;
+    for (let i = 0; i < 4; i++) {
+        minus += (a[i] - sign * b[i]) ** 2;
+        plus += (a[i] + sign * b[i]) ** 2;
+        component = Math.max(component, Math.abs(a[i] - sign * b[i]));
+    }
+    return { degrees: (4 * Math.atan2(Math.sqrt(minus), Math.sqrt(plus)) * 180) / Math.PI, component };
+}
+
+function samplesOf(gltf, animation, nodes, times) {
+    const byIndex = objectsByNodeIndex(gltf);
+    const root = new THREE.Group();
+    for (const scene of gltf.scenes) root.add(scene);
+    const objects = nodes.map((n) => byIndex.get(n));
+    const clip = gltf.animations[animation];
+    const morphOf = (o) => (o.morphTargetInfluences ? o : o.isGroup ? o.children.find((c) => c.morphTargetInfluences) : undefined);
+    return sampleClip(root, clip, times, () => objects.map((o) => {
+        const m = o && morphOf(o);
+        return o ? { t: o.position.toArray(), r: o.quaternion.toArray(), s: o.scale.toArray(), w: m ? Array.from(m.morphTargetInfluences) : [] } : null;
+    }));
+}
+
+// Measures each of `outputs` against `input` as three.js plays them: every animation of
+// the input, at its key times and `inside` points inside each interval, every node it
+// animates. Animations are matched by index (and must carry the same name), nodes by glTF
+// node index. Returns per output the largest errors and where the largest happened.
+export async function measureAgainst(input, outputs, inside = 7) {
+    const source = await loadGltfFile(input);
+    const json = source.parser.json;
+    const results = [];
+    let sampled = 0;
+    for (const file of outputs) {
+        const out = await loadGltfFile(file);
+        const worst = { position: 0, rotationDeg: 0, quatComponent: 0, scale: 0, weights: 0, where: {} };
+        const note = (what, value, where) => {
+            if (value > worst[what]) {
+                worst[what] = value;
+                worst.where[what] = where;
+            }
+        };
+        if (out.animations.length !== source.animations.length)
+            throw new Error(`${file}: ${out.animations.length} animations, ${input} has ${source.animations.length}`);
+        source.animations.forEach((clip, a) => {
+            if (out.animations[a].name !== clip.name) throw new Error(`${file}: animation ${a} is "${out.animations[a].name}", ${input} has "${clip.name}"`);
+            const nodes = [...new Set((json.animations[a].channels || []).map((c) => c.target && c.target.node).filter((n) => n !== undefined))];
+            const times = denseTimes(clip, inside);
+            sampled = Math.max(sampled, times.length);
+            const want = samplesOf(source, a, nodes, times);
+            const got = samplesOf(out, a, nodes, times);
+            times.forEach((t, k) => nodes.forEach((node, i) => {
+                const w = want[k][i], g = got[k][i];
+                if (!w) return;
+                if (!g) throw new Error(`${file}: node ${node} is missing`);
+                const where = { animation: a, node, time: t };
+                note('position', distance(w.t, g.t), where);
+                const r = rotationError(w.r, g.r);
+                note('rotationDeg', r.degrees, where);
+                note('quatComponent', r.component, where);
+                note('scale', distance(w.s, g.s), where);
+                if (w.w.length) note('weights', distance(w.w, g.w), where);
+            }));
+        });
+        results.push({ file, ...keysAndBytes(file, out.parser.json), ...worst });
+    }
+    return { input: { file: input, ...keysAndBytes(input, json) }, timesPerAnimation: sampled, results };
+}

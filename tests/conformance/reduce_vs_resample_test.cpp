@@ -1,0 +1,111 @@
+// Issue 13's goal for keyframe reduction, against glTF-Transform's resample() (npm
+// @gltf-transform/functions, pinned in package.json): on dense baked smooth motion,
+// `kinema-cli reduce` keeps at most 1/5 of the keys resample() keeps at the same
+// tolerance, and three.js (GLTFLoader + AnimationMixer) plays Kinema's file within that
+// tolerance of the input, measured at every input key and 15 points inside each input
+// interval (twice as densely as reduce measures itself). reduce_vs_resample.mjs runs
+// resample() and does the measuring; the tolerance mapping is in docs/REDUCE.md.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "run_command.h"
+
+namespace kinema::conformance {
+namespace {
+
+using nlohmann::json;
+
+const std::string kAssets = std::string(KINEMA_SHARED_DIR) + "/assets/";
+// resample()'s default tolerance, a per-component bound on the values.
+constexpr double kTolerance = 1e-4;
+// Float32 storage in glTF and the mixer's float math, on top of the tolerance.
+constexpr double kFloatUnits = 2e-6, kFloatDegrees = 2e-4;
+
+std::string temp(const std::string& name)
+{
+    return ::testing::TempDir() + "/reduce-vs-resample-" + std::to_string(::getpid()) + "-" + name;
+}
+
+json runJson(const std::string& command)
+{
+    const CommandResult r = runCommand(command);
+    if (r.status != 0) throw std::runtime_error(command + "\nexit " + std::to_string(r.status) + ": " + r.err);
+    return json::parse(r.out);
+}
+
+// The rotation whose quaternions are e apart: |q1 - q2| = 2 sin(angle / 4) for unit
+// quaternions on one hemisphere, so an angle of 4 asin(e / 2) bounds every component
+// difference by e, resample()'s own test.
+double rotationToleranceDeg(double e)
+{
+    return 4 * std::asin(e / 2) * 180 / std::numbers::pi;
+}
+
+struct Compared {
+    json kinema, resample, input;
+};
+
+Compared reduceBoth(const std::string& input, const std::string& name)
+{
+    const std::string reduced = temp(name + "-kinema.glb");
+    char tolerances[200];
+    std::snprintf(tolerances, sizeof tolerances, " --position-tolerance %.17g --scale-tolerance %.17g --weight-tolerance %.17g --rotation-tolerance-deg %.17g",
+                  kTolerance, kTolerance, kTolerance, rotationToleranceDeg(kTolerance));
+    runJson(kinemaCli("reduce " + shellQuote(input) + " -o " + shellQuote(reduced) + tolerances + " --json"));
+    const json m = runJson(nodeScript("reduce_vs_resample.mjs",
+                                      "compare " + shellQuote(input) + " --kinema " + shellQuote(reduced) + " --tolerance 1e-4 --inside 15"));
+    return {m["kinema"], m["resample"], m["input"]};
+}
+
+void expectTheGoal(const Compared& c)
+{
+    const std::size_t kinema = c.kinema["keys"], resampled = c.resample["keys"], input = c.input["keys"];
+    EXPECT_LT(resampled, input) << "resample() removed nothing: the comparison would say nothing";
+    EXPECT_LE(kinema * 5, resampled) << "Kinema keeps " << kinema << " keys, resample() " << resampled << " of " << input;
+    EXPECT_LE(c.kinema["position"].get<double>(), kTolerance + kFloatUnits) << c.kinema.dump();
+    EXPECT_LE(c.kinema["scale"].get<double>(), kTolerance + kFloatUnits) << c.kinema.dump();
+    EXPECT_LE(c.kinema["weights"].get<double>(), kTolerance + kFloatUnits) << c.kinema.dump();
+    EXPECT_LE(c.kinema["rotationDeg"].get<double>(), rotationToleranceDeg(kTolerance) + kFloatDegrees) << c.kinema.dump();
+    // resample()'s own measure, the largest quaternion component difference.
+    EXPECT_LE(c.kinema["quatComponent"].get<double>(), kTolerance + kFloatUnits) << c.kinema.dump();
+}
+
+TEST(ReduceVsResample, MappedToleranceBoundsEveryQuaternionComponent)
+{
+    // A rotation of 4 asin(e / 2) about x: q = (sin(a/2), 0, 0, cos(a/2)) against identity,
+    // |q - 1| = 2 sin(a/4) = e by the half-angle identity 2 - 2 cos(a/2) = 4 sin^2(a/4).
+    const double a = rotationToleranceDeg(kTolerance) * std::numbers::pi / 180;
+    const double dx = std::sin(a / 2), dw = 1 - std::cos(a / 2);
+    EXPECT_NEAR(std::hypot(dx, dw), kTolerance, 1e-15);
+    EXPECT_NEAR(rotationToleranceDeg(kTolerance), 0.0114591559, 1e-9);  // 2e-4 rad, by hand
+}
+
+TEST(ReduceVsResample, DenseSmoothMotionAtAFifthOfResampleKeysWithinTheTolerance)
+{
+    // Written by reduce_vs_resample.mjs from closed-form motion, not by Kinema.
+    const std::string input = temp("dense60.glb");
+    runJson(nodeScript("reduce_vs_resample.mjs", "generate " + shellQuote(input)));
+    const Compared c = reduceBoth(input, "dense60");
+    EXPECT_EQ(c.input["keys"], 12 * 361);
+    expectTheGoal(c);
+    // The measuring sees an overshoot where there is one: resample() checks each removed
+    // key only against the line to the next input key, so its errors add up.
+    EXPECT_GT(c.resample["position"].get<double>(), kTolerance * 2) << c.resample.dump();
+}
+
+TEST(ReduceVsResample, BlenderSampledRotationAtAFifthOfResampleKeysWithinTheTolerance)
+{
+    // Blender 3.4's sampled export (60 samples a second) of an eased rotation about x.
+    const Compared c = reduceBoth(kAssets + "blender-io-scenes/01_cs_rotate__default.glb", "cs_rotate");
+    expectTheGoal(c);
+}
+
+}  // namespace
+}  // namespace kinema::conformance
