@@ -132,8 +132,9 @@ Track reduceCurves(const Track& track, const ReduceOptions& o, TrackReduction& r
 
     Track out = track;
     // Stepped curves (glTF STEP) are not fitted: a curve or a line cannot jump, and the
-    // export could not write a step inside a cubic. Only keys that repeat the value
-    // before them go, which changes nothing.
+    // export could not write a step inside a cubic. Only keys within the tolerance of the
+    // last kept key's value go (the step then holds that value: Blender's STEP bakes
+    // repeat 1 as 0.99999994 and 1 in turn); the last key stays, for the clip's length.
     auto stepped = [&](std::size_t c) {
         const auto& keys = track.curves[c]->keys;
         return std::all_of(keys.begin(), keys.end() - 1, [](const Key& k) { return k.interpolation == Interpolation::Constant; });
@@ -145,7 +146,7 @@ Track reduceCurves(const Track& track, const ReduceOptions& o, TrackReduction& r
         for (std::size_t a = 1; a < in.anchors.size(); ++a) {
             const double* here = in.v.data() + in.anchors[a] * d;
             const double* kept = in.v.data() + in.anchors[keep.back()] * d;
-            if (a + 1 == in.anchors.size() || euclidean(here, kept, d) != 0) keep.push_back(a);
+            if (a + 1 == in.anchors.size() || !(euclidean(here, kept, d) <= in.tolerance)) keep.push_back(a);
         }
         if (keep.size() == in.anchors.size()) return track;
         for (std::size_t i = 0; i < used.size(); ++i) {
@@ -241,9 +242,22 @@ Track reduceQuats(const Track& track, const ReduceOptions& o, TrackReduction& re
     in.slope = slopes(in.t, in.v, 4);
     in.anchors = keyIndices;
     in.model = o.mode == ReduceOptions::Mode::Cubic ? FitModel::NormalisedHermite : FitModel::Slerp;
-    if (src.interpolation == Interpolation::Constant) return track;  // steps: see reduceCurves
     in.tolerance = report.tolerance * kAim;
     in.distance = quatAngle;
+    if (src.interpolation == Interpolation::Constant) {  // steps: as in reduceCurves
+        std::vector<std::size_t> keep{0};
+        for (std::size_t a = 1; a < keyIndices.size(); ++a)
+            if (a + 1 == keyIndices.size() || !(quatAngle(in.v.data() + 4 * keyIndices[a], in.v.data() + 4 * keyIndices[keep.back()]) <= in.tolerance))
+                keep.push_back(a);
+        if (keep.size() == keyIndices.size()) return track;
+        Track out = track;
+        QuatCurve steps;
+        steps.interpolation = Interpolation::Constant;
+        for (std::size_t a : keep) steps.keys.push_back(src.keys[a]);
+        out.rotation = steps;
+        report.keysAfter = keep.size();
+        return out;
+    }
 
     Track out = track;
     QuatCurve curve;

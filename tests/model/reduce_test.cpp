@@ -165,6 +165,44 @@ TEST(Reduce, StepsAreKeptExactly)
     for (double t : {0.49, 0.5, 0.51, 0.99, 1.0, 1.01, 1.5}) EXPECT_DOUBLE_EQ(evaluate(*out.curves[0], t), evaluate(steps, t)) << t;
 }
 
+TEST(Reduce, StepsDropOnlyKeysWithinTheToleranceOfTheHeldValue)
+{
+    // A STEP scale and a STEP rotation as Blender bakes them: the held value repeated with
+    // float32 noise (0.99999994 for 1, a quaternion 1e-8 off), then real steps.
+    Curve noisy;
+    const double values[] = {1, 0.99999994, 1, 0.99999994, 1.96, 1.96, 1, 1};
+    for (int i = 0; i < 8; ++i) {
+        Key k;
+        k.time = i / 24.0;
+        k.value = values[i];
+        k.interpolation = Interpolation::Constant;
+        noisy.keys.push_back(k);
+    }
+    const Track scale = vectorTrack(TrackKind::Scale, noisy, noisy, noisy);
+    TrackReduction r;
+    const Track out = reduceTrack(scale, {}, r);
+    // By hand: the steps at keys 4 (to 1.96) and 6 (back to 1), key 0, and the last key.
+    ASSERT_EQ(r.keysAfter, 4u);
+    const double kept[] = {0, 4 / 24.0, 6 / 24.0, 7 / 24.0};
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(out.curves[0]->keys[i].time, kept[i]);
+    EXPECT_LE(worstVectorError(scale, out), std::sqrt(3.0) * 6e-8 + 1e-15);
+
+    Track turn = makeTrack(1, TrackKind::QuatRotation);
+    QuatCurve q;
+    q.interpolation = Interpolation::Constant;
+    const Quat a{0, 0, 0, 1}, nearA{1e-8, 0, 0, 1}, b = quatFromEuler({0.5, 0, 0}, EulerOrder::XYZ);
+    const Quat sequence[] = {a, nearA, a, b, -b, b};  // -b is the same rotation as b
+    for (int i = 0; i < 6; ++i) q.keys.push_back({i / 24.0, sequence[i], {0, 0, 0, 0}, {0, 0, 0, 0}});
+    turn.rotation = q;
+    const Track turned = reduceTrack(turn, {}, r);
+    ASSERT_EQ(r.keysAfter, 3u);  // key 0, the step to b at key 3, the last key
+    EXPECT_EQ(turned.rotation->interpolation, Interpolation::Constant);
+    EXPECT_DOUBLE_EQ(turned.rotation->keys[1].time, 3 / 24.0);
+    std::vector<double> times;
+    for (const QuatKey& k : q.keys) times.push_back(k.time);
+    EXPECT_LE(worstRotationError(turn, turned, times), 1e-7);
+}
+
 TEST(Reduce, QuaternionsAreMeasuredByAngleInBothModes)
 {
     // A wobble: yaw sin(t), pitch 0.3 sin(2t) as LINEAR quaternion keys at 60 fps, 3 s.
