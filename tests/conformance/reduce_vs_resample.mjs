@@ -4,17 +4,19 @@
 //       writes the dense 60 fps bake of smooth motion (made without Kinema)
 //   node reduce_vs_resample.mjs tolerances E
 //       prints the `kinema-cli reduce` options that hold resample()'s tolerance E
-//   node reduce_vs_resample.mjs compare IN --kinema REDUCED --tolerance E [--resampled OUT] [--inside N]
+//   node reduce_vs_resample.mjs compare IN --kinema REDUCED --tolerance E [--resampled OUT] [--inside N] [--until-held]
 //       runs resample() on IN at E (into OUT, or a temporary file), then measures REDUCED
 //       and resample()'s output against IN as three.js plays them, at every key time of IN
 //       and N points inside each interval (default 7), and prints one JSON object.
+//       --until-held: also resample() at E/2, E/4, ... until three.js plays its output
+//       within E ("resampleHeld": the keys it needs to hold the tolerance).
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import * as path from 'node:path';
 
-import { kinemaTolerances, measureAgainst, resampleFile, writeDenseMotion } from './lib/reduce_compare.mjs';
+import { holds, kinemaTolerances, measureAgainst, resampleFile, resampleUntilHeld, sharpCorners, writeDenseMotion } from './lib/reduce_compare.mjs';
 
-const usage = 'usage: node reduce_vs_resample.mjs (generate OUT.glb | tolerances E | compare IN --kinema REDUCED --tolerance E [--resampled OUT] [--inside N])';
+const usage = 'usage: node reduce_vs_resample.mjs (generate OUT.glb | tolerances E | compare IN --kinema REDUCED --tolerance E [--resampled OUT] [--inside N] [--until-held])';
 
 function tolerance(text) {
     const e = Number(text);
@@ -23,13 +25,14 @@ function tolerance(text) {
 }
 
 async function compare(argv) {
-    const args = { input: undefined, kinema: undefined, tolerance: undefined, resampled: undefined, inside: 7 };
+    const args = { input: undefined, kinema: undefined, tolerance: undefined, resampled: undefined, inside: 7, untilHeld: false };
     for (let i = 0; i < argv.length; i++) {
         const a = argv[i];
         if (a === '--kinema') args.kinema = argv[++i];
         else if (a === '--tolerance') args.tolerance = tolerance(argv[++i]);
         else if (a === '--resampled') args.resampled = argv[++i];
         else if (a === '--inside') args.inside = Number(argv[++i]);
+        else if (a === '--until-held') args.untilHeld = true;
         else if (args.input === undefined) args.input = a;
         else throw new Error(`unexpected argument ${a}\n${usage}`);
     }
@@ -39,14 +42,16 @@ async function compare(argv) {
         const resampled = args.resampled ?? path.join(scratch, 'resampled.glb');
         await resampleFile(args.input, resampled, args.tolerance);
         const m = await measureAgainst(args.input, [args.kinema, resampled], args.inside);
+        const held = args.untilHeld ? await resampleUntilHeld(args.input, path.join(path.dirname(resampled), `${path.basename(resampled, path.extname(resampled))}-held.glb`), args.tolerance, args.inside) : undefined;
         return {
             tolerance: args.tolerance,
             kinemaTolerances: kinemaTolerances(args.tolerance),
             pointsInsideEachInterval: args.inside,
-            input: m.input,
+            input: { ...m.input, ...sharpCorners(m.source.animations, args.tolerance) },
             timesPerAnimation: m.timesPerAnimation,
-            kinema: m.results[0],
-            resample: m.results[1],
+            kinema: { ...m.results[0], held: holds(m.results[0], args.tolerance) },
+            resample: { ...m.results[1], held: holds(m.results[1], args.tolerance) },
+            ...(args.untilHeld ? { resampleHeld: held ?? null } : {}),
         };
     } finally {
         if (scratch) rmSync(scratch, { recursive: true, force: true });

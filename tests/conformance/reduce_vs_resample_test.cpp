@@ -107,5 +107,18 @@ TEST(ReduceVsResample, BlenderSampledRotationAtAFifthOfResampleKeysWithinTheTole
     expectTheGoal(c);
 }
 
+TEST(ReduceVsResample, BlenderBakeWhoseKeysAreAllCornersKeepsNoMoreThanResample)
+{
+    // 24 samples a second of eased moves of 4 units: each key stands about 0.1 from the
+    // chord of its neighbours, so LINEAR playback has a corner at nearly every key that no
+    // cubic can follow within 1e-4 (docs/REDUCE.md): the goal's 1/5 is out of reach here,
+    // and Kinema keeps at most what resample() keeps, within the tolerance.
+    const Compared c = reduceBoth(kAssets + "blender-io-scenes/00_looping_animation__default.glb", "looping");
+    EXPECT_GE(c.input["sharpCorners"].get<std::size_t>() * 10, c.input["interiorKeys"].get<std::size_t>() * 9) << c.input.dump();
+    EXPECT_LE(c.kinema["keys"].get<std::size_t>(), c.resample["keys"].get<std::size_t>());
+    EXPECT_LE(c.kinema["position"].get<double>(), kTolerance + kFloatUnits) << c.kinema.dump();
+    EXPECT_LE(c.kinema["rotationDeg"].get<double>(), rotationToleranceDeg(kTolerance) + kFloatDegrees) << c.kinema.dump();
+}
+
 }  // namespace
 }  // namespace kinema::conformance

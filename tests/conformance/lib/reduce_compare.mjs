@@ -128,6 +128,42 @@ function samplesOf(gltf, animation, nodes, times) {
     }));
 }
 
+// How sharp the corners of a LINEAR bake are, as a count of interior keys of the input's
+// LINEAR tracks whose corner (the key's distance from the chord of its two neighbours at
+// its time; for rotations the angle to the slerp) exceeds 8 times the tolerance: a smooth
+// curve that runs between the keys and the chords departs by about a quarter of the
+// corner from the LINEAR playback on each side, so no cubic can hold E across a corner of
+// 8 E, and the corner's key must stay (a heuristic bound, not a proof; docs/REDUCE.md).
+export function sharpCorners(clips, e) {
+    const limits = kinemaTolerances(e);
+    let interior = 0, sharp = 0;
+    const q0 = new THREE.Quaternion(), q1 = new THREE.Quaternion(), q = new THREE.Quaternion();
+    for (const clip of clips) {
+        for (const track of clip.tracks) {
+            if (track.getInterpolation() !== THREE.InterpolateLinear) continue;
+            const n = track.getValueSize(), t = track.times, v = track.values;
+            const rotation = track.name.endsWith('.quaternion');
+            for (let k = 1; k + 1 < t.length; k++) {
+                interior++;
+                const s = (t[k] - t[k - 1]) / (t[k + 1] - t[k - 1]);
+                let corner;
+                if (rotation) {
+                    q0.fromArray(v, (k - 1) * 4);
+                    q1.fromArray(v, (k + 1) * 4);
+                    q.slerpQuaternions(q0, q1, s);
+                    corner = rotationError(q.toArray(), Array.from(v.slice(k * 4, k * 4 + 4))).degrees;
+                } else {
+                    let sum = 0;
+                    for (let c = 0; c < n; c++) sum += (v[(k - 1) * n + c] * (1 - s) + v[(k + 1) * n + c] * s - v[k * n + c]) ** 2;
+                    corner = Math.sqrt(sum);
+                }
+                if (corner > 8 * (rotation ? limits.rotationDeg : e)) sharp++;
+            }
+        }
+    }
+    return { interiorKeys: interior, sharpCorners: sharp };
+}
+
 // Measures each of `outputs` against `input` as three.js plays them: every animation of
 // the input, at its key times and `inside` points inside each interval, every node it
 // animates. Animations are matched by index (and must carry the same name), nodes by glTF
@@ -170,5 +206,27 @@ export async function measureAgainst(input, outputs, inside = 7) {
         });
         results.push({ file, ...keysAndBytes(file, out.parser.json), ...worst });
     }
-    return { input: { file: input, ...keysAndBytes(input, json) }, timesPerAnimation: sampled, results };
+    return { input: { file: input, ...keysAndBytes(input, json) }, source, timesPerAnimation: sampled, results };
+}
+
+// Float32 storage in glTF and the mixer's float math, allowed on top of a tolerance.
+export const FLOAT_SLACK = { units: 2e-6, degrees: 2e-4 };
+
+// Whether a measured result holds Kinema's tolerances for resample()'s e.
+export function holds(result, e) {
+    const k = kinemaTolerances(e);
+    return result.position <= k.position + FLOAT_SLACK.units && result.scale <= k.scale + FLOAT_SLACK.units &&
+        result.weights <= k.weight + FLOAT_SLACK.units && result.rotationDeg <= k.rotationDeg + FLOAT_SLACK.degrees;
+}
+
+// resample() at e, e/2, e/4, ... (at most `halvings` times) until three.js plays its
+// output within e: the keys resample() needs to hold the tolerance it is given.
+export async function resampleUntilHeld(input, output, e, inside, halvings = 12) {
+    for (let k = 0; k <= halvings; k++) {
+        const tried = e / 2 ** k;
+        await resampleFile(input, output, tried);
+        const m = await measureAgainst(input, [output], inside);
+        if (holds(m.results[0], e)) return { tolerance: tried, ...m.results[0] };
+    }
+    return undefined;
 }
