@@ -109,8 +109,8 @@ TEST(ReduceVsResample, BlenderSampledRotationAtAFifthOfResampleKeysWithinTheTole
 
 TEST(ReduceVsResample, BlenderBakeWhoseKeysAreAllCornersKeepsNoMoreThanResample)
 {
-    // 24 samples a second of eased moves of 4 units: each key stands about 0.1 from the
-    // chord of its neighbours, so LINEAR playback has a corner at nearly every key that no
+    // 24 samples a second of eased moves of 4 units: keys stand 0.02 to 0.19 from the
+    // chord of their neighbours, so LINEAR playback has a corner at nearly every key that no
     // cubic can follow within 1e-4 (docs/REDUCE.md): the goal's 1/5 is out of reach here,
     // and Kinema keeps at most what resample() keeps, within the tolerance.
     const Compared c = reduceBoth(kAssets + "blender-io-scenes/00_looping_animation__default.glb", "looping");
