@@ -24,9 +24,10 @@ export function kinemaTolerances(e) {
     return { position: e, scale: e, weight: e, rotationDeg: degrees };
 }
 
-// A dense bake of smooth motion, written without Kinema: 4 joints x translation, rotation
+// A dense bake of smooth motion, written without Kinema: 4 sets of translation, rotation
 // (three.js's Quaternion.setFromEuler of smooth angles) and scale, LINEAR keys at 60 fps
-// for 6 s (361 keys a channel), each channel on a node of its own (gltf_build.mjs).
+// for 6 s (361 keys a channel), each of the 12 channels on a node of its own
+// (gltf_build.mjs).
 export async function writeDenseMotion(file) {
     const rate = 60, seconds = 6, n = rate * seconds + 1;
     const times = Array.from({ length: n }, (_, i) => i / rate);
