@@ -173,6 +173,7 @@ export async function measureAgainst(input, outputs, inside = 7) {
     const source = await loadGltfFile(input);
     const json = source.parser.json;
     const results = [];
+    const wanted = new Map();  // the input's samples per animation, taken once
     let sampled = 0;
     for (const file of outputs) {
         const out = await loadGltfFile(file);
@@ -190,7 +191,8 @@ export async function measureAgainst(input, outputs, inside = 7) {
             const nodes = [...new Set((json.animations[a].channels || []).map((c) => c.target && c.target.node).filter((n) => n !== undefined))];
             const times = denseTimes(clip, inside);
             sampled = Math.max(sampled, times.length);
-            const want = samplesOf(source, a, nodes, times);
+            if (!wanted.has(a)) wanted.set(a, samplesOf(source, a, nodes, times));
+            const want = wanted.get(a);
             const got = samplesOf(out, a, nodes, times);
             times.forEach((t, k) => nodes.forEach((node, i) => {
                 const w = want[k][i], g = got[k][i];
