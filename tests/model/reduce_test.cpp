@@ -114,6 +114,26 @@ TEST(Reduce, LinearModeFindsThePolylineUnderDenseSamples)
     EXPECT_LE(worstVectorError(in, out), 1e-9);
 }
 
+TEST(Reduce, CubicModeFitsABakedEaseWithAboutItsOwnKeys)
+{
+    // Blender's default Bezier keys (flat handles a third of the way) are cubics in time:
+    // a hump 0 -> 1 -> 0 eased in and out over 1 s each is 3s^2 - 2s^3 and back, so 3 keys
+    // hold it exactly. Baked at 120 fps, the LINEAR chords depart from it by at most
+    // v''h^2/8 = 6/120^2/8 = 5.2e-5, inside the tolerance, so a fit should need about 3
+    // keys. Central differences of the samples miss the flat ends (the first chord's slope
+    // is 0.025/s), so the end slopes are fitted to the samples instead.
+    auto ease = [](double s) { return 3 * s * s - 2 * s * s * s; };
+    auto hump = [&](double t) { return t < 1 ? ease(t) : ease(2 - t); };
+    const Track in = vectorTrack(TrackKind::Translation, baked(hump, 2, 120), baked([](double) { return 0.0; }, 2, 120),
+                                 baked([](double) { return 0.0; }, 2, 120));
+    TrackReduction r;
+    const Track out = reduceTrack(in, {}, r);
+    EXPECT_EQ(r.keysBefore, 241u);
+    EXPECT_EQ(r.keysAfter, 3u);  // central differences at the keys needed 5
+    EXPECT_LE(r.largestError, 1e-4);
+    EXPECT_LE(worstVectorError(in, out), 1e-4 * 1.05);
+}
+
 TEST(Reduce, AConstantChannelCollapsesToOneKey)
 {
     const Track in = vectorTrack(TrackKind::Scale, baked([](double t) { return 1 + 1e-6 * std::sin(t); }, 2, 30),
@@ -143,6 +163,44 @@ TEST(Reduce, StepsAreKeptExactly)
     const Track out = reduceTrack(in, {}, r);
     EXPECT_LE(worstVectorError(in, out), 1e-12);
     for (double t : {0.49, 0.5, 0.51, 0.99, 1.0, 1.01, 1.5}) EXPECT_DOUBLE_EQ(evaluate(*out.curves[0], t), evaluate(steps, t)) << t;
+}
+
+TEST(Reduce, StepsDropOnlyKeysWithinTheToleranceOfTheHeldValue)
+{
+    // A STEP scale and a STEP rotation as Blender bakes them: the held value repeated with
+    // float32 noise (0.99999994 for 1, a quaternion 1e-8 off), then real steps.
+    Curve noisy;
+    const double values[] = {1, 0.99999994, 1, 0.99999994, 1.96, 1.96, 1, 1};
+    for (int i = 0; i < 8; ++i) {
+        Key k;
+        k.time = i / 24.0;
+        k.value = values[i];
+        k.interpolation = Interpolation::Constant;
+        noisy.keys.push_back(k);
+    }
+    const Track scale = vectorTrack(TrackKind::Scale, noisy, noisy, noisy);
+    TrackReduction r;
+    const Track out = reduceTrack(scale, {}, r);
+    // By hand: the steps at keys 4 (to 1.96) and 6 (back to 1), key 0, and the last key.
+    ASSERT_EQ(r.keysAfter, 4u);
+    const double kept[] = {0, 4 / 24.0, 6 / 24.0, 7 / 24.0};
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(out.curves[0]->keys[i].time, kept[i]);
+    EXPECT_LE(worstVectorError(scale, out), std::sqrt(3.0) * 6e-8 + 1e-15);
+
+    Track turn = makeTrack(1, TrackKind::QuatRotation);
+    QuatCurve q;
+    q.interpolation = Interpolation::Constant;
+    const Quat a{0, 0, 0, 1}, nearA{1e-8, 0, 0, 1}, b = quatFromEuler({0.5, 0, 0}, EulerOrder::XYZ);
+    const Quat sequence[] = {a, nearA, a, b, -b, b};  // -b is the same rotation as b
+    for (int i = 0; i < 6; ++i) q.keys.push_back({i / 24.0, sequence[i], {0, 0, 0, 0}, {0, 0, 0, 0}});
+    turn.rotation = q;
+    const Track turned = reduceTrack(turn, {}, r);
+    ASSERT_EQ(r.keysAfter, 3u);  // key 0, the step to b at key 3, the last key
+    EXPECT_EQ(turned.rotation->interpolation, Interpolation::Constant);
+    EXPECT_DOUBLE_EQ(turned.rotation->keys[1].time, 3 / 24.0);
+    std::vector<double> times;
+    for (const QuatKey& k : q.keys) times.push_back(k.time);
+    EXPECT_LE(worstRotationError(turn, turned, times), 1e-7);
 }
 
 TEST(Reduce, QuaternionsAreMeasuredByAngleInBothModes)
