@@ -4,7 +4,7 @@
 // has existed it must never be missing. The temporary files killed saves leave behind are
 // removed by the next save, so they never pile up.
 //
-// Kills: 50 by default, 1,000 with KINEMA_STRESS=1. Each round forks a child, waits until it
+// Kills: 1,000 by default (the count; about 12 s here), 10,000 with KINEMA_STRESS=1. Each round forks a child, waits until it
 // reports a random number (0-3) of finished saves through a pipe, lets it run for a random part
 // of one and a half save cycles more and kills it. Waiting on the child's own reports, not on a
 // clock, is what makes both documents turn up on any machine: a kill delay taken from a cycle
@@ -87,7 +87,7 @@ std::size_t temporariesIn(const fs::path& dir)
 TEST(SaveKill, AKilledSaveLeavesTheOldDocumentOrTheNewOneNeverABrokenOne)
 {
     const unsigned seed = seedFromEnvironment();
-    const int kills = stress() ? 1000 : 50;
+    const int kills = stress() ? 10000 : 1000;
     SCOPED_TRACE("seed " + std::to_string(seed) + " (KINEMA_SEED=" + std::to_string(seed) + " repeats this run), " +
                  std::to_string(kills) + " kills");
     std::mt19937 rng(seed);
@@ -175,7 +175,7 @@ TEST(SaveKill, AKilledSaveLeavesTheOldDocumentOrTheNewOneNeverABrokenOne)
         sawB += isB;
     }
     // Kills after an odd or even number of finished saves saw both documents (each round
-    // has about an even chance of either, so 50 rounds without a B means a broken save).
+    // has about an even chance of either, so 1,000 rounds without a B means a broken save).
     EXPECT_GT(sawA, 0);
     EXPECT_GT(sawB, 0);
     // A save after all this leaves only the document: the last killed save's temporary goes.

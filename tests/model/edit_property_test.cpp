@@ -8,8 +8,8 @@
 // share nothing), and at the end of each sequence undoing everything gives back the
 // initial document exactly and redoing everything the final one.
 //
-// Size: 100,000 edits with KINEMA_STRESS=1 (5 s here); 20,000 by default (1-2 s), enough for
-// every edit kind to take part over a hundred times (connect, the rarest, some 120). The seed is printed on
+// Size: 100,000 edits by default (the count; about 0.9 s here), in which every edit kind
+// takes part hundreds of times; 500,000 with KINEMA_STRESS=1. The seed is printed on
 // failure; KINEMA_SEED=<n> repeats a run.
 #include <gtest/gtest.h>
 
@@ -45,7 +45,7 @@ struct Snapshots {
 TEST(EditPropertyAtScale, RandomEditsWithUndoRedoAndGoToMatchTheSnapshots)
 {
     const unsigned seed = seedFromEnvironment();
-    const int totalEdits = stress() ? 100000 : 20000;
+    const int totalEdits = stress() ? 500000 : 100000;
     SCOPED_TRACE("seed " + std::to_string(seed) + " (KINEMA_SEED=" + std::to_string(seed) + " repeats this run)");
     Rng r(seed);
     std::array<int, kEditKinds> used{};
