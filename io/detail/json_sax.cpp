@@ -75,6 +75,9 @@ public:
 
     void run()
     {
+        // A UTF-8 byte order mark before the text is skipped, as nlohmann skips it (Windows
+        // editors write one).
+        if (end_ - p_ >= 3 && std::string_view(p_, 3) == "\xEF\xBB\xBF") p_ += 3;
         enum class In : char { Array, Object };
         std::vector<In> open;
         for (;;) {

@@ -95,6 +95,9 @@ TEST(JsonSax, AcceptsAndRefusesAsNlohmannDoes)
         "\"abc", "\"a\nb\"", "\"\t\"", "\"\\x\"", "\"\\u12\"", "\"\\u12g4\"", "\"\\ud83d\"", "\"\\ude00\"", "\"\\ud83d\\u0041\"",
         "\"\xc0\x80\"", "\"\xed\xa0\x80\"", "\"\xf5\x80\x80\x80\"", "\"\xf4\x90\x80\x80\"", "\"\xe0\x80\xaf\"", "\"\x80\"",
         "\"\xc3\"", "\"\xe2\x82\"", "\"\xff\"",
+        // a UTF-8 byte order mark is skipped at the start only (fuzz_json_sax's second find:
+        // a validator test file begins with one)
+        "\xEF\xBB\xBF{\"a\":1}", "\xEF\xBB\xBF", "\xEF\xBB", " \xEF\xBB\xBF" "1", "[\xEF\xBB\xBF" "1]",
     };
     for (const std::string& text : texts) expectSame(text);
 }
