@@ -20,6 +20,7 @@ add_library(kinema_editor STATIC
   curve_painter.cpp curve_painter.h
   curve_view.cpp curve_view.h
   curve_editor.cpp curve_editor.h
+  graph_output_preview.cpp graph_output_preview.h sampled_curve.h
   dope_rows.cpp dope_rows.h
   dope_edits.cpp dope_edits.h
   dope_painter.cpp dope_painter.h

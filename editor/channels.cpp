@@ -10,21 +10,6 @@ namespace {
 
 double component(const Quat& q, int c) { return c == 0 ? q.x : c == 1 ? q.y : c == 2 ? q.z : q.w; }
 
-// X red, Y green, Z blue, W grey (Blender's and Maya's axis colours).
-QColor axisColour(std::size_t c)
-{
-    static const QColor colours[] = {QColor(232, 80, 80), QColor(110, 200, 90), QColor(80, 140, 240),
-                                     QColor(170, 170, 170)};
-    return colours[std::min<std::size_t>(c, 3)];
-}
-
-QColor paletteColour(std::size_t i)
-{
-    static const QColor colours[] = {QColor(240, 170, 60), QColor(200, 110, 220), QColor(80, 210, 210),
-                                     QColor(230, 130, 150)};
-    return colours[i % 4];
-}
-
 QString trackName(const Track& track)
 {
     if (!track.name.empty()) return QString::fromStdString(track.name);
@@ -39,6 +24,21 @@ QString trackName(const Track& track)
 }
 
 }  // namespace
+
+// X red, Y green, Z blue, W grey (Blender's and Maya's axis colours).
+QColor axisColour(std::size_t c)
+{
+    static const QColor colours[] = {QColor(232, 80, 80), QColor(110, 200, 90), QColor(80, 140, 240),
+                                     QColor(170, 170, 170)};
+    return colours[std::min<std::size_t>(c, 3)];
+}
+
+QColor paletteColour(std::size_t i)
+{
+    static const QColor colours[] = {QColor(240, 170, 60), QColor(200, 110, 220), QColor(80, 210, 210),
+                                     QColor(230, 130, 150)};
+    return colours[i % 4];
+}
 
 std::vector<Channel> buildChannels(const Document& doc, std::size_t clipIndex)
 {
@@ -134,11 +134,15 @@ void normalise(std::vector<Channel>& channels, const Document& doc, bool on)
         ch.offset = 0;
         if (!on) continue;
         const ChannelKeys keys(doc, ch);
-        if (keys.size() == 0) continue;
-        double lo = keys.value(0), hi = lo;
-        for (std::size_t i = 1; i < keys.size(); ++i) {
-            lo = std::min(lo, keys.value(i));
-            hi = std::max(hi, keys.value(i));
+        // A graph's sampled output spans its samples (it has no keys).
+        const std::vector<double>* samples = ch.sampled ? &ch.sampled->values : nullptr;
+        const std::size_t n = samples ? samples->size() : keys.size();
+        if (n == 0) continue;
+        auto at = [&](std::size_t i) { return samples ? (*samples)[i] : keys.value(i); };
+        double lo = at(0), hi = lo;
+        for (std::size_t i = 1; i < n; ++i) {
+            lo = std::min(lo, at(i));
+            hi = std::max(hi, at(i));
         }
         lo *= ch.unit;
         hi *= ch.unit;
@@ -150,6 +154,12 @@ void normalise(std::vector<Channel>& channels, const Document& doc, bool on)
 
 ChannelKeys::ChannelKeys(const Document& doc, const Channel& channel)
 {
+    if (channel.sampled) {  // a graph's output: no keys, its samples
+        static const std::vector<Key> none;
+        scalar_ = &none;
+        sampled_ = channel.sampled.get();
+        return;
+    }
     if (!channel.quat) {
         curve_ = &curveAt(doc, channel.ref);  // a track's curve or a crossfade's weight curve
         scalar_ = &curve_->keys;
@@ -172,6 +182,7 @@ double ChannelKeys::value(std::size_t i) const
 
 double ChannelKeys::evaluate(double t) const
 {
+    if (sampled_) return sampled_->at(t);
     if (curve_) return kinema::evaluate(*curve_, t, rest_);
     return component(kinema::evaluate(*quat_, t, restQuat_), component_);
 }

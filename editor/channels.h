@@ -10,8 +10,10 @@
 #include <QString>
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
+#include "editor/sampled_curve.h"
 #include "model/edits.h"
 
 namespace kinema::editor {
@@ -30,13 +32,21 @@ struct Channel {
     double rest = 0;     // what a curve with no keys shows (stored units)
     // The list's toggles; `filtered` is set by the name filter and "selected node only".
     bool visible = true, locked = false, solo = false, filtered = false;
+    // A blend graph's evaluated output (editor/graph_output_preview.h): drawn from these
+    // samples, with no keys and read only; `ref` then addresses nothing.
+    std::shared_ptr<const SampledCurve> sampled;
 
     double scale() const { return unit * gain; }
     double toDisplay(double stored) const { return stored * scale() + offset; }
     double toStored(double display) const { return (display - offset) / scale(); }
-    bool editable() const { return !quat && !locked; }
+    bool editable() const { return !quat && !locked && !sampled; }
     QString label() const { return nodeName + QStringLiteral(" · ") + trackName + QStringLiteral(" ") + componentName; }
 };
+
+// X red, Y green, Z blue, W grey (Blender's and Maya's axis colours); morph weights and
+// properties take a palette colour.
+QColor axisColour(std::size_t component);
+QColor paletteColour(std::size_t i);
 
 // The channels of clip `clip` in track order. Throws EditError for a bad clip index.
 std::vector<Channel> buildChannels(const Document& doc, std::size_t clip);
@@ -75,6 +85,7 @@ private:
     const std::vector<Key>* scalar_ = nullptr;
     const Curve* curve_ = nullptr;
     const QuatCurve* quat_ = nullptr;
+    const SampledCurve* sampled_ = nullptr;
     int component_ = 0;
     double rest_ = 0;
     Quat restQuat_;

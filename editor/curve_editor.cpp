@@ -169,6 +169,7 @@ int CurveEditor::currentTrack() const
     const auto& channels = view_->channels();
     if (!index.isValid() || index.toULongLong() >= channels.size()) return -1;
     if (channels[index.toULongLong()].ref.isWeightCurve()) return -1;  // a crossfade's curve, no track
+    if (channels[index.toULongLong()].sampled) return -1;              // a graph's output, no track
     return static_cast<int>(channels[index.toULongLong()].ref.track);
 }
 

@@ -53,6 +53,7 @@ void paintCurve(QPainter& p, const CurveScene& s, const Channel& ch, int width, 
     // general stroker and costs about 30x more on a curve with many keys per pixel.
     QPen pen(ch.locked ? ch.colour.darker(160) : ch.colour, 1);
     pen.setCosmetic(true);
+    if (ch.sampled) pen.setStyle(Qt::DashLine);  // a graph's evaluated output: read only
     p.setPen(pen);
     // Antialiasing where it shows: a curve with several keys per pixel column is a band of
     // vertical extents, where smoothing costs 3x the time and is not seen.
@@ -299,6 +300,11 @@ void paintCurves(QPainter& p, QRect area, const CurveScene& s)
         p.drawRect(*s.box);
     }
     paintRulers(p, s, area, tStep, vStep);
+    if (!s.banner.isEmpty()) {
+        p.setPen(kGridText);
+        p.drawText(QRectF(kValueRulerWidth + 8, kTimeRulerHeight + 4, area.width() - kValueRulerWidth - 16, 18),
+                   Qt::AlignLeft | Qt::AlignVCenter, s.banner);
+    }
     p.restore();
 }
 

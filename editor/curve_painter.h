@@ -32,6 +32,7 @@ struct CurveScene {
     double duration = 0;  // the clip's range [0, duration] is shaded
     double fps = 30;
     std::optional<QRectF> box;  // rubber band, pixels
+    QString banner;             // a line in the view's top left corner ("" for none)
 };
 
 void paintCurves(QPainter& painter, QRect area, const CurveScene& scene);

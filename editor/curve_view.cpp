@@ -40,6 +40,9 @@ CurveView::CurveView(DocumentModel& model, QWidget* parent) : QWidget(parent), m
     connect(&model_, &DocumentModel::currentClipChanged, this, &CurveView::showClip);
     // "Edit weight curve" in the graph editor, or back to the clip: shown and framed afresh.
     connect(&model_, &DocumentModel::weightCurveChanged, this, [this] { showClip(model_.currentClip()); });
+    // A graph picked, or a node of it watched: its output, shown and framed afresh.
+    connect(&model_, &DocumentModel::currentGraphChanged, this, [this] { showClip(model_.currentClip()); });
+    connect(&model_, &DocumentModel::watchedGraphNodeChanged, this, [this] { showClip(model_.currentClip()); });
     connect(&model_, &DocumentModel::documentChanged, this, &CurveView::documentChanged);
     connect(&model_, &DocumentModel::timeChanged, this, &CurveView::showTime);
     playhead_ = model_.time();
@@ -48,9 +51,12 @@ CurveView::CurveView(DocumentModel& model, QWidget* parent) : QWidget(parent), m
 
 const Document& CurveView::doc() const { return model_.document(); }
 
+bool CurveView::showsGraphOutput() const { return model_.weightCurve().node == 0 && model_.currentGraphIndex() >= 0; }
+
 const Clip* CurveView::currentClip() const
 {
     if (clipIndex_ < 0 || model_.weightCurve().node != 0) return nullptr;  // a weight curve is shown instead
+    if (showsGraphOutput()) return nullptr;
     return &*doc().clips[static_cast<std::size_t>(clipIndex_)];
 }
 
@@ -62,6 +68,7 @@ void CurveView::showClip(ClipId clip)
     channels_.clear();
     rebuildChannels();
     if (const Clip* c = currentClip()) snap_.fps = c->fps;
+    if (showsGraphOutput()) snap_.fps = graphOutput_.fps();
     frameAll();
     autoFrame_ = true;
     emit selectionChanged();
@@ -80,6 +87,8 @@ void CurveView::rebuildChannels()
     std::vector<Channel> fresh;
     if (const int graph = model_.weightCurveGraphIndex(); graph >= 0)
         fresh = buildWeightChannel(doc(), static_cast<std::size_t>(graph), model_.weightCurve().node);
+    else if (showsGraphOutput())
+        fresh = graphOutput_.channels(doc(), static_cast<std::size_t>(model_.currentGraphIndex()), model_.watchedGraphNode());
     else if (currentClip())
         fresh = buildChannels(doc(), static_cast<std::size_t>(clipIndex_));
     if (!degrees_)
@@ -160,6 +169,8 @@ void CurveView::frameAll()
     QRectF b;
     if (keyBounds(doc(), channels_, shown_, nullptr, b)) {
         view_.frame(b.left(), b.right(), b.top(), b.bottom(), plotArea());
+    } else if (double t0 = 0, t1 = 0, v0 = 0, v1 = 0; sampledBounds(channels_, shown_, t0, t1, v0, v1)) {
+        view_.frame(t0, t1, v0, v1, plotArea());
     } else if (const Clip* c = currentClip()) {
         view_.frame(0, c->duration, -1, 1, plotArea());
     }
@@ -252,6 +263,11 @@ void CurveView::paintEvent(QPaintEvent*)
     if (const Clip* c = currentClip()) {
         scene.duration = c->duration;
         scene.fps = c->fps;
+    }
+    if (showsGraphOutput()) {
+        scene.duration = graphOutput_.duration();
+        scene.fps = graphOutput_.fps();
+        scene.banner = graphOutput_.title();
     }
     scene.box = box_;
     paintCurves(p, rect(), scene);

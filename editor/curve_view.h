@@ -11,6 +11,7 @@
 
 #include "editor/channels.h"
 #include "editor/curve_edits.h"
+#include "editor/graph_output_preview.h"
 #include "editor/selection.h"
 #include "editor/view_actions.h"
 #include "editor/view_transform.h"
@@ -35,6 +36,10 @@ public:
 
     // The clip shown: the document's current clip (0: none).
     ClipId clip() const { return clip_; }
+    // While a graph is current (and no weight curve is open) the view shows its output,
+    // read only (editor/graph_output_preview.h).
+    bool showsGraphOutput() const;
+    const GraphOutputPreview& graphOutput() const { return graphOutput_; }
 
     // Call after the channel toggles (visible, locked, solo, filtered) changed.
     void channelsChanged();
@@ -130,6 +135,7 @@ private:
     ViewTransform zoomStart_;
     bool autoFrame_ = false;  // framed by setClip and not navigated since: a resize frames again
     CopiedKeys clipboard_;
+    GraphOutputPreview graphOutput_;
 
     Gesture gesture_ = Gesture::None;
     QPointF pressPos_, lastPos_;
