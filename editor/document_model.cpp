@@ -195,9 +195,12 @@ void DocumentModel::setCurrentClip(ClipId clip)
 {
     setWeightCurve({});  // choosing a clip shows its curves again
     if (clip != 0 && document().clipIndexOf(clip) < 0) clip = 0;
-    if (clip == clip_) return;
+    const bool changed = clip != clip_;
     clip_ = clip;
-    emit currentClipChanged(clip_);
+    // One clip or one graph is shown: choosing a clip ends the graph's turn (clip_ is set
+    // first, so what follows currentGraphChanged already sees the clip).
+    if (clip != 0) setCurrentGraph(0);
+    if (changed) emit currentClipChanged(clip_);
 }
 
 void DocumentModel::setCurrentGraph(GraphId graph)

@@ -46,7 +46,9 @@ public:
     // After a save to `path`: the current entry is the saved one.
     void markSaved(const QString& path);
 
-    // What the views show: one clip or one graph (0: none).
+    // What the views show: one clip or one graph (0: none). The graph, when there is one,
+    // is what the views play; choosing a clip (non-zero) makes the current graph 0, while
+    // choosing a graph keeps the current clip for when the graph is left.
     ClipId currentClip() const { return clip_; }
     GraphId currentGraph() const { return graph_; }
     // -1 when there is none (or it was deleted).

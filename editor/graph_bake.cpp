@@ -48,8 +48,8 @@ GraphBakeOutcome bakeCurrentGraph(DocumentModel& model, QWidget* parent, BakeOpt
         out.maxDeviationDegrees = result->maxDeviationDegrees;
         const std::size_t tracks = result->clip.tracks.size();
         model.push(addClip(model.document(), std::move(result->clip)), "Bake graph to clip");
-        const int index = model.document().clipIndex(out.clip);
-        if (index >= 0) model.setCurrentClip(model.document().clips[static_cast<std::size_t>(index)]->id);
+        // The graph stays the one shown (choosing a clip would end its turn); the Outliner
+        // lists the new clip, and picking it shows it.
         out.baked = true;
         out.report = QObject::tr("Baked graph \"%1\" into clip \"%2\": %3 tracks of %4 keys; plays within %5 units, %6° of the graph")
                          .arg(QString::fromStdString(g.name), QString::fromStdString(out.clip))

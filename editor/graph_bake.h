@@ -1,8 +1,8 @@
 #pragma once
 // Bake graph to clip (the Graph Editor's action and Animation > Bake Graph to Clip):
 // graph/bake.h on the current graph, off the GUI thread with a progress dialog
-// (background_job.h), the clip added as one undo step "Bake graph to clip" and made the
-// current clip. The document is unchanged when the graph has problems or the user cancels.
+// (background_job.h), the clip added as one undo step "Bake graph to clip"; the graph stays
+// current. The document is unchanged when the graph has problems or the user cancels.
 #include <QString>
 
 #include <string>

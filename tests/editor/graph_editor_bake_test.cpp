@@ -68,7 +68,7 @@ private slots:
         QCOMPARE(doc.clips.size(), original.clips.size() + 1);
         const int ci = doc.clipIndex(bake.clip);
         QVERIFY(ci >= 0);
-        QCOMPARE(model.currentClip(), doc.clips[static_cast<std::size_t>(ci)]->id);
+        QCOMPARE(model.currentGraph(), original.graphs[static_cast<std::size_t>(gi)]->id);  // still the one shown
         QCOMPARE(doc.graphs, original.graphs);  // the graph itself is left alone
 
         // Export only the baked clip, let three.js play it, compare with the graph.
