@@ -46,6 +46,16 @@ QWidget* row3(QWidget* parent, NumberField* (&fields)[3])
 bool stillThere(const Document& doc, const Channel& channel)
 {
     const CurveRef& r = channel.ref;
+    if (channel.sampled) return false;  // a graph's output: no keys
+    if (r.isWeightCurve()) {
+        // A crossfade's weight curve (DocumentModel::weightCurve): its graph and node.
+        try {
+            curveAt(doc, r);
+            return true;
+        } catch (const EditError&) {
+            return false;
+        }
+    }
     if (r.clip >= doc.clips.size() || doc.clips[r.clip]->id != channel.clip) return false;
     const Clip& clip = *doc.clips[r.clip];
     if (r.track >= clip.tracks.size() || clip.tracks[r.track]->id != channel.track) return false;
@@ -160,7 +170,7 @@ void PropertiesPanel::buildTrackGroup()
     form->addRow(tr("Name"), trackName_);
     form->addRow(tr("Euler order"), order_);
     connect(trackName_, &QLineEdit::editingFinished, this, [this] {
-        if (!key_ || !trackName_->isModified()) return;
+        if (!key_ || key_->ref.isWeightCurve() || !trackName_->isModified()) return;
         trackName_->setModified(false);
         const TrackRef ref{key_->ref.clip, key_->ref.track};
         const std::string name = trackName_->text().trimmed().toStdString();
@@ -168,7 +178,7 @@ void PropertiesPanel::buildTrackGroup()
         apply(tr("Rename track"), [&](Document d) { return renameTrack(std::move(d), ref, name); });
     });
     connect(order_, &QComboBox::activated, this, [this](int i) {
-        if (!key_) return;
+        if (!key_ || key_->ref.isWeightCurve()) return;
         const TrackRef ref{key_->ref.clip, key_->ref.track};
         const EulerOrder order = kAllEulerOrders[static_cast<std::size_t>(i)];
         if (trackAt(model_.document(), ref).order == order) return;
@@ -182,7 +192,8 @@ void PropertiesPanel::buildTrackGroup()
 void PropertiesPanel::refreshTrack()
 {
     const Document& doc = model_.document();
-    const Track* track = key_ ? &trackAt(doc, {key_->ref.clip, key_->ref.track}) : nullptr;
+    // A weight curve belongs to a crossfade, not a track.
+    const Track* track = key_ && !key_->ref.isWeightCurve() ? &trackAt(doc, {key_->ref.clip, key_->ref.track}) : nullptr;
     trackGroup_->setEnabled(track != nullptr);
     order_->setEnabled(track && track->kind == TrackKind::EulerRotation);
     if (!track) {

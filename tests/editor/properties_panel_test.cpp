@@ -237,6 +237,80 @@ private slots:
         QCOMPARE(model->history().label(2), std::string("Set speed"));
     }
 
+    void aWeightCurveKeyIsShownAndEditedOneStepEach()
+    {
+        // lamp_performance's node 3 made a Curve-mode crossfade with three keys, its weight
+        // curve opened in the curve view ("Edit weight curve"), its middle key clicked.
+        CrossfadeNode fade;
+        fade.mode = CrossfadeMode::Curve;
+        Key k0, k1, k2;
+        k0.time = 0;
+        k0.value = 0.2;
+        k1.time = 1;
+        k1.value = 0.8;
+        k1.inSlope = 0.5;
+        k1.outSlope = -0.25;
+        k1.tangentMode = TangentMode::Broken;
+        k2.time = 2;
+        k2.value = 0.4;
+        fade.curve.keys = {k0, k1, k2};
+        const Document start = setGraphNodeParams(original, 0, 3, fade);
+        model->reset(start);
+        model->setCurrentGraph(start.graphs[0]->id);
+        model->setWeightCurve({start.graphs[0]->id, 3});
+        CurveView view(*model);
+        view.resize(800, 400);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        panel->setKeySource(&view);
+        QCOMPARE(view.channels().size(), std::size_t(1));
+        QVERIFY(!panel->keyGroup()->isEnabled());
+        QTest::mouseClick(&view, Qt::LeftButton, {}, view.viewTransform().toPixel(1.0, 0.8).toPoint());
+        QVERIFY(view.selection().contains({0, 1, KeyPart::Key}));
+        QVERIFY(panel->keyGroup()->isEnabled());
+        QVERIFY(!panel->trackGroup()->isEnabled());  // a crossfade's curve has no track
+        QVERIFY(panel->keyChannel()->text().contains(QStringLiteral("weight of b")));
+        QCOMPARE(panel->keyTime()->value(), 1.0);
+        QCOMPARE(panel->keyValue()->value(), 0.8);
+        QCOMPARE(panel->keyInSlope()->value(), 0.5);
+        QCOMPARE(panel->keyOutSlope()->value(), -0.25);
+        QCOMPARE(panel->tangentMode()->currentIndex(), int(TangentMode::Broken));
+        QCOMPARE(panel->interpolation()->currentIndex(), int(Interpolation::Cubic));
+
+        const CurveRef ref = CurveRef::weightCurve(0, 3);
+        type(panel->keyValue(), QStringLiteral("0.6"));
+        QCOMPARE(curveAt(model->document(), ref).keys[1].value, 0.6);
+        const Document afterValue = setKeyValue(start, ref, 1, 0.6);
+        QCOMPARE(model->document(), afterValue);
+        QCOMPARE(model->history().size(), std::size_t(2));
+        QCOMPARE(model->history().label(1), std::string("Set key value"));
+        // graph/'s rule: a weight outside [0, 1] is refused, nothing pushed.
+        type(panel->keyValue(), QStringLiteral("1.5"));
+        QCOMPARE(model->document(), afterValue);
+        QVERIFY(!panel->status()->text().isEmpty());
+        QCOMPARE(panel->keyValue()->value(), 0.6);  // the field shows the document again
+        type(panel->keyOutSlope(), QStringLiteral("1.75"));
+        QCOMPARE(curveAt(model->document(), ref).keys[1].outSlope, 1.75);
+        const Document afterSlope = setKeySlopes(afterValue, ref, 1, 0.5, 1.75);
+        QCOMPARE(model->document(), afterSlope);
+        // Interpolation and tangent mode, chosen by the user: one step each.
+        panel->interpolation()->setFocus();
+        QTest::keyClick(panel->interpolation(), Qt::Key_Up);  // Cubic -> Linear
+        const Document afterInterpolation = setInterpolation(afterSlope, ref, 1, Interpolation::Linear);
+        QCOMPARE(model->document(), afterInterpolation);
+        panel->tangentMode()->setFocus();
+        QTest::keyClick(panel->tangentMode(), Qt::Key_Up);  // Broken -> Free
+        QCOMPARE(model->document(), setTangentMode(afterInterpolation, ref, 1, TangentMode::Free));
+        QCOMPARE(model->history().size(), std::size_t(5));
+        // The key's time: it stays selected where it went.
+        type(panel->keyTime(), QStringLiteral("1.5"));
+        QCOMPARE(curveAt(model->document(), ref).keys[1].time, 1.5);
+        QCOMPARE(model->history().size(), std::size_t(6));
+        while (model->undo()) {}
+        QCOMPARE(model->document(), start);  // undo gives back the curve exactly
+        panel->setKeySource(nullptr);
+    }
+
     void aKeyWhoseTrackWentIsNoLongerShown()
     {
         // The panel hears of the change before the view (connected first), so for a moment
