@@ -23,6 +23,10 @@ shot guide-dope-sheet resources/demo.kinema --clip look_around --raise dopeSheet
 shot viewport-demo resources/demo.kinema --clip nod --time 0.5 --select-node head
 shot viewport-rig ../shared/assets/khronos-samples/rigged_figure.glb --time 0.6 --select-node arm_joint_R_1
 for name in viewport-demo viewport-rig; do convert $shots/$name.png -crop 1500x330+0+35 +repage $shots/$name.png; done
+# The curve editor's preview of lamp_performance's output, its crossfade "nod to look"
+# watched, at 1.4 s (docs/CURVE-EDITOR.md, docs/BLEND-GRAPHS.md).
+shot curve-editor-graph-output resources/demo.kinema --graph lamp_performance --watch-node 3 --time 1.4
+convert $shots/curve-editor-graph-output.png -crop 1500x450+0+365 +repage $shots/curve-editor-graph-output.png
 # graphshot NAME GRAPH TIME: the Graph Editor floated to 1500x520 over the window, framed
 # (Home), with the playhead at TIME so the live weights show.
 graphshot() {
