@@ -331,6 +331,57 @@ QPainterPath EdgeItem::shape() const
     return stroker.createStroke(path());
 }
 
+namespace {
+QPointF lerp(QPointF a, QPointF b, double t) { return a + (b - a) * t; }
+
+// de Casteljau: the cubic c split at t; the left half into l, the right into r.
+void splitCubic(const QPointF (&c)[4], double t, QPointF (&l)[4], QPointF (&r)[4])
+{
+    const QPointF a = lerp(c[0], c[1], t), b = lerp(c[1], c[2], t), d = lerp(c[2], c[3], t);
+    const QPointF e = lerp(a, b, t), f = lerp(b, d, t), g = lerp(e, f, t);
+    l[0] = c[0], l[1] = a, l[2] = e, l[3] = g;
+    r[0] = g, r[1] = f, r[2] = d, r[3] = c[3];
+}
+}  // namespace
+
+void EdgeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*)
+{
+    painter->setPen(pen());
+    painter->setBrush(Qt::NoBrush);
+    const QPainterPath& p = path();
+    const QPaintDevice* device = painter->device();
+    const bool cubic = p.elementCount() == 4 && p.elementAt(1).type == QPainterPath::CurveToElement;
+    bool invertible = false;
+    const QTransform toScene = painter->worldTransform().inverted(&invertible);
+    if (!cubic || !device || !invertible) return painter->drawPath(p);
+    // What can show, in scene units, widened by the pen and the chords' sag below.
+    const double margin = pen().widthF() + 12;
+    const QRectF visible = toScene.mapRect(QRectF(0, 0, device->width(), device->height())).adjusted(-margin, -margin, margin, margin);
+    if (visible.contains(p.controlPointRect())) return painter->drawPath(p);
+    const QPointF c[4] = {p.elementAt(0), p.elementAt(1), p.elementAt(2), p.elementAt(3)};
+    // The first and last of 32 chords whose box meets the visible rectangle.
+    constexpr int kChords = 32;
+    int first = -1, last = -1;
+    QPointF previous = c[0];
+    for (int i = 1; i <= kChords; ++i) {
+        const double t = static_cast<double>(i) / kChords, u = 1 - t;
+        const QPointF q = c[0] * (u * u * u) + c[1] * (3 * u * u * t) + c[2] * (3 * u * t * t) + c[3] * (t * t * t);
+        if (QRectF(previous, q).normalized().adjusted(-1, -1, 1, 1).intersects(visible)) {
+            if (first < 0) first = i - 1;
+            last = i;
+        }
+        previous = q;
+    }
+    if (first < 0) return;
+    const double t0 = static_cast<double>(first) / kChords, t1 = static_cast<double>(last) / kChords;
+    QPointF left[4], right[4], part[4];
+    splitCubic(c, t1, left, right);                 // [0, t1]
+    splitCubic(left, t1 > 0 ? t0 / t1 : 0, right, part);  // its [t0, t1]
+    QPainterPath shown(part[0]);
+    shown.cubicTo(part[1], part[2], part[3]);
+    painter->drawPath(shown);
+}
+
 QPainterPath EdgeItem::wire(QPointF from, QPointF to)
 {
     const double dx = std::max(40.0, std::abs(to.x() - from.x()) / 2);

@@ -75,12 +75,15 @@ private:
     GraphNodeId node_;
 };
 
-// A curve from an output port to an input port; hit-tested on a thick stroke.
+// A curve from an output port to an input port; hit-tested on a thick stroke. It paints
+// only the part of its curve that can show on the painter's device (the exact sub-curve),
+// so a wire crossing far beyond the view is not stroked along its whole length.
 class EdgeItem : public QGraphicsPathItem {
 public:
     explicit EdgeItem(Edge edge) : edge_(edge) {}
     const Edge& edge() const { return edge_; }
     QPainterPath shape() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
     static QPainterPath wire(QPointF from, QPointF to);
 
 private:
