@@ -3,6 +3,7 @@
 #include <QContextMenuEvent>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QPixmapCache>
 #include <QGraphicsRectItem>
 #include <QMimeData>
 #include <QCursor>
@@ -39,6 +40,10 @@ const char* const kMoveKey = "graph-view-move";
 
 GraphView::GraphView(DocumentModel& model, QWidget* parent) : QGraphicsView(parent), model_(model), actions_(this)
 {
+    // The node pictures of a steady pan live in QPixmapCache (drawBackground): room for a
+    // few hundred nodes zoomed in (a few hundred KB each at 2x) beside Qt's own pixmaps, so
+    // a pan does not evict and refill them (the default is 10 MB).
+    if (QPixmapCache::cacheLimit() < 64 * 1024) QPixmapCache::setCacheLimit(64 * 1024);
     setScene(new QGraphicsScene(this));
     scene()->setSceneRect(-5000, -5000, 10000, 10000);
     setRenderHint(QPainter::Antialiasing);
@@ -117,6 +122,7 @@ QPointF GraphView::shownPos(const GraphNode& node) const
 
 void GraphView::rebuild()
 {
+    nodesCached_ = false;  // the new items paint directly until the picture is steady again
     for (NodeItem* n : nodeItems_) delete n;
     for (EdgeItem* e : edgeItems_) delete e;
     for (FrameItem* f : frameItems_) delete f;
@@ -165,6 +171,7 @@ void GraphView::rebuild()
 
 void GraphView::applyOverlay()
 {
+    ++overlayVersion_;
     const BlendGraph* g = model_.graph();
     for (EdgeItem* e : edgeItems_) {
         const auto w = overlay_.edgeWeight(e->edge());
@@ -547,6 +554,25 @@ void GraphView::scrollContentsBy(int dx, int dy)
 {
     QGraphicsView::scrollContentsBy(dx, dy);
     if (!minimapRect().isEmpty()) viewport()->update();  // the map stays put while the scene scrolls
+}
+
+// While the picture is steady (the same zoom and overlay as the last paint: a pan, a
+// hover), nodes paint into a device-coordinate cache and a pan step blits them (a third of
+// the work on the 25 x 20 grid, docs/PERFORMANCE.md). While zooming or playing every
+// frame would repaint the cache and then blit it, which costs more than painting
+// directly, so the cache is dropped. A node's own change (selection, update() from
+// applyOverlay, a new item) invalidates its cached picture either way.
+void GraphView::drawBackground(QPainter* painter, const QRectF& rect)
+{
+    const double scale = transform().m11();
+    const bool steady = scale == paintedScale_ && overlayVersion_ == paintedOverlay_;
+    paintedScale_ = scale;
+    paintedOverlay_ = overlayVersion_;
+    if (steady != nodesCached_) {
+        nodesCached_ = steady;
+        for (NodeItem* n : nodeItems_) n->setCacheMode(steady ? QGraphicsItem::DeviceCoordinateCache : QGraphicsItem::NoCache);
+    }
+    QGraphicsView::drawBackground(painter, rect);
 }
 
 void GraphView::drawForeground(QPainter* painter, const QRectF&)

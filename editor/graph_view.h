@@ -37,6 +37,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <vector>
@@ -137,6 +138,7 @@ protected:
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dragMoveEvent(QDragMoveEvent* event) override;
     void dropEvent(QDropEvent* event) override;
+    void drawBackground(QPainter* painter, const QRectF& rect) override;
     void drawForeground(QPainter* painter, const QRectF& rect) override;
     void scrollContentsBy(int dx, int dy) override;
     bool focusNextPrevChild(bool next) override;
@@ -190,6 +192,10 @@ private:
     GraphBakeOutcome lastBake_;
     std::vector<NodeItem*> nodeItems_;
     Cow<BlendGraph> shownGraph_;  // the value the items show
+    // drawBackground's steady-picture check: the zoom and overlay of the last paint.
+    double paintedScale_ = 0;
+    std::uint64_t overlayVersion_ = 0, paintedOverlay_ = 0;
+    bool nodesCached_ = false;
     std::vector<EdgeItem*> edgeItems_;
     std::vector<FrameItem*> frameItems_;
     std::set<CommentFrameId> selectedFrames_;
