@@ -3,7 +3,7 @@
 find_package(benchmark REQUIRED)
 
 # The synthetic data, shared by kinema-bench and kinema-gltf-fixture.
-add_library(kinema_bench_fixtures STATIC fixtures.cpp gltf_fixture.cpp graph_fixture.cpp)
+add_library(kinema_bench_fixtures STATIC fixtures.cpp gltf_fixture.cpp graph_fixture.cpp playback_workload.cpp)
 target_link_libraries(kinema_bench_fixtures PUBLIC kinema_model kinema_io PRIVATE kinema_warnings)
 target_include_directories(kinema_bench_fixtures PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -43,3 +43,7 @@ endif()
 # Writes the blend-graph benchmark's clips for bench/graph_side_by_side.sh (three.js's mixer).
 add_executable(kinema-graph-fixture make_graph_fixture.cpp)
 target_link_libraries(kinema-graph-fixture PRIVATE kinema_bench_fixtures kinema_warnings)
+# A fixed number of playback frames (naive, runtime or scrub), for callgrind's instruction
+# counts of a frame (docs/PERFORMANCE.md, "Playback runtime").
+add_executable(kinema-playback-frames playback_frames.cpp)
+target_link_libraries(kinema-playback-frames PRIVATE kinema_bench_fixtures kinema_model kinema_warnings)

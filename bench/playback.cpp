@@ -13,108 +13,20 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
-#include "bench/fixtures.h"
-#include "model/evaluate.h"
+#include "bench/playback_workload.h"
 #include "model/playback.h"
 #include "model/worker_pool.h"
 
 namespace kinema::bench {
 namespace {
 
-constexpr std::size_t kNodes = 1000;
-constexpr std::size_t kKeys = 100;
-constexpr double kKeySpacing = 1.0 / 30;
-constexpr double kFrame = 1.0 / 60;
+constexpr std::size_t kNodes = kPlaybackNodes;
+constexpr double kFrame = kPlaybackFrame;
 
-// The straightforward form: each channel's times and values in their own arrays.
-struct NaiveClip {
-    struct Scalars {
-        int node = -1;
-        TrackKind kind = TrackKind::Translation;
-        std::vector<double> times[3], values[3];
-    };
-    struct Rotation {
-        int node = -1;
-        std::vector<double> times;
-        std::vector<Quat> values;
-    };
-    std::vector<Scalars> vectors;
-    std::vector<Rotation> rotations;
-};
-
-NaiveClip naiveClip(const Scene& scene, const Clip& clip)
-{
-    NaiveClip naive;
-    const ClipBinding binding = bindClip(scene, clip);
-    for (std::size_t i = 0; i < clip.tracks.size(); ++i) {
-        const Track& track = *clip.tracks[i];
-        if (track.kind == TrackKind::QuatRotation) {
-            NaiveClip::Rotation r{binding.nodeIndex[i], {}, {}};
-            for (const QuatKey& k : track.rotation->keys) {
-                r.times.push_back(k.time);
-                r.values.push_back(k.value);
-            }
-            naive.rotations.push_back(std::move(r));
-            continue;
-        }
-        NaiveClip::Scalars s;
-        s.node = binding.nodeIndex[i];
-        s.kind = track.kind;
-        for (int c = 0; c < 3; ++c)
-            for (const Key& k : track.curves[static_cast<std::size_t>(c)]->keys) {
-                s.times[c].push_back(k.time);
-                s.values[c].push_back(k.value);
-            }
-        naive.vectors.push_back(std::move(s));
-    }
-    return naive;
-}
-
-// The segment holding t and the fraction along it, by binary search; false outside.
-bool locate(const std::vector<double>& times, double t, std::size_t& k, double& s)
-{
-    if (!(t > times.front()) || t >= times.back()) {
-        k = t >= times.back() ? times.size() - 1 : 0;
-        return false;
-    }
-    k = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
-    s = (t - times[k]) / (times[k + 1] - times[k]);
-    return true;
-}
-
-void sampleNaive(const NaiveClip& clip, double t, Pose& pose)
-{
-    for (const auto& v : clip.vectors) {
-        glm::dvec3 x;
-        for (int c = 0; c < 3; ++c) {
-            std::size_t k;
-            double s;
-            x[c] = locate(v.times[c], t, k, s) ? v.values[c][k] * (1 - s) + v.values[c][k + 1] * s : v.values[c][k];
-        }
-        NodePose& node = pose.nodes[static_cast<std::size_t>(v.node)];
-        (v.kind == TrackKind::Scale ? node.scale : node.translation) = x;
-    }
-    for (const auto& r : clip.rotations) {
-        std::size_t k;
-        double s;
-        pose.nodes[static_cast<std::size_t>(r.node)].rotation =
-            locate(r.times, t, k, s) ? slerpFlat(r.values[k], r.values[k + 1], s) : r.values[k];
-    }
-}
-
-struct Workload {
-    explicit Workload(std::size_t nodes) : scene(makeScene(nodes)) {}
-    Scene scene;
-    Clip clip = makeTrsClip(scene, kKeys, kKeySpacing, RotationTracks::Quaternion, 7, Interpolation::Linear);
-};
-
-const Workload& workload(std::size_t nodes = kNodes)
-{
-    static const Workload big(kNodes), small(10);
-    return nodes == kNodes ? big : small;
-}
+const PlaybackWorkload& workload(std::size_t nodes = kNodes) { return playbackWorkload(nodes); }
 
 void perNode(benchmark::State& state, std::size_t nodes)
 {
@@ -126,7 +38,7 @@ void perNode(benchmark::State& state, std::size_t nodes)
 
 void BM_PlaybackNaive(benchmark::State& state)
 {
-    const Workload& w = workload();
+    const PlaybackWorkload& w = workload();
     const NaiveClip naive = naiveClip(w.scene, w.clip);
     Pose pose = restPose(w.scene);
     double t = 0;
@@ -142,7 +54,7 @@ void BM_PlaybackNaive(benchmark::State& state)
 
 void BM_PlaybackRuntime(benchmark::State& state)
 {
-    const Workload& w = workload();
+    const PlaybackWorkload& w = workload();
     const PlaybackClip playback(w.scene, w.clip);
     PlaybackContext context;
     Pose pose = restPose(w.scene);
@@ -160,7 +72,7 @@ void BM_PlaybackRuntime(benchmark::State& state)
 
 void BM_PlaybackScrub(benchmark::State& state)
 {
-    const Workload& w = workload();
+    const PlaybackWorkload& w = workload();
     const PlaybackClip playback(w.scene, w.clip);
     PlaybackContext context;
     Pose pose = restPose(w.scene);
@@ -181,7 +93,7 @@ void BM_PlaybackScrub(benchmark::State& state)
 void BM_PlaybackCharacters(benchmark::State& state)
 {
     constexpr std::size_t kCharacters = 100;
-    const Workload& w = workload();
+    const PlaybackWorkload& w = workload();
     const PlaybackClip playback(w.scene, w.clip);
     std::vector<PlaybackContext> contexts(kCharacters);
     std::vector<Pose> poses(kCharacters, restPose(w.scene));
@@ -204,7 +116,7 @@ void BM_PlaybackCharacters(benchmark::State& state)
 
 void BM_PlaybackSampleOnly(benchmark::State& state)
 {
-    const Workload& w = workload(static_cast<std::size_t>(state.range(0)));
+    const PlaybackWorkload& w = workload(static_cast<std::size_t>(state.range(0)));
     const PlaybackClip playback(w.scene, w.clip);
     PlaybackContext context;
     double t = 0;
