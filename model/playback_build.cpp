@@ -59,8 +59,8 @@ void appendHermite(double v0, double outTangent, double v1, double inTangent, do
 void appendQuat(const Quat& q, std::vector<double>& out) { out.insert(out.end(), {q.x, q.y, q.z, q.w}); }
 double component(const Quat& q, int i) { return i == 0 ? q.x : i == 1 ? q.y : i == 2 ? q.z : q.w; }
 
-// A record holding q: theta 0 gives a cos 0 + c sin 0 = a, unnormalised as three.js
-// holds the end keys (and slerpFlat returns a when a == b).
+// A record holding q: theta 0 gives y = 0 and m cos 0 + n sin 0 = m, unnormalised as
+// three.js holds the end keys (and slerpFlat returns a when a == b).
 void appendSlerpHold(const Quat& q, std::vector<double>& out)
 {
     out.insert(out.end(), {0.0, 0.0});
@@ -84,8 +84,17 @@ void appendSlerpSegment(double t0, double t1, const Quat& a, const Quat& b, std:
         cosine = -cosine;
     }
     if (cosine < 0.9995) {
+        // slerp(s) = a cos(s theta) + c sin(s theta), c the unit direction from a towards
+        // q1; centred on s = 1/2 (model/detail/playback_data.h): m = slerp(1/2) and n = its
+        // derivative direction, so slerp(s) = m cos y + n sin y with y = (s - 1/2) theta.
         const double theta = std::acos(cosine);
-        appendQuat((q1 + a * -cosine) * (1 / std::sin(theta)), out);
+        const Quat c = (q1 + a * -cosine) * (1 / std::sin(theta));
+        const double ch = std::cos(theta / 2), sh = std::sin(theta / 2);
+        const Quat m = a * ch + c * sh;
+        const Quat n = c * ch + a * -sh;
+        out.resize(out.size() - 4);  // a, written above, is replaced by m
+        appendQuat(m, out);
+        appendQuat(n, out);
         out.insert(out.end(), {theta, 0.0});
         return;
     }
@@ -110,6 +119,16 @@ public:
         const std::uint32_t first = d.polyLanes;
         d.polyLanes = narrow(d.polyLanes + n);
         return first;
+    }
+
+    // A Poly record is built lane by lane (c0 c1 c2 c3 of each lane); the stored order is
+    // power by power (model/detail/playback_data.h).
+    void byPower(std::size_t header, std::size_t lanes)
+    {
+        double* k = payload.data() + header + 3;
+        std::vector<double> lane(k, k + 4 * lanes);
+        for (std::size_t l = 0; l < lanes; ++l)
+            for (std::size_t p = 0; p < 4; ++p) k[p * lanes + l] = lane[4 * l + p];
     }
 
     void constant(std::uint32_t lane, double value)
@@ -147,8 +166,10 @@ public:
         for (const QuatKey& k : keys) d.times.push_back(k.time);
         auto hold = [&](const Quat& q) {
             if (slerp) return appendSlerpHold(q, payload);
+            const std::size_t header = payload.size();
             payload.insert(payload.end(), {0.0, 0.0, 0.0});
             for (int l = 0; l < 4; ++l) payload.insert(payload.end(), {component(q, l), 0.0, 0.0, 0.0});
+            byPower(header, 4);
         };
         record(c, -1, [&] { hold(keys.front().value); });
         for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
@@ -167,6 +188,7 @@ public:
                                       component(b.inTangent, l), td, payload);
                 }
                 markCubic(header, 4);
+                byPower(header, 4);
             });
         }
         record(c, keys.back().time, [&] { hold(keys.back().value); });
@@ -178,6 +200,7 @@ public:
     // (never in the stream) go after it.
     PlaybackData finish()
     {
+        numberCursors();
         std::vector<std::size_t> order(records.size());
         std::iota(order.begin(), order.end(), 0);
         std::stable_sort(order.begin(), order.end(),
@@ -191,20 +214,35 @@ public:
         for (std::size_t i : order) {
             const Record& r = records[i];
             d.streamStart.push_back(r.start);
-            d.stream.push_back({narrow(d.payload.size()), r.channel});
+            d.stream.push_back({narrow(d.payload.size()), d.channels[r.channel].cursor});
             move(r.data, recordSize(d.channels[r.channel]));
         }
         for (const PlaybackChannel& ch : d.channels) move(d.recordData[ch.firstRecord], recordSize(ch));
         for (std::uint32_t& offset : d.recordData) offset = moved[offset];
-        for (std::uint32_t c = 0; c < d.channels.size(); ++c) {
-            const PlaybackChannel& ch = d.channels[c];
-            auto& shape = ch.mode == PlaybackMode::Slerp ? d.slerp : ch.lanes == 1 ? d.poly1 : ch.lanes == 3 ? d.poly3 : d.polyOther;
-            shape.push_back(c);
-        }
         return std::move(d);
     }
 
 private:
+    // Cursors in evaluation order (model/detail/playback_data.h): Poly channels of 1
+    // lane, of 3, of others, then Slerps.
+    void numberCursors()
+    {
+        auto shape = [](const PlaybackChannel& ch) {
+            return ch.mode == PlaybackMode::Slerp ? 3 : ch.lanes == 1 ? 0 : ch.lanes == 3 ? 1 : 2;
+        };
+        std::uint32_t* ends[] = {&d.poly1End, &d.poly3End, &d.polyEnd};
+        for (int s = 0; s < 4; ++s) {
+            for (PlaybackChannel& ch : d.channels) {
+                if (shape(ch) != s) continue;
+                ch.cursor = narrow(d.cursorSlot.size());
+                const bool slerp = s == 3;  // slot: the index of its quaternion after the lanes
+                d.cursorSlot.push_back(slerp ? narrow(d.polyLanes + 4 * std::size_t{ch.slot}) : ch.slot);
+                d.cursorLanes.push_back(slerp ? 4 : ch.lanes);
+            }
+            if (s < 3) *ends[s] = narrow(d.cursorSlot.size());
+        }
+    }
+
     static std::size_t recordSize(const PlaybackChannel& ch)
     {
         return ch.mode == PlaybackMode::Slerp ? 12 : 3 + 4 * std::size_t{ch.lanes};
@@ -251,9 +289,11 @@ private:
         const std::uint32_t c = narrow(d.channels.size() - 1);
         for (const Key& k : keys) d.times.push_back(k.time);
         auto hold = [&](bool last) {
+            const std::size_t header = payload.size();
             payload.insert(payload.end(), {0.0, 0.0, 0.0});
             for (std::size_t i = first; i < end; ++i)
                 payload.insert(payload.end(), {last ? curves[i]->keys.back().value : curves[i]->keys.front().value, 0.0, 0.0, 0.0});
+            byPower(header, end - first);
         };
         record(c, -1, [&] { hold(false); });
         for (std::size_t k = 0; k + 1 < keys.size(); ++k)
@@ -262,6 +302,7 @@ private:
                 payload.insert(payload.end(), {keys[k].time, 1 / (keys[k + 1].time - keys[k].time), 0.0});
                 for (std::size_t i = first; i < end; ++i) appendSegment(curves[i]->keys, k, payload);
                 markCubic(header, end - first);
+                byPower(header, end - first);
             });
         record(c, keys.back().time, [&] { hold(true); });
         finishLookup(ch);
@@ -397,9 +438,13 @@ PlaybackClip::PlaybackClip(const Scene& scene, const Clip& clip)
         const PlaybackTrack& t = tracks_[i];
         if (t.node < 0 || t.size == 0 || !t.keyed) continue;
         const bool rotation = t.kind == TrackKind::QuatRotation || t.kind == TrackKind::EulerRotation;
-        if (t.kind == TrackKind::Translation || t.kind == TrackKind::Scale || rotation)
-            d.applyTrs.push_back({static_cast<std::uint32_t>(t.node), t.offset,
-                                  rotation ? 1u : t.kind == TrackKind::Scale ? 2u : 0u});
+        const detail::PlaybackApply apply{static_cast<std::uint32_t>(t.node), t.offset};
+        if (rotation)
+            d.applyRotation.push_back(apply);
+        else if (t.kind == TrackKind::Translation)
+            d.applyTranslation.push_back(apply);
+        else if (t.kind == TrackKind::Scale)
+            d.applyScale.push_back(apply);
         else
             d.applyOther.push_back(narrow(i));
     }

@@ -23,7 +23,7 @@ namespace {
 
 void resize(const PlaybackData& d, PlaybackState& s, std::vector<double>& values)
 {
-    s.current.assign(d.channels.size(), 0);
+    s.current.assign(d.cursorSlot.size(), 0);
     values.assign(d.valueCount, 0.0);
     s.seeked = false;
     s.built = d.built;
@@ -49,7 +49,7 @@ void reseek(const PlaybackData& d, double t, PlaybackState& s)
 {
     for (std::size_t c = 0; c < d.channels.size(); ++c) {
         const PlaybackChannel& ch = d.channels[c];
-        s.current[c] = d.recordData[ch.firstRecord + recordAt(d, ch, t)];
+        s.current[ch.cursor] = d.recordData[ch.firstRecord + recordAt(d, ch, t)];
     }
     const double at = t >= -std::numeric_limits<double>::infinity() ? t : -std::numeric_limits<double>::infinity();
     s.next = static_cast<std::size_t>(std::upper_bound(d.streamStart.begin(), d.streamStart.end(), at) - d.streamStart.begin());
@@ -66,25 +66,10 @@ void advance(const PlaybackData& d, double t, PlaybackState& s)
     std::size_t r = s.next;
     for (; r < d.streamStart.size() && d.streamStart[r] <= t; ++r) {
         if (r == budget) return reseek(d, t, s);
-        s.current[d.stream[r].channel] = d.stream[r].data;
+        s.current[d.stream[r].cursor] = d.stream[r].data;
     }
     s.next = r;
     s.time = t;
-}
-
-// sin and cos on [0, pi/2] (slerp angles: theta is at most pi/2 on the shortest way) by
-// their Taylor series to x^13 and x^14: errors below 7e-10 and 7e-11.
-inline double sinSmall(double x)
-{
-    const double z = x * x;
-    return x * (1 + z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 +
-           z * (-1.0 / 39916800 + z * (1.0 / 6227020800.0)))))));
-}
-inline double cosSmall(double x)
-{
-    const double z = x * x;
-    return 1 + z * (-1.0 / 2 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 +
-           z * (1.0 / 479001600.0 + z * (-1.0 / 87178291200.0)))))));
 }
 
 // s within [0, 1]: a hold (inv 0) and an infinite or NaN t give s = 0.
@@ -94,46 +79,67 @@ inline double fraction(double t, double t0, double inv)
     return std::min(s > 0 ? s : 0.0, 1.0);
 }
 
-// Lanes channels (Lanes 0: any number) read from their current records.
+// Poly channels of `Lanes` lanes (0: each its own number) between two cursors. The
+// record's coefficients are stored power by power, so each power's lanes are adjacent.
 template <std::size_t Lanes>
-void evaluatePoly(const PlaybackData& d, const PlaybackState& s, const std::vector<std::uint32_t>& channels,
-                  double t, double* __restrict values)
+void evaluatePoly(const PlaybackData& d, const PlaybackState& s, std::uint32_t begin, std::uint32_t end, double t,
+                  double* __restrict values)
 {
     const double* payload = d.payload.data();
-    for (std::uint32_t c : channels) {
-        const PlaybackChannel& ch = d.channels[c];
-        const double* p = payload + s.current[c];
+    const std::uint32_t* current = s.current.data();
+    const std::uint32_t* slots = d.cursorSlot.data();
+    for (std::uint32_t i = begin; i < end; ++i) {
+        const double* p = payload + current[i];
         const double u = fraction(t, p[0], p[1]);
-        double* out = values + ch.slot;
-        const std::size_t lanes = Lanes ? Lanes : ch.lanes;
+        double* __restrict out = values + slots[i];
+        const std::size_t lanes = Lanes ? Lanes : d.cursorLanes[i];
+        const double* c = p + 3;
         if (p[2] == 0) {
-            for (std::size_t l = 0; l < lanes; ++l) out[l] = p[3 + 4 * l] + u * p[4 + 4 * l];
+            for (std::size_t l = 0; l < lanes; ++l) out[l] = c[l] + u * c[lanes + l];
             continue;
         }
-        for (std::size_t l = 0; l < lanes; ++l) {
-            const double* k = p + 3 + 4 * l;
-            out[l] = k[0] + u * (k[1] + u * (k[2] + u * k[3]));
-        }
+        for (std::size_t l = 0; l < lanes; ++l)
+            out[l] = c[l] + u * (c[lanes + l] + u * (c[2 * lanes + l] + u * c[3 * lanes + l]));
     }
+}
+
+// Two doubles in one SSE register (GCC's vector extension): sin and cos side by side.
+typedef double Double2 __attribute__((vector_size(16)));
+
+// (sin y, cos y) for |y| <= pi/4 (the centred slerp's angle) by their Taylor series to
+// y^11 and y^10: errors below 7e-12 and 1.1e-10, in one Horner pass for both.
+inline Double2 sinCos(double y)
+{
+    const double z = y * y;
+    const Double2 zz = {z, z};
+    Double2 r = Double2{-1.0 / 39916800, -1.0 / 3628800};
+    r = r * zz + Double2{1.0 / 362880, 1.0 / 40320};
+    r = r * zz + Double2{-1.0 / 5040, -1.0 / 720};
+    r = r * zz + Double2{1.0 / 120, 1.0 / 24};
+    r = r * zz + Double2{-1.0 / 6, -1.0 / 2};
+    r = r * zz + Double2{1.0, 1.0};
+    return r * Double2{y, 1.0};
 }
 
 void evaluateSlerps(const PlaybackData& d, const PlaybackState& s, double t, double* __restrict values)
 {
     const double* payload = d.payload.data();
-    for (std::uint32_t c : d.slerp) {
-        const double* p = payload + s.current[c];
+    const std::uint32_t* current = s.current.data();
+    const std::uint32_t* slots = d.cursorSlot.data();
+    const std::uint32_t end = static_cast<std::uint32_t>(d.cursorSlot.size());
+    for (std::uint32_t i = d.polyEnd; i < end; ++i) {
+        const double* p = payload + current[i];
         const double u = fraction(t, p[0], p[1]);
-        const double* a = p + 2;
-        const double* k = p + 6;
-        double* q = values + 4 * std::size_t{d.channels[c].slot};
+        const double* m = p + 2;
+        const double* n = p + 6;
+        double* __restrict q = values + slots[i];
         if (p[11] == 0) {
-            const double phi = u * p[10];
-            const double co = cosSmall(phi), si = sinSmall(phi);
-            for (int l = 0; l < 4; ++l) q[l] = a[l] * co + k[l] * si;
+            const Double2 sc = sinCos((u - 0.5) * p[10]);
+            for (int l = 0; l < 4; ++l) q[l] = m[l] * sc[1] + n[l] * sc[0];
             continue;
         }
-        // slerpFlat's lerp branch: k holds b - a.
-        for (int l = 0; l < 4; ++l) q[l] = a[l] + u * k[l];
+        // slerpFlat's lerp branch: m holds a, n holds b - a.
+        for (int l = 0; l < 4; ++l) q[l] = m[l] + u * n[l];
         const double f = 1 / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
         for (int l = 0; l < 4; ++l) q[l] *= f;
     }
@@ -161,10 +167,10 @@ const double* samplePlayback(const PlaybackClip& clip, double t, PlaybackContext
     if (s.built != d.built || context.values.size() != d.valueCount) resize(d, s, context.values);
     advance(d, t, s);
     double* values = context.values.data();
-    evaluatePoly<1>(d, s, d.poly1, t, values);
-    evaluatePoly<3>(d, s, d.poly3, t, values);
-    evaluatePoly<0>(d, s, d.polyOther, t, values);
-    evaluateSlerps(d, s, t, values + d.polyLanes);
+    evaluatePoly<1>(d, s, 0, d.poly1End, t, values);
+    evaluatePoly<3>(d, s, d.poly1End, d.poly3End, t, values);
+    evaluatePoly<0>(d, s, d.poly3End, d.polyEnd, t, values);
+    evaluateSlerps(d, s, t, values);
     for (std::uint32_t lane : d.normalise) normalise(values + lane);
     for (const detail::PlaybackEuler& e : d.euler) {
         const double* a = values + e.angles;
@@ -180,14 +186,21 @@ void applyPlayback(const PlaybackClip& clip, const PlaybackContext& context, Pos
     const PlaybackData& d = clip.data();
     const double* v = context.values.data();
     const std::size_t nodes = pose.nodes.size();
-    for (const detail::PlaybackApply& a : d.applyTrs) {
+    NodePose* out = pose.nodes.data();
+    for (const detail::PlaybackApply& a : d.applyTranslation) {
         if (a.node >= nodes) continue;
-        NodePose& node = pose.nodes[a.node];
         const double* x = v + a.offset;
-        if (a.kind == 1)
-            node.rotation = {x[0], x[1], x[2], x[3]};
-        else
-            (a.kind == 0 ? node.translation : node.scale) = {x[0], x[1], x[2]};
+        out[a.node].translation = {x[0], x[1], x[2]};
+    }
+    for (const detail::PlaybackApply& a : d.applyRotation) {
+        if (a.node >= nodes) continue;
+        const double* x = v + a.offset;
+        out[a.node].rotation = {x[0], x[1], x[2], x[3]};
+    }
+    for (const detail::PlaybackApply& a : d.applyScale) {
+        if (a.node >= nodes) continue;
+        const double* x = v + a.offset;
+        out[a.node].scale = {x[0], x[1], x[2]};
     }
     for (std::uint32_t i : d.applyOther) {
         const PlaybackTrack& track = clip.tracks()[i];

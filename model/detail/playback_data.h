@@ -4,9 +4,15 @@
 // A channel's records, j = 0 .. keyCount: j = 0 holds the first key (before t_0),
 // j = k + 1 is segment k (from t_k), j = keyCount holds the last key (from t_n-1).
 // Record payloads:
-//   Poly (lanes L): t_k, 1 / (t_k+1 - t_k), cubic (0: every c2 and c3 is 0), then
-//     c0 c1 c2 c3 per lane; a hold has t_k = 0 and 1 / (t_k+1 - t_k) = 0.
-//   Slerp: t_k, 1 / (t_k+1 - t_k), a (4), c (4), theta, lerp (1: normalise(a + s c)).
+//   Poly (lanes L): t_k, 1 / (t_k+1 - t_k), cubic (0: every c2 and c3 is 0), then the
+//     coefficients by power, L of each: c0[L], c1[L], c2[L], c3[L] (so that the lanes of
+//     one power are adjacent and the compiler pairs them); a hold has t_k = 0 and
+//     1 / (t_k+1 - t_k) = 0.
+//   Slerp: t_k, 1 / (t_k+1 - t_k), m (4), n (4), theta, lerp. The slerp is centred on
+//     the segment's middle: with y = (s - 1/2) theta, q = m cos y + n sin y, where m is
+//     the slerp at s = 1/2 and n its orthogonal unit direction, so |y| <= theta / 2 <=
+//     pi / 4 and short series for sin and cos are exact to 1e-10. lerp 1 is three.js
+//     slerpFlat's branch for near-equal ends: q = normalise(m + s n), m = a, n = b - a.
 // The stream lists the records j >= 1 of every channel by start time (ties in channel,
 // then segment order), so the latest started record of a channel is its current one.
 #include <cstdint>
@@ -26,6 +32,7 @@ struct PlaybackChannel {
     std::uint32_t keyCount = 0;   // 0: a constant (only record 0)
     std::uint32_t firstRecord = 0;  // into recordData: keyCount + 1 records
     double lookupScale = 0;       // lookup entries per second
+    std::uint32_t cursor = 0;     // its index in PlaybackState::current and cursorSlot
 };
 
 struct PlaybackEuler {
@@ -34,11 +41,10 @@ struct PlaybackEuler {
     EulerOrder order = EulerOrder::XYZ;
 };
 
-// A keyed, bound translation, rotation or scale track, for applyPlayback's loop.
+// A keyed, bound translation, rotation or scale track, for applyPlayback's loops.
 struct PlaybackApply {
     std::uint32_t node = 0;
     std::uint32_t offset = 0;
-    std::uint32_t kind = 0;  // 0 translation, 1 rotation, 2 scale
 };
 
 struct PlaybackData {
@@ -50,16 +56,19 @@ struct PlaybackData {
     std::vector<std::uint32_t> recordData;  // per channel record: offset into payload
     struct StreamRecord {
         std::uint32_t data = 0;     // offset into payload
-        std::uint32_t channel = 0;
+        std::uint32_t cursor = 0;   // the channel's PlaybackChannel::cursor
     };
     std::vector<double> streamStart;      // the stream's records: start time, ascending
     std::vector<StreamRecord> stream;
-    // Channel indices by shape, ascending, so that evaluation reads each shape's current
-    // records in payload order.
-    std::vector<std::uint32_t> poly1, poly3, polyOther, slerp;
+    // The cursors, in evaluation order: Poly channels of 1 lane, of 3, of any other
+    // number, then Slerp channels, each shape in channel order, so that evaluation reads
+    // the current records of a shape in payload order. Per cursor the first value slot it
+    // writes and (Poly) its lanes.
+    std::vector<std::uint32_t> cursorSlot, cursorLanes;
+    std::uint32_t poly1End = 0, poly3End = 0, polyEnd = 0;  // cursor ranges; slerps follow
     std::vector<std::uint32_t> normalise;   // first lanes of cubic quaternions
     std::vector<PlaybackEuler> euler;
-    std::vector<PlaybackApply> applyTrs;
+    std::vector<PlaybackApply> applyTranslation, applyRotation, applyScale;
     std::vector<std::uint32_t> applyOther;  // indices of the other keyed, bound tracks
     std::uint32_t polyLanes = 0;   // value slots [0, polyLanes)
     std::uint32_t slerps = 0;      // then 4 slots per slerped quaternion
@@ -72,7 +81,7 @@ struct PlaybackState {
     double time = 0;
     bool seeked = false;
     std::size_t next = 0;  // the first stream record not started at `time`
-    std::vector<std::uint32_t> current;  // per channel: offset of its record in payload
+    std::vector<std::uint32_t> current;  // per cursor: offset of its channel's record in payload
 };
 
 }  // namespace kinema::detail
