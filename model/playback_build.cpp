@@ -122,20 +122,21 @@ public:
     }
 
     // A Poly record is built lane by lane (c0 c1 c2 c3 of each lane); the stored order is
-    // power by power (model/detail/playback_data.h).
+    // power by power, and without c2 and c3 when they are all 0 (model/detail/playback_data.h).
     void byPower(std::size_t header, std::size_t lanes)
     {
         double* k = payload.data() + header + 3;
         std::vector<double> lane(k, k + 4 * lanes);
         for (std::size_t l = 0; l < lanes; ++l)
             for (std::size_t p = 0; p < 4; ++p) k[p * lanes + l] = lane[4 * l + p];
+        if (payload[header + 2] == 0) payload.resize(header + 3 + 2 * lanes);
     }
 
     void constant(std::uint32_t lane, double value)
     {
         begin(PlaybackMode::Poly, 1, lane, 0);
         d.recordData.push_back(narrow(payload.size()));
-        payload.insert(payload.end(), {0.0, 0.0, 0.0, value, 0.0, 0.0, 0.0});
+        payload.insert(payload.end(), {0.0, 0.0, 0.0, value, 0.0});
     }
 
     // Scalar curves on consecutive lanes from `lane`; empty ones hold `fallback`.
@@ -215,9 +216,11 @@ public:
             const Record& r = records[i];
             d.streamStart.push_back(r.start);
             d.stream.push_back({narrow(d.payload.size()), d.channels[r.channel].cursor});
-            move(r.data, recordSize(d.channels[r.channel]));
+            move(r.data, recordSize(d.channels[r.channel], r.data));
         }
-        for (const PlaybackChannel& ch : d.channels) move(d.recordData[ch.firstRecord], recordSize(ch));
+        d.streamStart.push_back(std::numeric_limits<double>::infinity());  // advance's sentinel
+        for (const PlaybackChannel& ch : d.channels)
+            move(d.recordData[ch.firstRecord], recordSize(ch, d.recordData[ch.firstRecord]));
         for (std::uint32_t& offset : d.recordData) offset = moved[offset];
         return std::move(d);
     }
@@ -243,9 +246,11 @@ private:
         }
     }
 
-    static std::size_t recordSize(const PlaybackChannel& ch)
+    // The size of the record at `offset` of the unsorted payload.
+    std::size_t recordSize(const PlaybackChannel& ch, std::size_t offset) const
     {
-        return ch.mode == PlaybackMode::Slerp ? 12 : 3 + 4 * std::size_t{ch.lanes};
+        if (ch.mode == PlaybackMode::Slerp) return 12;
+        return 3 + (payload[offset + 2] != 0 ? 4 : 2) * std::size_t{ch.lanes};
     }
 
     // A poly record's third header value: 1 when some lane has a square or cube term, so
@@ -335,7 +340,12 @@ double restWeight(const Node* node, std::size_t i)
 
 }  // namespace
 
-PlaybackClip::PlaybackClip() : data_(std::make_shared<PlaybackData>()) {}  // built 0: no channels
+PlaybackClip::PlaybackClip()  // built 0: no channels
+{
+    auto d = std::make_shared<PlaybackData>();
+    d->streamStart.push_back(std::numeric_limits<double>::infinity());
+    data_ = std::move(d);
+}
 
 std::size_t PlaybackClip::valueCount() const { return data_->valueCount; }
 std::size_t PlaybackClip::channelCount() const { return data_->channels.size(); }
@@ -439,6 +449,8 @@ PlaybackClip::PlaybackClip(const Scene& scene, const Clip& clip)
         if (t.node < 0 || t.size == 0 || !t.keyed) continue;
         const bool rotation = t.kind == TrackKind::QuatRotation || t.kind == TrackKind::EulerRotation;
         const detail::PlaybackApply apply{static_cast<std::uint32_t>(t.node), t.offset};
+        if (rotation || t.kind == TrackKind::Translation || t.kind == TrackKind::Scale)
+            d.applyNodes = std::max(d.applyNodes, std::size_t{apply.node} + 1);
         if (rotation)
             d.applyRotation.push_back(apply);
         else if (t.kind == TrackKind::Translation)

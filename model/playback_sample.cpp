@@ -58,26 +58,28 @@ void reseek(const PlaybackData& d, double t, PlaybackState& s)
 }
 
 // Playing forward: starts the records that start by t, in stream order; a jump that
-// would start more records than there are channels reseeks instead.
+// would start more records than there are channels reseeks instead (streamStart's
+// +infinity at the end stops both tests).
 void advance(const PlaybackData& d, double t, PlaybackState& s)
 {
     if (!s.seeked || !(t >= s.time)) return reseek(d, t, s);
+    const double* start = d.streamStart.data();  // ends with +infinity
+    const std::size_t records = d.stream.size();
     const std::size_t budget = s.next + d.channels.size();
-    std::size_t r = s.next;
-    for (; r < d.streamStart.size() && d.streamStart[r] <= t; ++r) {
-        if (r == budget) return reseek(d, t, s);
-        s.current[d.stream[r].cursor] = d.stream[r].data;
-    }
-    s.next = r;
+    if (start[budget < records ? budget : records] <= t) return reseek(d, t, s);
+    std::size_t end = s.next;
+    while (start[end] <= t) ++end;
+    const detail::PlaybackData::StreamRecord* stream = d.stream.data();
+    std::uint32_t* current = s.current.data();
+    for (std::size_t r = s.next; r < end; ++r) current[stream[r].cursor] = stream[r].data;
+    s.next = end;
     s.time = t;
 }
 
-// s within [0, 1]: a hold (inv 0) and an infinite or NaN t give s = 0.
-inline double fraction(double t, double t0, double inv)
-{
-    const double s = (t - t0) * inv;
-    return std::min(s > 0 ? s : 0.0, 1.0);
-}
+// s along a channel's current record: within [0, 1] without a clamp, because the current
+// record always holds t (t_k <= t < t_k+1, up to the rounding of 1 / (t_k+1 - t_k)), and
+// a hold has inv 0, for which samplePlayback makes t finite.
+inline double fraction(double t, double t0, double inv) { return (t - t0) * inv; }
 
 // Poly channels of `Lanes` lanes (0: each its own number) between two cursors. The
 // record's coefficients are stored power by power, so each power's lanes are adjacent.
@@ -158,12 +160,40 @@ void normalise(double* q)
     for (int l = 0; l < 4; ++l) q[l] *= f;
 }
 
+// One loop per kind, without a branch on it; Checked for a pose smaller than the scene
+// the clip was built for (a node past its end is left out).
+template <bool Checked>
+void applyTrs(const PlaybackData& d, const double* v, Pose& pose)
+{
+    const std::size_t nodes = pose.nodes.size();
+    NodePose* out = pose.nodes.data();
+    for (const detail::PlaybackApply& a : d.applyTranslation) {
+        if (Checked && a.node >= nodes) continue;
+        const double* x = v + a.offset;
+        out[a.node].translation = {x[0], x[1], x[2]};
+    }
+    for (const detail::PlaybackApply& a : d.applyRotation) {
+        if (Checked && a.node >= nodes) continue;
+        const double* x = v + a.offset;
+        out[a.node].rotation = {x[0], x[1], x[2], x[3]};
+    }
+    for (const detail::PlaybackApply& a : d.applyScale) {
+        if (Checked && a.node >= nodes) continue;
+        const double* x = v + a.offset;
+        out[a.node].scale = {x[0], x[1], x[2]};
+    }
+}
+
 }  // namespace
 
 const double* samplePlayback(const PlaybackClip& clip, double t, PlaybackContext& context)
 {
     const PlaybackData& d = clip.data();
     PlaybackState& s = context.state();
+    // NaN plays as before the first key (recordAt), infinities as the ends; finite, so
+    // that a hold's s = (t - 0) * 0 is 0.
+    constexpr double kMax = std::numeric_limits<double>::max();
+    t = t >= -kMax ? std::min(t, kMax) : -kMax;
     if (s.built != d.built || context.values.size() != d.valueCount) resize(d, s, context.values);
     advance(d, t, s);
     double* values = context.values.data();
@@ -186,22 +216,10 @@ void applyPlayback(const PlaybackClip& clip, const PlaybackContext& context, Pos
     const PlaybackData& d = clip.data();
     const double* v = context.values.data();
     const std::size_t nodes = pose.nodes.size();
-    NodePose* out = pose.nodes.data();
-    for (const detail::PlaybackApply& a : d.applyTranslation) {
-        if (a.node >= nodes) continue;
-        const double* x = v + a.offset;
-        out[a.node].translation = {x[0], x[1], x[2]};
-    }
-    for (const detail::PlaybackApply& a : d.applyRotation) {
-        if (a.node >= nodes) continue;
-        const double* x = v + a.offset;
-        out[a.node].rotation = {x[0], x[1], x[2], x[3]};
-    }
-    for (const detail::PlaybackApply& a : d.applyScale) {
-        if (a.node >= nodes) continue;
-        const double* x = v + a.offset;
-        out[a.node].scale = {x[0], x[1], x[2]};
-    }
+    if (nodes >= d.applyNodes)
+        applyTrs<false>(d, v, pose);
+    else
+        applyTrs<true>(d, v, pose);
     for (std::uint32_t i : d.applyOther) {
         const PlaybackTrack& track = clip.tracks()[i];
         if (static_cast<std::size_t>(track.node) >= nodes) continue;

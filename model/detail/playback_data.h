@@ -6,8 +6,9 @@
 // Record payloads:
 //   Poly (lanes L): t_k, 1 / (t_k+1 - t_k), cubic (0: every c2 and c3 is 0), then the
 //     coefficients by power, L of each: c0[L], c1[L], c2[L], c3[L] (so that the lanes of
-//     one power are adjacent and the compiler pairs them); a hold has t_k = 0 and
-//     1 / (t_k+1 - t_k) = 0.
+//     one power are adjacent and the compiler pairs them), c2 and c3 left out when cubic
+//     is 0 (linear and constant segments: 3 + 2L values, not 3 + 4L); a hold has t_k = 0
+//     and 1 / (t_k+1 - t_k) = 0.
 //   Slerp: t_k, 1 / (t_k+1 - t_k), m (4), n (4), theta, lerp. The slerp is centred on
 //     the segment's middle: with y = (s - 1/2) theta, q = m cos y + n sin y, where m is
 //     the slerp at s = 1/2 and n its orthogonal unit direction, so |y| <= theta / 2 <=
@@ -58,7 +59,7 @@ struct PlaybackData {
         std::uint32_t data = 0;     // offset into payload
         std::uint32_t cursor = 0;   // the channel's PlaybackChannel::cursor
     };
-    std::vector<double> streamStart;      // the stream's records: start time, ascending
+    std::vector<double> streamStart;      // the stream's records: start time, ascending; then +inf
     std::vector<StreamRecord> stream;
     // The cursors, in evaluation order: Poly channels of 1 lane, of 3, of any other
     // number, then Slerp channels, each shape in channel order, so that evaluation reads
@@ -69,6 +70,7 @@ struct PlaybackData {
     std::vector<std::uint32_t> normalise;   // first lanes of cubic quaternions
     std::vector<PlaybackEuler> euler;
     std::vector<PlaybackApply> applyTranslation, applyRotation, applyScale;
+    std::size_t applyNodes = 0;             // 1 + the largest node they write
     std::vector<std::uint32_t> applyOther;  // indices of the other keyed, bound tracks
     std::uint32_t polyLanes = 0;   // value slots [0, polyLanes)
     std::uint32_t slerps = 0;      // then 4 slots per slerped quaternion
