@@ -4,7 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <numeric>
+#include <map>
 #include <stdexcept>
 
 #include "model/detail/playback_data.h"
@@ -16,6 +16,7 @@ namespace {
 
 using detail::PlaybackChannel;
 using detail::PlaybackData;
+using detail::PlaybackGroup;
 using detail::PlaybackMode;
 
 std::uint32_t narrow(std::size_t n)
@@ -71,11 +72,12 @@ void appendSlerpHold(const Quat& q, std::vector<double>& out)
 // three.js slerpFlat(a, b, s): the shortest way; lerp and normalise at a dot of 0.9995.
 void appendSlerpSegment(double t0, double t1, const Quat& a, const Quat& b, std::vector<double>& out)
 {
-    if (a == b) {
-        appendSlerpHold(a, out);
+    out.insert(out.end(), {t0, 1 / (t1 - t0)});
+    if (a == b) {  // a hold, but with the segment's times: its group may take s from it
+        appendQuat(a, out);
+        out.insert(out.end(), {0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
         return;
     }
-    out.insert(out.end(), {t0, 1 / (t1 - t0)});
     appendQuat(a, out);
     Quat q1 = b;
     double cosine = dot(a, q1);
@@ -102,17 +104,12 @@ void appendSlerpSegment(double t0, double t1, const Quat& a, const Quat& b, std:
     out.insert(out.end(), {0.0, 1.0});
 }
 
-struct Record {
-    double start = 0;
-    std::uint32_t channel = 0;
-    std::uint32_t data = 0;  // into the unsorted payload
-};
-
 class Builder {
 public:
     PlaybackData d;
     std::vector<double> payload;  // in channel order; sorted into d.payload by finish()
-    std::vector<Record> records;  // every record j >= 1, in channel order
+    std::vector<std::uint32_t> recordData;   // per channel record: offset into payload
+    std::vector<std::uint32_t> firstRecord;  // per channel: its record 0 in recordData
 
     std::uint32_t allocateLanes(std::size_t n)
     {
@@ -135,7 +132,7 @@ public:
     void constant(std::uint32_t lane, double value)
     {
         begin(PlaybackMode::Poly, 1, lane, 0);
-        d.recordData.push_back(narrow(payload.size()));
+        recordData.push_back(narrow(payload.size()));
         payload.insert(payload.end(), {0.0, 0.0, 0.0, value, 0.0});
     }
 
@@ -163,7 +160,6 @@ public:
         const bool slerp = curve.interpolation == Interpolation::Linear;
         PlaybackChannel& ch = begin(slerp ? PlaybackMode::Slerp : PlaybackMode::Poly, slerp ? 1 : 4,
                                     slerp ? slerpIndex : lane, keys.size());
-        const std::uint32_t c = narrow(d.channels.size() - 1);
         for (const QuatKey& k : keys) d.times.push_back(k.time);
         auto hold = [&](const Quat& q) {
             if (slerp) return appendSlerpHold(q, payload);
@@ -172,11 +168,11 @@ public:
             for (int l = 0; l < 4; ++l) payload.insert(payload.end(), {component(q, l), 0.0, 0.0, 0.0});
             byPower(header, 4);
         };
-        record(c, -1, [&] { hold(keys.front().value); });
+        record([&] { hold(keys.front().value); });
         for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
             const QuatKey& a = keys[k];
             const QuatKey& b = keys[k + 1];
-            record(c, a.time, [&] {
+            record([&] {
                 if (slerp) return appendSlerpSegment(a.time, b.time, a.value, b.value, payload);
                 const double td = b.time - a.time;
                 const std::size_t header = payload.size();
@@ -192,58 +188,94 @@ public:
                 byPower(header, 4);
             });
         }
-        record(c, keys.back().time, [&] { hold(keys.back().value); });
+        record([&] { hold(keys.back().value); });
         finishLookup(ch);
         if (curve.interpolation == Interpolation::Cubic) d.normalise.push_back(lane);
     }
 
-    // Sorts the records by start into the stream, payloads with them; records j = 0
-    // (never in the stream) go after it.
+    // Groups the channels by key times, and lays out each group's blocks: the stream's
+    // by start time, then every group's block 0 (never streamed) after them.
     PlaybackData finish()
     {
-        numberCursors();
-        std::vector<std::size_t> order(records.size());
-        std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(),
-                         [&](std::size_t a, std::size_t b) { return records[a].start < records[b].start; });
-        std::vector<std::uint32_t> moved(payload.size() + 1, 0);  // old payload offset -> new
-        d.payload.reserve(payload.size());
-        auto move = [&](std::uint32_t from, std::size_t size) {
-            moved[from] = narrow(d.payload.size());
-            d.payload.insert(d.payload.end(), payload.begin() + from, payload.begin() + static_cast<std::ptrdiff_t>(from + size));
+        const std::vector<std::uint32_t> members = makeGroups();
+        struct Block {
+            double start;
+            std::uint32_t group, j;
         };
-        for (std::size_t i : order) {
-            const Record& r = records[i];
-            d.streamStart.push_back(r.start);
-            d.stream.push_back({narrow(d.payload.size()), d.channels[r.channel].cursor});
-            move(r.data, recordSize(d.channels[r.channel], r.data));
+        std::vector<Block> blocks;
+        std::uint32_t blockCount = 0;
+        for (std::uint32_t g = 0; g < d.groups.size(); ++g) {
+            PlaybackGroup& group = d.groups[g];
+            group.firstBlock = blockCount;
+            blockCount = narrow(blockCount + group.keyCount + std::size_t{1});
+            for (std::uint32_t j = 1; j <= group.keyCount; ++j) blocks.push_back({d.times[group.firstKey + j - 1], g, j});
+        }
+        std::stable_sort(blocks.begin(), blocks.end(), [](const Block& a, const Block& b) { return a.start < b.start; });
+        d.blockData.assign(blockCount, 0);
+        d.payload.reserve(payload.size());
+        auto emit = [&](std::uint32_t g, std::uint32_t j) {
+            const PlaybackGroup& group = d.groups[g];
+            const std::uint32_t offset = narrow(d.payload.size());
+            for (std::uint32_t m = group.members[0]; m < group.members[4]; ++m) {
+                const std::uint32_t c = members[m];
+                const std::uint32_t from = recordData[firstRecord[c] + j];
+                d.payload.insert(d.payload.end(), payload.begin() + from,
+                                 payload.begin() + static_cast<std::ptrdiff_t>(from + recordSize(d.channels[c], from)));
+            }
+            d.blockData[group.firstBlock + j] = offset;
+            return offset;
+        };
+        for (const Block& b : blocks) {
+            d.streamStart.push_back(b.start);
+            d.stream.push_back({emit(b.group, b.j), b.group});
         }
         d.streamStart.push_back(std::numeric_limits<double>::infinity());  // advance's sentinel
-        for (const PlaybackChannel& ch : d.channels)
-            move(d.recordData[ch.firstRecord], recordSize(ch, d.recordData[ch.firstRecord]));
-        for (std::uint32_t& offset : d.recordData) offset = moved[offset];
+        for (std::uint32_t g = 0; g < d.groups.size(); ++g) emit(g, 0);
         return std::move(d);
     }
 
 private:
-    // Cursors in evaluation order (model/detail/playback_data.h): Poly channels of 1
-    // lane, of 3, of others, then Slerps.
-    void numberCursors()
+    // The groups of channels with the same key times, in order of their first channel, and
+    // each group's members by shape (model/detail/playback_data.h). Returns the channel of
+    // each member.
+    std::vector<std::uint32_t> makeGroups()
     {
+        std::map<std::vector<double>, std::uint32_t> byTimes;
+        std::vector<std::vector<std::uint32_t>> channelsOf;
+        for (std::uint32_t c = 0; c < d.channels.size(); ++c) {
+            const PlaybackChannel& ch = d.channels[c];
+            const auto first = d.times.begin() + ch.firstKey;
+            const auto [it, added] = byTimes.try_emplace(std::vector<double>(first, first + ch.keyCount), narrow(d.groups.size()));
+            if (added) {
+                PlaybackGroup g;
+                g.firstKey = ch.firstKey;
+                g.keyCount = ch.keyCount;
+                g.lookupScale = ch.lookupScale;
+                d.groups.push_back(g);
+                channelsOf.emplace_back();
+            }
+            channelsOf[it->second].push_back(c);
+        }
         auto shape = [](const PlaybackChannel& ch) {
             return ch.mode == PlaybackMode::Slerp ? 3 : ch.lanes == 1 ? 0 : ch.lanes == 3 ? 1 : 2;
         };
-        std::uint32_t* ends[] = {&d.poly1End, &d.poly3End, &d.polyEnd};
-        for (int s = 0; s < 4; ++s) {
-            for (PlaybackChannel& ch : d.channels) {
-                if (shape(ch) != s) continue;
-                ch.cursor = narrow(d.cursorSlot.size());
-                const bool slerp = s == 3;  // slot: the index of its quaternion after the lanes
-                d.cursorSlot.push_back(slerp ? narrow(d.polyLanes + 4 * std::size_t{ch.slot}) : ch.slot);
-                d.cursorLanes.push_back(slerp ? 4 : ch.lanes);
+        std::vector<std::uint32_t> members;
+        for (std::size_t g = 0; g < d.groups.size(); ++g) {
+            PlaybackGroup& group = d.groups[g];
+            group.members[0] = narrow(members.size());
+            for (int sh = 0; sh < 4; ++sh) {
+                for (std::uint32_t c : channelsOf[g]) {
+                    const PlaybackChannel& ch = d.channels[c];
+                    if (shape(ch) != sh) continue;
+                    members.push_back(c);
+                    // A Slerp's slot is the index of its quaternion after the lanes.
+                    d.memberSlot.push_back(sh == 3 ? narrow(d.polyLanes + 4 * std::size_t{ch.slot}) : ch.slot);
+                    d.memberLanes.push_back(sh == 3 ? 4 : ch.lanes);
+                }
+                group.members[sh + 1] = narrow(members.size());
             }
-            if (s < 3) *ends[s] = narrow(d.cursorSlot.size());
         }
+        return members;
     }
 
     // The size of the record at `offset` of the unsorted payload.
@@ -271,27 +303,23 @@ private:
         ch.slot = slot;
         ch.firstKey = narrow(d.times.size());
         ch.keyCount = narrow(keyCount);
-        ch.firstRecord = narrow(d.recordData.size());
+        firstRecord.push_back(narrow(recordData.size()));
         d.channels.push_back(ch);
         return d.channels.back();
     }
 
-    // Record j of channel c: j = 0 (start -1 is a marker, never streamed) or a streamed one.
+    // The next record of the channel begun last.
     template <class Append>
-    void record(std::uint32_t c, double start, Append append)
+    void record(Append append)
     {
-        const std::uint32_t offset = narrow(payload.size());
+        recordData.push_back(narrow(payload.size()));
         append();
-        const bool first = d.recordData.size() == d.channels[c].firstRecord;
-        d.recordData.push_back(offset);
-        if (!first) records.push_back({start, c, offset});
     }
 
     void poly(const std::vector<const Curve*>& curves, std::size_t first, std::size_t end, std::uint32_t lane)
     {
         const auto& keys = curves[first]->keys;
         PlaybackChannel& ch = begin(PlaybackMode::Poly, end - first, lane, keys.size());
-        const std::uint32_t c = narrow(d.channels.size() - 1);
         for (const Key& k : keys) d.times.push_back(k.time);
         auto hold = [&](bool last) {
             const std::size_t header = payload.size();
@@ -300,16 +328,16 @@ private:
                 payload.insert(payload.end(), {last ? curves[i]->keys.back().value : curves[i]->keys.front().value, 0.0, 0.0, 0.0});
             byPower(header, end - first);
         };
-        record(c, -1, [&] { hold(false); });
+        record([&] { hold(false); });
         for (std::size_t k = 0; k + 1 < keys.size(); ++k)
-            record(c, keys[k].time, [&] {
+            record([&] {
                 const std::size_t header = payload.size();
                 payload.insert(payload.end(), {keys[k].time, 1 / (keys[k + 1].time - keys[k].time), 0.0});
                 for (std::size_t i = first; i < end; ++i) appendSegment(curves[i]->keys, k, payload);
                 markCubic(header, end - first);
                 byPower(header, end - first);
             });
-        record(c, keys.back().time, [&] { hold(true); });
+        record([&] { hold(true); });
         finishLookup(ch);
     }
 

@@ -9,9 +9,8 @@
 
 namespace kinema {
 
-using detail::PlaybackChannel;
 using detail::PlaybackData;
-using detail::PlaybackMode;
+using detail::PlaybackGroup;
 using detail::PlaybackState;
 
 PlaybackContext::PlaybackContext() : state_(std::make_unique<PlaybackState>()) {}
@@ -23,14 +22,14 @@ namespace {
 
 void resize(const PlaybackData& d, PlaybackState& s, std::vector<double>& values)
 {
-    s.current.assign(d.cursorSlot.size(), 0);
+    s.current.assign(d.groups.size(), 0);
     values.assign(d.valueCount, 0.0);
     s.seeked = false;
     s.built = d.built;
 }
 
-// The record of channel ch in effect at t (model/detail/playback_data.h numbers them).
-std::size_t recordAt(const PlaybackData& d, const PlaybackChannel& ch, double t)
+// The block of group ch in effect at t (model/detail/playback_data.h numbers them).
+std::size_t blockAt(const PlaybackData& d, const PlaybackGroup& ch, double t)
 {
     const std::size_t n = ch.keyCount;
     if (n == 0) return 0;
@@ -47,9 +46,9 @@ std::size_t recordAt(const PlaybackData& d, const PlaybackChannel& ch, double t)
 
 void reseek(const PlaybackData& d, double t, PlaybackState& s)
 {
-    for (std::size_t c = 0; c < d.channels.size(); ++c) {
-        const PlaybackChannel& ch = d.channels[c];
-        s.current[ch.cursor] = d.recordData[ch.firstRecord + recordAt(d, ch, t)];
+    for (std::size_t g = 0; g < d.groups.size(); ++g) {
+        const PlaybackGroup& group = d.groups[g];
+        s.current[g] = d.blockData[group.firstBlock + blockAt(d, group, t)];
     }
     const double at = t >= -std::numeric_limits<double>::infinity() ? t : -std::numeric_limits<double>::infinity();
     s.next = static_cast<std::size_t>(std::upper_bound(d.streamStart.begin(), d.streamStart.end(), at) - d.streamStart.begin());
@@ -65,44 +64,39 @@ void advance(const PlaybackData& d, double t, PlaybackState& s)
     if (!s.seeked || !(t >= s.time)) return reseek(d, t, s);
     const double* start = d.streamStart.data();  // ends with +infinity
     const std::size_t records = d.stream.size();
-    const std::size_t budget = s.next + d.channels.size();
+    const std::size_t budget = s.next + d.groups.size();
     if (start[budget < records ? budget : records] <= t) return reseek(d, t, s);
     std::size_t end = s.next;
     while (start[end] <= t) ++end;
     const detail::PlaybackData::StreamRecord* stream = d.stream.data();
     std::uint32_t* current = s.current.data();
-    for (std::size_t r = s.next; r < end; ++r) current[stream[r].cursor] = stream[r].data;
+    for (std::size_t r = s.next; r < end; ++r) current[stream[r].group] = stream[r].data;
     s.next = end;
     s.time = t;
 }
 
-// s along a channel's current record: within [0, 1] without a clamp, because the current
-// record always holds t (t_k <= t < t_k+1, up to the rounding of 1 / (t_k+1 - t_k)), and
-// a hold has inv 0, for which samplePlayback makes t finite.
-inline double fraction(double t, double t0, double inv) { return (t - t0) * inv; }
-
-// Poly channels of `Lanes` lanes (0: each its own number) between two cursors. The
-// record's coefficients are stored power by power, so each power's lanes are adjacent.
+// The records of a group's Poly members [begin, end) of `Lanes` lanes (0: each its own
+// number), from p; returns the record after them. Their coefficients are stored power by
+// power, so each power's lanes are adjacent.
 template <std::size_t Lanes>
-void evaluatePoly(const PlaybackData& d, const PlaybackState& s, std::uint32_t begin, std::uint32_t end, double t,
-                  double* __restrict values)
+const double* evaluatePoly(const PlaybackData& d, const double* p, std::uint32_t begin, std::uint32_t end, double u,
+                           double* __restrict values)
 {
-    const double* payload = d.payload.data();
-    const std::uint32_t* current = s.current.data();
-    const std::uint32_t* slots = d.cursorSlot.data();
+    const std::uint32_t* slots = d.memberSlot.data();
     for (std::uint32_t i = begin; i < end; ++i) {
-        const double* p = payload + current[i];
-        const double u = fraction(t, p[0], p[1]);
         double* __restrict out = values + slots[i];
-        const std::size_t lanes = Lanes ? Lanes : d.cursorLanes[i];
+        const std::size_t lanes = Lanes ? Lanes : d.memberLanes[i];
         const double* c = p + 3;
         if (p[2] == 0) {
             for (std::size_t l = 0; l < lanes; ++l) out[l] = c[l] + u * c[lanes + l];
+            p = c + 2 * lanes;
             continue;
         }
         for (std::size_t l = 0; l < lanes; ++l)
             out[l] = c[l] + u * (c[lanes + l] + u * (c[2 * lanes + l] + u * c[3 * lanes + l]));
+        p = c + 4 * lanes;
     }
+    return p;
 }
 
 // Two doubles in one SSE register (GCC's vector extension): sin and cos side by side.
@@ -123,15 +117,11 @@ inline Double2 sinCos(double y)
     return r * Double2{y, 1.0};
 }
 
-void evaluateSlerps(const PlaybackData& d, const PlaybackState& s, double t, double* __restrict values)
+void evaluateSlerps(const PlaybackData& d, const double* p, std::uint32_t begin, std::uint32_t end, double u,
+                    double* __restrict values)
 {
-    const double* payload = d.payload.data();
-    const std::uint32_t* current = s.current.data();
-    const std::uint32_t* slots = d.cursorSlot.data();
-    const std::uint32_t end = static_cast<std::uint32_t>(d.cursorSlot.size());
-    for (std::uint32_t i = d.polyEnd; i < end; ++i) {
-        const double* p = payload + current[i];
-        const double u = fraction(t, p[0], p[1]);
+    const std::uint32_t* slots = d.memberSlot.data();
+    for (std::uint32_t i = begin; i < end; ++i, p += 12) {
         const double* m = p + 2;
         const double* n = p + 6;
         double* __restrict q = values + slots[i];
@@ -197,10 +187,20 @@ const double* samplePlayback(const PlaybackClip& clip, double t, PlaybackContext
     if (s.built != d.built || context.values.size() != d.valueCount) resize(d, s, context.values);
     advance(d, t, s);
     double* values = context.values.data();
-    evaluatePoly<1>(d, s, 0, d.poly1End, t, values);
-    evaluatePoly<3>(d, s, d.poly1End, d.poly3End, t, values);
-    evaluatePoly<0>(d, s, d.poly3End, d.polyEnd, t, values);
-    evaluateSlerps(d, s, t, values);
+    const double* payload = d.payload.data();
+    for (std::size_t g = 0; g < d.groups.size(); ++g) {
+        const std::uint32_t* m = d.groups[g].members;
+        const double* p = payload + s.current[g];
+        // s along the group's current segment, from its first record (every member's has
+        // the same t_k and 1 / (t_k+1 - t_k)). No clamp: the current block always holds t
+        // (t_k <= t < t_k+1, up to the rounding of the reciprocal), and a hold has 0 for
+        // the reciprocal, so s = 0 for any finite t.
+        const double u = (t - p[0]) * p[1];
+        p = evaluatePoly<1>(d, p, m[0], m[1], u, values);
+        p = evaluatePoly<3>(d, p, m[1], m[2], u, values);
+        p = evaluatePoly<0>(d, p, m[2], m[3], u, values);
+        evaluateSlerps(d, p, m[3], m[4], u, values);
+    }
     for (std::uint32_t lane : d.normalise) normalise(values + lane);
     for (const detail::PlaybackEuler& e : d.euler) {
         const double* a = values + e.angles;

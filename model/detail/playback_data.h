@@ -14,8 +14,12 @@
 //     the slerp at s = 1/2 and n its orthogonal unit direction, so |y| <= theta / 2 <=
 //     pi / 4 and short series for sin and cos are exact to 1e-10. lerp 1 is three.js
 //     slerpFlat's branch for near-equal ends: q = normalise(m + s n), m = a, n = b - a.
-// The stream lists the records j >= 1 of every channel by start time (ties in channel,
-// then segment order), so the latest started record of a channel is its current one.
+//
+// Channels whose key times are the same (the curves of a sampled export, every track of
+// a baked clip) form one group: a group's block j is the records j of its channels side
+// by side, so one cursor, one s and one stream entry serve them all. The stream lists the
+// blocks j >= 1 of every group by start time (ties in group, then segment order), so the
+// latest started block of a group is its current one.
 #include <cstdint>
 #include <vector>
 
@@ -31,9 +35,18 @@ struct PlaybackChannel {
     std::uint32_t slot = 0;       // Poly: first lane; Slerp: index of the quaternion
     std::uint32_t firstKey = 0;   // into times and lookup
     std::uint32_t keyCount = 0;   // 0: a constant (only record 0)
-    std::uint32_t firstRecord = 0;  // into recordData: keyCount + 1 records
     double lookupScale = 0;       // lookup entries per second
-    std::uint32_t cursor = 0;     // its index in PlaybackState::current and cursorSlot
+};
+
+// Channels with the same key times. Its members are [members[0], members[4]) of
+// PlaybackData's member arrays, by shape: Poly of 1 lane up to members[1], of 3 up to
+// members[2], of other counts up to members[3], then Slerp; so are its blocks' records.
+struct PlaybackGroup {
+    std::uint32_t firstKey = 0;    // its first channel's times and lookup
+    std::uint32_t keyCount = 0;
+    double lookupScale = 0;
+    std::uint32_t firstBlock = 0;  // into blockData: keyCount + 1 blocks
+    std::uint32_t members[5] = {};
 };
 
 struct PlaybackEuler {
@@ -53,20 +66,18 @@ struct PlaybackData {
     std::vector<PlaybackChannel> channels;
     std::vector<double> times;            // each channel's key times
     std::vector<std::uint32_t> lookup;    // per key interval: the segment its start is in
-    std::vector<double> payload;          // record payloads, stream records in stream order
-    std::vector<std::uint32_t> recordData;  // per channel record: offset into payload
+    std::vector<PlaybackGroup> groups;
+    std::vector<double> payload;          // blocks, the stream's in stream order
+    std::vector<std::uint32_t> blockData;   // per group block: offset into payload
     struct StreamRecord {
         std::uint32_t data = 0;     // offset into payload
-        std::uint32_t cursor = 0;   // the channel's PlaybackChannel::cursor
+        std::uint32_t group = 0;
     };
     std::vector<double> streamStart;      // the stream's records: start time, ascending; then +inf
     std::vector<StreamRecord> stream;
-    // The cursors, in evaluation order: Poly channels of 1 lane, of 3, of any other
-    // number, then Slerp channels, each shape in channel order, so that evaluation reads
-    // the current records of a shape in payload order. Per cursor the first value slot it
-    // writes and (Poly) its lanes.
-    std::vector<std::uint32_t> cursorSlot, cursorLanes;
-    std::uint32_t poly1End = 0, poly3End = 0, polyEnd = 0;  // cursor ranges; slerps follow
+    // Per group member (a channel), in block order: the first value slot it writes and
+    // its lanes (4 for a Slerp).
+    std::vector<std::uint32_t> memberSlot, memberLanes;
     std::vector<std::uint32_t> normalise;   // first lanes of cubic quaternions
     std::vector<PlaybackEuler> euler;
     std::vector<PlaybackApply> applyTranslation, applyRotation, applyScale;
@@ -77,13 +88,13 @@ struct PlaybackData {
     std::uint32_t valueCount = 0;  // then 4 per Euler track's quaternion
 };
 
-// A context's cursor: where each channel's current record is.
+// A context's cursors: where each group's current block is.
 struct PlaybackState {
     std::uint64_t built = 0;  // PlaybackData::built of the clip the cursors are for
     double time = 0;
     bool seeked = false;
     std::size_t next = 0;  // the first stream record not started at `time`
-    std::vector<std::uint32_t> current;  // per cursor: offset of its channel's record in payload
+    std::vector<std::uint32_t> current;  // per group: offset of its current block in payload
 };
 
 }  // namespace kinema::detail

@@ -211,6 +211,50 @@ TEST(Playback, ChannelsShareCursorsOnlyWhereKeyTimesAreShared)
     EXPECT_EQ(playback.valueCount(), 6u);
 }
 
+// Tracks with the same key times share one cursor and take s from their group's first
+// record: here a slerp whose first segment holds (its two keys are equal), ahead of a
+// slerp that moves on the same times (Poly members would come first), then a vector on
+// those times and one on other times, in a second clip.
+TEST(Playback, TracksSharingKeyTimesPlayAsTheModelDoes)
+{
+    const Scene scene = sceneOf(6);
+    Rng rng(21);
+    Track holding = makeTrack(1, TrackKind::QuatRotation);
+    QuatCurve hold = randomQuatCurve(rng, 8, Interpolation::Linear);
+    hold.keys[1].value = hold.keys[0].value;
+    holding.rotation = hold;
+    Track moving = makeTrack(2, TrackKind::QuatRotation);
+    QuatCurve move = randomQuatCurve(rng, 8, Interpolation::Linear);
+    for (QuatKey& k : move.keys) k.value = randomQuat(rng);
+    moving.rotation = move;
+    Track vector = makeTrack(3, TrackKind::Translation);
+    for (auto& c : vector.curves) {
+        Curve curve = randomCurve(rng, 8, 0, 1, false);
+        for (std::size_t k = 0; k < 8; ++k) curve.keys[k].time = hold.keys[k].time;
+        c = curve;
+    }
+    Track other = makeTrack(4, TrackKind::Scale);
+    for (auto& c : other.curves) c = randomCurve(rng, 5, 0.05, 0.3, false);
+    Clip slerps, mixed;
+    slerps.duration = mixed.duration = 3;
+    for (Track* t : {&holding, &moving}) slerps.tracks.emplace_back(*t);
+    for (Track* t : {&holding, &moving, &vector, &other}) mixed.tracks.emplace_back(*t);
+    for (const Clip* clip : {&slerps, &mixed}) {
+        const PlaybackClip playback(scene, *clip);
+        PlaybackContext context;
+        const ClipBinding binding = bindClip(scene, *clip);
+        for (double t = -0.1; t < 2.2; t += 1.0 / 60) {
+            Pose expected = restPose(scene);
+            applyClip(*clip, binding, t, expected);
+            Pose actual = restPose(scene);
+            samplePlayback(playback, t, context);
+            applyPlayback(playback, context, actual);
+            expectSamePose(expected, actual, t);
+            if (HasFailure()) return;
+        }
+    }
+}
+
 TEST(Playback, OneClipPlaysInTwoContextsAtDifferentTimes)
 {
     const Scene scene = sceneOf(6);
