@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "model/evaluate.h"
+#include "model/playback.h"
 #include "model/rotation.h"
 #include "model/rotation_fit.h"
 
@@ -276,6 +277,36 @@ SamplerData buildQuat(const Track& track, const SamplerOptions& options)
     return out;
 }
 
+// One track played by the runtime (model/playback.h) at ascending times: the values
+// applyTrack and rotationAt give (tests/model/playback_test.cpp holds them equal within
+// 1e-9), without a search per sample or a pose copied per sample.
+class TrackPlayer {
+public:
+    TrackPlayer(const Track& track, const Node& node)
+    {
+        Node n = node;
+        n.id = track.node;
+        scene_.nodes.push_back(std::move(n));
+        Clip clip;
+        clip.tracks.emplace_back(track);
+        playback_ = PlaybackClip(scene_, clip);
+        pose_ = restPose(scene_);
+    }
+
+    const NodePose& at(double t)
+    {
+        samplePlayback(playback_, t, context_);
+        applyPlayback(playback_, context_, pose_);
+        return pose_.nodes[0];
+    }
+
+private:
+    Scene scene_;
+    PlaybackClip playback_;
+    PlaybackContext context_;
+    Pose pose_;
+};
+
 }  // namespace
 
 SamplerData buildSampler(const Track& track, const Node& node, const SamplerOptions& options)
@@ -364,28 +395,25 @@ double deviation(const Track& original, const Track& written, const Node& node, 
     times.erase(std::remove_if(times.begin(), times.end(), [&](double t) { return t < t0 || t > t1; }), times.end());
     if (!std::is_sorted(times.begin(), times.end())) std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
-    NodePose rest;
-    rest.translation = node.translation;
-    rest.rotation = node.rotation;
-    rest.scale = node.scale;
-    rest.weights = node.weights;
+    TrackPlayer playOriginal(original, node), playWritten(written, node);
     double worst = 0;
     if (original.kind == TrackKind::EulerRotation || original.kind == TrackKind::QuatRotation) {
         // The angle between two rotations can peak sharply (it folds at 180 degrees) between
         // samples: where either rotation turns more than half a degree from one sample to
         // the next, sample in between as well.
         constexpr double kStep = 0.5 * kPi / 180;
-        auto at = [&](const Track& track, double t) { return rotationAt(track, t, node.rotation); };
+        // Times ascend (each piece lies between the samples around it): forward playback.
+        auto at = [&](TrackPlayer& track, double t) { return track.at(t).rotation; };
         bool first = true;
         double previous = t0;
         Quat previousA, previousB;
         for (double t : times) {
-            const Quat a = at(original, t), b = at(written, t);
+            const Quat a = at(playOriginal, t), b = at(playWritten, t);
             const double turn = first ? 0.0 : std::max(preciseAngle(previousA, a), preciseAngle(previousB, b));
             const int pieces = static_cast<int>(std::min(1e4, std::ceil(turn / kStep)));
             for (int p = 1; p < pieces; ++p) {
                 const double tp = previous + (t - previous) * p / pieces;
-                worst = std::max(worst, preciseAngle(at(original, tp), at(written, tp)) * 180 / kPi);
+                worst = std::max(worst, preciseAngle(at(playOriginal, tp), at(playWritten, tp)) * 180 / kPi);
             }
             worst = std::max(worst, preciseAngle(a, b) * 180 / kPi);
             first = false;
@@ -396,9 +424,8 @@ double deviation(const Track& original, const Track& written, const Node& node, 
         return worst;
     }
     for (double t : times) {
-        NodePose a = rest, b = rest;
-        applyTrack(original, t, a);
-        applyTrack(written, t, b);
+        const NodePose& a = playOriginal.at(t);
+        const NodePose& b = playWritten.at(t);
         switch (original.kind) {
         case TrackKind::Translation:
         case TrackKind::Scale: {
