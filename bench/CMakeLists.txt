@@ -43,7 +43,7 @@ endif()
 # Writes the blend-graph benchmark's clips for bench/graph_side_by_side.sh (three.js's mixer).
 add_executable(kinema-graph-fixture make_graph_fixture.cpp)
 target_link_libraries(kinema-graph-fixture PRIVATE kinema_bench_fixtures kinema_warnings)
-# A fixed number of playback frames (naive, runtime or scrub), for callgrind's instruction
+# A fixed number of playback frames (naive, runtime, scrub, or the blend graphs), for callgrind's instruction
 # counts of a frame (docs/PERFORMANCE.md, "Playback runtime").
 add_executable(kinema-playback-frames playback_frames.cpp)
-target_link_libraries(kinema-playback-frames PRIVATE kinema_bench_fixtures kinema_model kinema_warnings)
+target_link_libraries(kinema-playback-frames PRIVATE kinema_bench_fixtures kinema_model kinema_graph kinema_warnings)
