@@ -16,7 +16,7 @@ void PoseSource::setContent(const Document& doc, int clip, int graph, GraphNodeI
     valid_ = true;
     graphEval_.reset();
     problem_.clear();
-    binding_ = {};
+    playback_ = {};
     if (graph >= 0 && static_cast<std::size_t>(graph) < doc.graphs.size()) {
         try {
             const BlendGraph& g = *doc.graphs[static_cast<std::size_t>(graph)];
@@ -25,7 +25,7 @@ void PoseSource::setContent(const Document& doc, int clip, int graph, GraphNodeI
             problem_ = e.what();
         }
     } else if (clip >= 0 && static_cast<std::size_t>(clip) < doc.clips.size()) {
-        binding_ = bindClip(*doc.scene, *doc.clips[static_cast<std::size_t>(clip)]);
+        playback_ = PlaybackClip(*doc.scene, *doc.clips[static_cast<std::size_t>(clip)]);
     }
 }
 
@@ -37,8 +37,10 @@ Pose PoseSource::at(double t) const
         return out;
     }
     Pose pose = restPose(*doc_.scene);
-    if (graph_ < 0 && clip_ >= 0 && static_cast<std::size_t>(clip_) < doc_.clips.size())
-        applyClip(*doc_.clips[static_cast<std::size_t>(clip_)], binding_, t, pose);
+    if (graph_ < 0 && clip_ >= 0 && static_cast<std::size_t>(clip_) < doc_.clips.size()) {
+        samplePlayback(playback_, t, context_);
+        applyPlayback(playback_, context_, pose);
+    }
     return pose;
 }
 

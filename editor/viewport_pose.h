@@ -1,15 +1,17 @@
 #pragma once
 // What the viewport poses the scene with: the current graph when there is one, else the
-// current clip, else the rest pose — what the timeline plays (editor/timeline.h). The
-// evaluation is the one export uses: model/evaluate.h for a clip, graph/evaluate_graph.h
-// for a graph. No Qt: the binding and the graph's runtime form are built once per
-// document value and reused every frame.
+// current clip, else the rest pose — what the timeline plays (editor/timeline.h). A clip
+// plays through the playback runtime (model/playback.h, equal to model/evaluate.h within
+// 1e-9), a graph through graph/evaluate_graph.h, which samples its clips the same way. No
+// Qt: the clip's and the graph's runtime forms are built once per document value and
+// reused every frame, with their cursors (the context) kept between frames.
 #include <memory>
 #include <string>
 
 #include "graph/evaluate_graph.h"
 #include "model/document.h"
 #include "model/evaluate.h"
+#include "model/playback.h"
 
 namespace kinema::editor {
 
@@ -30,7 +32,8 @@ private:
     int clip_ = -1, graph_ = -1;
     GraphNodeId watch_ = 0;
     bool valid_ = false;
-    ClipBinding binding_;
+    PlaybackClip playback_;
+    mutable PlaybackContext context_;
     std::unique_ptr<GraphEvaluator> graphEval_;
     mutable GraphScratch scratch_;
     std::string problem_;

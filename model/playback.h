@@ -7,16 +7,19 @@
 // The layout (model/detail/playback_data.h):
 // - Curves of one track that share their key times are one channel (3 lanes for a
 //   vector, 4 for a quaternion). Every scalar segment is kept as its cubic in
-//   s = (t - t_k) / (t_k+1 - t_k): constant and linear segments are cubics with zero
-//   high terms, and a hold before the first key or from the last is a cubic with s = 0.
-//   A LINEAR quaternion segment is kept as a and c with slerp(a, b, s) = a cos(s theta)
-//   + c sin(s theta) (three.js slerpFlat's shortest path; its lerp-and-normalise branch
-//   where the dot is 0.9995 or more is kept as such).
-// - The segments of all channels form one stream sorted by the time they start, as ozz
-//   sorts its keys: playing forward reads the stream in order and copies each segment
-//   that starts into its channel's slot of the context. A frame then evaluates every
-//   lane from the context's flat arrays in one loop the compiler vectorises.
-// - Going backward, or jumping far, reseeks: each channel finds its segment through a
+//   s = (t - t_k) / (t_k+1 - t_k), stored power by power (linear and constant segments
+//   without their zero square and cube terms); a hold before the first key or from the
+//   last is a record with s = 0. A LINEAR quaternion segment is kept centred on its
+//   middle, slerp(a, b, s) = m cos y + n sin y with y = (s - 1/2) theta, so that short
+//   series give sin and cos (three.js slerpFlat's shortest path; its lerp-and-normalise
+//   branch where the dot is 0.9995 or more is kept as such).
+// - Channels with the same key times (every curve of a sampled or baked clip) form a
+//   group: the records of one segment of all its channels lie side by side, and the
+//   group has one cursor, one s per frame and one entry in the stream.
+// - The groups' segments form one stream sorted by the time they start, as ozz sorts its
+//   keys: playing forward reads the stream in order and moves each group that starts a
+//   segment to it; a frame then evaluates every group's current records in memory order.
+// - Going backward, or jumping far, reseeks: each group finds its segment through a
 //   table of one entry per key interval (O(1) for evenly spaced keys).
 //
 // A PlaybackClip is immutable and shared; each playing instance owns a PlaybackContext,
