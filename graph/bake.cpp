@@ -8,6 +8,8 @@
 
 #include "graph/validate_graph.h"
 #include "model/evaluate.h"
+#include "model/playback.h"
+#include "model/rotation_fit.h"
 
 namespace kinema {
 
@@ -295,20 +297,24 @@ BakeResult bakeGraph(const GraphEvaluator& g, const BakeOptions& given)
     BakeResult result;
     result.clip = toClip(keys, channels, *g.document().scene, cubic, options, duration);
     result.keys = keys.size();
-    // Measure the clip as model/evaluate plays it against the graph.
+    // Measure the clip against the graph as the playback runtime plays it (model/playback.h,
+    // model/evaluate's values within 1e-9), at ascending times: forward playback.
     const Scene& scene = *g.document().scene;
-    const ClipBinding binding = bindClip(scene, result.clip);
+    const PlaybackClip playback(scene, result.clip);
+    PlaybackContext context;
     const Pose rest = restPose(scene);
+    Pose baked = rest;
     const auto measure = [&](double t) {
-        Pose baked = rest;
-        applyClip(result.clip, binding, t, baked);
+        samplePlayback(playback, t, context);
+        applyPlayback(playback, context, baked);
         const Sample truth = sampler.at(t);
         for (std::size_t c = 0; c < channels.size(); ++c) {
             const std::vector<double> mine = values(channels[c], baked.nodes[static_cast<std::size_t>(channels[c].node)]);
             if (channels[c].kind == Kind::Rotation) {
-                const double d = std::min(1.0, std::abs(dot4(mine, truth[c])) /
-                                                       std::sqrt(dot4(mine, mine) * dot4(truth[c], truth[c])));
-                result.maxDeviationDegrees = std::max(result.maxDeviationDegrees, 2 * std::acos(d) * 180 / std::numbers::pi);
+                // From the chord, as export measures (model/rotation_fit.h): 2 acos(|dot|) cannot
+                // resolve angles below ~1e-7 rad, so a last-bit difference read as 1.7e-6 deg.
+                const Quat a{mine[0], mine[1], mine[2], mine[3]}, b{truth[c][0], truth[c][1], truth[c][2], truth[c][3]};
+                result.maxDeviationDegrees = std::max(result.maxDeviationDegrees, preciseAngle(a, b) * 180 / std::numbers::pi);
             } else {
                 for (std::size_t k = 0; k < mine.size(); ++k)
                     result.maxDeviation = std::max(result.maxDeviation, std::abs(mine[k] - truth[c][k]));
