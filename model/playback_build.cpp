@@ -2,10 +2,11 @@
 // records as one stream in start-time order (model/detail/playback_data.h).
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "model/detail/playback_data.h"
 #include "model/playback.h"
@@ -240,21 +241,32 @@ private:
     // each member.
     std::vector<std::uint32_t> makeGroups()
     {
-        std::map<std::vector<double>, std::uint32_t> byTimes;
+        // Groups by a hash of their times (no copy of them: a large clip's times are
+        // hundreds of megabytes), compared in full on a match.
+        std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> byHash;
         std::vector<std::vector<std::uint32_t>> channelsOf;
         for (std::uint32_t c = 0; c < d.channels.size(); ++c) {
             const PlaybackChannel& ch = d.channels[c];
-            const auto first = d.times.begin() + ch.firstKey;
-            const auto [it, added] = byTimes.try_emplace(std::vector<double>(first, first + ch.keyCount), narrow(d.groups.size()));
-            if (added) {
-                PlaybackGroup g;
-                g.firstKey = ch.firstKey;
-                g.keyCount = ch.keyCount;
-                g.lookupScale = ch.lookupScale;
-                d.groups.push_back(g);
+            const double* first = d.times.data() + ch.firstKey;
+            std::uint64_t hash = ch.keyCount;
+            for (std::uint32_t k = 0; k < ch.keyCount; ++k)
+                hash = (hash ^ std::bit_cast<std::uint64_t>(first[k])) * 0x100000001b3ull;  // FNV-1a style
+            std::vector<std::uint32_t>& candidates = byHash[hash];
+            std::uint32_t g = 0;
+            for (; g < candidates.size(); ++g) {
+                const PlaybackGroup& group = d.groups[candidates[g]];
+                if (group.keyCount == ch.keyCount && std::equal(first, first + ch.keyCount, d.times.data() + group.firstKey)) break;
+            }
+            if (g == candidates.size()) {
+                PlaybackGroup group;
+                group.firstKey = ch.firstKey;
+                group.keyCount = ch.keyCount;
+                group.lookupScale = ch.lookupScale;
+                candidates.push_back(narrow(d.groups.size()));
+                d.groups.push_back(group);
                 channelsOf.emplace_back();
             }
-            channelsOf[it->second].push_back(c);
+            channelsOf[candidates[g]].push_back(c);
         }
         auto shape = [](const PlaybackChannel& ch) {
             return ch.mode == PlaybackMode::Slerp ? 3 : ch.lanes == 1 ? 0 : ch.lanes == 3 ? 1 : 2;
