@@ -1,5 +1,6 @@
-// The builder of model/playback.h: a clip's curves as channels of records, and the
-// records as one stream in start-time order (model/detail/playback_data.h).
+// The builder of model/playback.h: a clip's curves as channels of records, channels with
+// the same key times as groups, and the groups' blocks as one stream in start-time order
+// (model/detail/playback_data.h).
 #include <algorithm>
 #include <atomic>
 #include <bit>

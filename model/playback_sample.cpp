@@ -1,5 +1,5 @@
-// Sampling of model/playback.h: start the stream's records up to t (or reseek), then
-// evaluate every lane and every slerp from the context's flat arrays.
+// Sampling of model/playback.h: start the stream's blocks up to t (or reseek), then
+// evaluate every group's current block, its records in memory order.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -56,9 +56,9 @@ void reseek(const PlaybackData& d, double t, PlaybackState& s)
     s.seeked = true;
 }
 
-// Playing forward: starts the records that start by t, in stream order; a jump that
-// would start more records than there are channels reseeks instead (streamStart's
-// +infinity at the end stops both tests).
+// Playing forward: starts the blocks that start by t, in stream order; a jump that would
+// start more blocks than there are groups reseeks instead (streamStart's +infinity at
+// the end stops both tests).
 void advance(const PlaybackData& d, double t, PlaybackState& s)
 {
     if (!s.seeked || !(t >= s.time)) return reseek(d, t, s);
