@@ -1,11 +1,13 @@
-// The builder of model/playback.h: a clip's curves as channels of records, and the
-// records as one stream in start-time order (model/detail/playback_data.h).
+// The builder of model/playback.h: a clip's curves as channels of records, channels with
+// the same key times as groups, and the groups' blocks as one stream in start-time order
+// (model/detail/playback_data.h).
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "model/detail/playback_data.h"
 #include "model/playback.h"
@@ -16,6 +18,7 @@ namespace {
 
 using detail::PlaybackChannel;
 using detail::PlaybackData;
+using detail::PlaybackGroup;
 using detail::PlaybackMode;
 
 std::uint32_t narrow(std::size_t n)
@@ -59,8 +62,8 @@ void appendHermite(double v0, double outTangent, double v1, double inTangent, do
 void appendQuat(const Quat& q, std::vector<double>& out) { out.insert(out.end(), {q.x, q.y, q.z, q.w}); }
 double component(const Quat& q, int i) { return i == 0 ? q.x : i == 1 ? q.y : i == 2 ? q.z : q.w; }
 
-// A record holding q: theta 0 gives a cos 0 + c sin 0 = a, unnormalised as three.js
-// holds the end keys (and slerpFlat returns a when a == b).
+// A record holding q: theta 0 gives y = 0 and m cos 0 + n sin 0 = m, unnormalised as
+// three.js holds the end keys (and slerpFlat returns a when a == b).
 void appendSlerpHold(const Quat& q, std::vector<double>& out)
 {
     out.insert(out.end(), {0.0, 0.0});
@@ -71,11 +74,12 @@ void appendSlerpHold(const Quat& q, std::vector<double>& out)
 // three.js slerpFlat(a, b, s): the shortest way; lerp and normalise at a dot of 0.9995.
 void appendSlerpSegment(double t0, double t1, const Quat& a, const Quat& b, std::vector<double>& out)
 {
-    if (a == b) {
-        appendSlerpHold(a, out);
+    out.insert(out.end(), {t0, 1 / (t1 - t0)});
+    if (a == b) {  // a hold, but with the segment's times: its group may take s from it
+        appendQuat(a, out);
+        out.insert(out.end(), {0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
         return;
     }
-    out.insert(out.end(), {t0, 1 / (t1 - t0)});
     appendQuat(a, out);
     Quat q1 = b;
     double cosine = dot(a, q1);
@@ -84,8 +88,17 @@ void appendSlerpSegment(double t0, double t1, const Quat& a, const Quat& b, std:
         cosine = -cosine;
     }
     if (cosine < 0.9995) {
+        // slerp(s) = a cos(s theta) + c sin(s theta), c the unit direction from a towards
+        // q1; centred on s = 1/2 (model/detail/playback_data.h): m = slerp(1/2) and n = its
+        // derivative direction, so slerp(s) = m cos y + n sin y with y = (s - 1/2) theta.
         const double theta = std::acos(cosine);
-        appendQuat((q1 + a * -cosine) * (1 / std::sin(theta)), out);
+        const Quat c = (q1 + a * -cosine) * (1 / std::sin(theta));
+        const double ch = std::cos(theta / 2), sh = std::sin(theta / 2);
+        const Quat m = a * ch + c * sh;
+        const Quat n = c * ch + a * -sh;
+        out.resize(out.size() - 4);  // a, written above, is replaced by m
+        appendQuat(m, out);
+        appendQuat(n, out);
         out.insert(out.end(), {theta, 0.0});
         return;
     }
@@ -93,17 +106,12 @@ void appendSlerpSegment(double t0, double t1, const Quat& a, const Quat& b, std:
     out.insert(out.end(), {0.0, 1.0});
 }
 
-struct Record {
-    double start = 0;
-    std::uint32_t channel = 0;
-    std::uint32_t data = 0;  // into the unsorted payload
-};
-
 class Builder {
 public:
     PlaybackData d;
     std::vector<double> payload;  // in channel order; sorted into d.payload by finish()
-    std::vector<Record> records;  // every record j >= 1, in channel order
+    std::vector<std::uint32_t> recordData;   // per channel record: offset into payload
+    std::vector<std::uint32_t> firstRecord;  // per channel: its record 0 in recordData
 
     std::uint32_t allocateLanes(std::size_t n)
     {
@@ -112,11 +120,22 @@ public:
         return first;
     }
 
+    // A Poly record is built lane by lane (c0 c1 c2 c3 of each lane); the stored order is
+    // power by power, and without c2 and c3 when they are all 0 (model/detail/playback_data.h).
+    void byPower(std::size_t header, std::size_t lanes)
+    {
+        double* k = payload.data() + header + 3;
+        std::vector<double> lane(k, k + 4 * lanes);
+        for (std::size_t l = 0; l < lanes; ++l)
+            for (std::size_t p = 0; p < 4; ++p) k[p * lanes + l] = lane[4 * l + p];
+        if (payload[header + 2] == 0) payload.resize(header + 3 + 2 * lanes);
+    }
+
     void constant(std::uint32_t lane, double value)
     {
         begin(PlaybackMode::Poly, 1, lane, 0);
-        d.recordData.push_back(narrow(payload.size()));
-        payload.insert(payload.end(), {0.0, 0.0, 0.0, value, 0.0, 0.0, 0.0});
+        recordData.push_back(narrow(payload.size()));
+        payload.insert(payload.end(), {0.0, 0.0, 0.0, value, 0.0});
     }
 
     // Scalar curves on consecutive lanes from `lane`; empty ones hold `fallback`.
@@ -143,18 +162,19 @@ public:
         const bool slerp = curve.interpolation == Interpolation::Linear;
         PlaybackChannel& ch = begin(slerp ? PlaybackMode::Slerp : PlaybackMode::Poly, slerp ? 1 : 4,
                                     slerp ? slerpIndex : lane, keys.size());
-        const std::uint32_t c = narrow(d.channels.size() - 1);
         for (const QuatKey& k : keys) d.times.push_back(k.time);
         auto hold = [&](const Quat& q) {
             if (slerp) return appendSlerpHold(q, payload);
+            const std::size_t header = payload.size();
             payload.insert(payload.end(), {0.0, 0.0, 0.0});
             for (int l = 0; l < 4; ++l) payload.insert(payload.end(), {component(q, l), 0.0, 0.0, 0.0});
+            byPower(header, 4);
         };
-        record(c, -1, [&] { hold(keys.front().value); });
+        record([&] { hold(keys.front().value); });
         for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
             const QuatKey& a = keys[k];
             const QuatKey& b = keys[k + 1];
-            record(c, a.time, [&] {
+            record([&] {
                 if (slerp) return appendSlerpSegment(a.time, b.time, a.value, b.value, payload);
                 const double td = b.time - a.time;
                 const std::size_t header = payload.size();
@@ -167,47 +187,115 @@ public:
                                       component(b.inTangent, l), td, payload);
                 }
                 markCubic(header, 4);
+                byPower(header, 4);
             });
         }
-        record(c, keys.back().time, [&] { hold(keys.back().value); });
+        record([&] { hold(keys.back().value); });
         finishLookup(ch);
         if (curve.interpolation == Interpolation::Cubic) d.normalise.push_back(lane);
     }
 
-    // Sorts the records by start into the stream, payloads with them; records j = 0
-    // (never in the stream) go after it.
+    // Groups the channels by key times, and lays out each group's blocks: the stream's
+    // by start time, then every group's block 0 (never streamed) after them.
     PlaybackData finish()
     {
-        std::vector<std::size_t> order(records.size());
-        std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(),
-                         [&](std::size_t a, std::size_t b) { return records[a].start < records[b].start; });
-        std::vector<std::uint32_t> moved(payload.size() + 1, 0);  // old payload offset -> new
-        d.payload.reserve(payload.size());
-        auto move = [&](std::uint32_t from, std::size_t size) {
-            moved[from] = narrow(d.payload.size());
-            d.payload.insert(d.payload.end(), payload.begin() + from, payload.begin() + static_cast<std::ptrdiff_t>(from + size));
+        const std::vector<std::uint32_t> members = makeGroups();
+        struct Block {
+            double start;
+            std::uint32_t group, j;
         };
-        for (std::size_t i : order) {
-            const Record& r = records[i];
-            d.streamStart.push_back(r.start);
-            d.stream.push_back({narrow(d.payload.size()), r.channel});
-            move(r.data, recordSize(d.channels[r.channel]));
+        std::vector<Block> blocks;
+        std::uint32_t blockCount = 0;
+        for (std::uint32_t g = 0; g < d.groups.size(); ++g) {
+            PlaybackGroup& group = d.groups[g];
+            group.firstBlock = blockCount;
+            blockCount = narrow(blockCount + group.keyCount + std::size_t{1});
+            for (std::uint32_t j = 1; j <= group.keyCount; ++j) blocks.push_back({d.times[group.firstKey + j - 1], g, j});
         }
-        for (const PlaybackChannel& ch : d.channels) move(d.recordData[ch.firstRecord], recordSize(ch));
-        for (std::uint32_t& offset : d.recordData) offset = moved[offset];
-        for (std::uint32_t c = 0; c < d.channels.size(); ++c) {
-            const PlaybackChannel& ch = d.channels[c];
-            auto& shape = ch.mode == PlaybackMode::Slerp ? d.slerp : ch.lanes == 1 ? d.poly1 : ch.lanes == 3 ? d.poly3 : d.polyOther;
-            shape.push_back(c);
+        std::stable_sort(blocks.begin(), blocks.end(), [](const Block& a, const Block& b) { return a.start < b.start; });
+        d.blockData.assign(blockCount, 0);
+        d.payload.reserve(payload.size());
+        auto emit = [&](std::uint32_t g, std::uint32_t j) {
+            const PlaybackGroup& group = d.groups[g];
+            const std::uint32_t offset = narrow(d.payload.size());
+            for (std::uint32_t m = group.members[0]; m < group.members[4]; ++m) {
+                const std::uint32_t c = members[m];
+                const std::uint32_t from = recordData[firstRecord[c] + j];
+                d.payload.insert(d.payload.end(), payload.begin() + from,
+                                 payload.begin() + static_cast<std::ptrdiff_t>(from + recordSize(d.channels[c], from)));
+            }
+            d.blockData[group.firstBlock + j] = offset;
+            return offset;
+        };
+        for (const Block& b : blocks) {
+            d.streamStart.push_back(b.start);
+            d.stream.push_back({emit(b.group, b.j), b.group});
         }
+        d.streamStart.push_back(std::numeric_limits<double>::infinity());  // advance's sentinel
+        for (std::uint32_t g = 0; g < d.groups.size(); ++g) emit(g, 0);
         return std::move(d);
     }
 
 private:
-    static std::size_t recordSize(const PlaybackChannel& ch)
+    // The groups of channels with the same key times, in order of their first channel, and
+    // each group's members by shape (model/detail/playback_data.h). Returns the channel of
+    // each member.
+    std::vector<std::uint32_t> makeGroups()
     {
-        return ch.mode == PlaybackMode::Slerp ? 12 : 3 + 4 * std::size_t{ch.lanes};
+        // Groups by a hash of their times (no copy of them: a large clip's times are
+        // hundreds of megabytes), compared in full on a match.
+        std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> byHash;
+        std::vector<std::vector<std::uint32_t>> channelsOf;
+        for (std::uint32_t c = 0; c < d.channels.size(); ++c) {
+            const PlaybackChannel& ch = d.channels[c];
+            const double* first = d.times.data() + ch.firstKey;
+            std::uint64_t hash = ch.keyCount;
+            for (std::uint32_t k = 0; k < ch.keyCount; ++k)
+                hash = (hash ^ std::bit_cast<std::uint64_t>(first[k])) * 0x100000001b3ull;  // FNV-1a style
+            std::vector<std::uint32_t>& candidates = byHash[hash];
+            std::uint32_t g = 0;
+            for (; g < candidates.size(); ++g) {
+                const PlaybackGroup& group = d.groups[candidates[g]];
+                if (group.keyCount == ch.keyCount && std::equal(first, first + ch.keyCount, d.times.data() + group.firstKey)) break;
+            }
+            if (g == candidates.size()) {
+                PlaybackGroup group;
+                group.firstKey = ch.firstKey;
+                group.keyCount = ch.keyCount;
+                group.lookupScale = ch.lookupScale;
+                candidates.push_back(narrow(d.groups.size()));
+                d.groups.push_back(group);
+                channelsOf.emplace_back();
+            }
+            channelsOf[candidates[g]].push_back(c);
+        }
+        auto shape = [](const PlaybackChannel& ch) {
+            return ch.mode == PlaybackMode::Slerp ? 3 : ch.lanes == 1 ? 0 : ch.lanes == 3 ? 1 : 2;
+        };
+        std::vector<std::uint32_t> members;
+        for (std::size_t g = 0; g < d.groups.size(); ++g) {
+            PlaybackGroup& group = d.groups[g];
+            group.members[0] = narrow(members.size());
+            for (int sh = 0; sh < 4; ++sh) {
+                for (std::uint32_t c : channelsOf[g]) {
+                    const PlaybackChannel& ch = d.channels[c];
+                    if (shape(ch) != sh) continue;
+                    members.push_back(c);
+                    // A Slerp's slot is the index of its quaternion after the lanes.
+                    d.memberSlot.push_back(sh == 3 ? narrow(d.polyLanes + 4 * std::size_t{ch.slot}) : ch.slot);
+                    d.memberLanes.push_back(sh == 3 ? 4 : ch.lanes);
+                }
+                group.members[sh + 1] = narrow(members.size());
+            }
+        }
+        return members;
+    }
+
+    // The size of the record at `offset` of the unsorted payload.
+    std::size_t recordSize(const PlaybackChannel& ch, std::size_t offset) const
+    {
+        if (ch.mode == PlaybackMode::Slerp) return 12;
+        return 3 + (payload[offset + 2] != 0 ? 4 : 2) * std::size_t{ch.lanes};
     }
 
     // A poly record's third header value: 1 when some lane has a square or cube term, so
@@ -228,42 +316,41 @@ private:
         ch.slot = slot;
         ch.firstKey = narrow(d.times.size());
         ch.keyCount = narrow(keyCount);
-        ch.firstRecord = narrow(d.recordData.size());
+        firstRecord.push_back(narrow(recordData.size()));
         d.channels.push_back(ch);
         return d.channels.back();
     }
 
-    // Record j of channel c: j = 0 (start -1 is a marker, never streamed) or a streamed one.
+    // The next record of the channel begun last.
     template <class Append>
-    void record(std::uint32_t c, double start, Append append)
+    void record(Append append)
     {
-        const std::uint32_t offset = narrow(payload.size());
+        recordData.push_back(narrow(payload.size()));
         append();
-        const bool first = d.recordData.size() == d.channels[c].firstRecord;
-        d.recordData.push_back(offset);
-        if (!first) records.push_back({start, c, offset});
     }
 
     void poly(const std::vector<const Curve*>& curves, std::size_t first, std::size_t end, std::uint32_t lane)
     {
         const auto& keys = curves[first]->keys;
         PlaybackChannel& ch = begin(PlaybackMode::Poly, end - first, lane, keys.size());
-        const std::uint32_t c = narrow(d.channels.size() - 1);
         for (const Key& k : keys) d.times.push_back(k.time);
         auto hold = [&](bool last) {
+            const std::size_t header = payload.size();
             payload.insert(payload.end(), {0.0, 0.0, 0.0});
             for (std::size_t i = first; i < end; ++i)
                 payload.insert(payload.end(), {last ? curves[i]->keys.back().value : curves[i]->keys.front().value, 0.0, 0.0, 0.0});
+            byPower(header, end - first);
         };
-        record(c, -1, [&] { hold(false); });
+        record([&] { hold(false); });
         for (std::size_t k = 0; k + 1 < keys.size(); ++k)
-            record(c, keys[k].time, [&] {
+            record([&] {
                 const std::size_t header = payload.size();
                 payload.insert(payload.end(), {keys[k].time, 1 / (keys[k + 1].time - keys[k].time), 0.0});
                 for (std::size_t i = first; i < end; ++i) appendSegment(curves[i]->keys, k, payload);
                 markCubic(header, end - first);
+                byPower(header, end - first);
             });
-        record(c, keys.back().time, [&] { hold(true); });
+        record([&] { hold(true); });
         finishLookup(ch);
     }
 
@@ -294,7 +381,12 @@ double restWeight(const Node* node, std::size_t i)
 
 }  // namespace
 
-PlaybackClip::PlaybackClip() : data_(std::make_shared<PlaybackData>()) {}  // built 0: no channels
+PlaybackClip::PlaybackClip()  // built 0: no channels
+{
+    auto d = std::make_shared<PlaybackData>();
+    d->streamStart.push_back(std::numeric_limits<double>::infinity());
+    data_ = std::move(d);
+}
 
 std::size_t PlaybackClip::valueCount() const { return data_->valueCount; }
 std::size_t PlaybackClip::channelCount() const { return data_->channels.size(); }
@@ -397,9 +489,15 @@ PlaybackClip::PlaybackClip(const Scene& scene, const Clip& clip)
         const PlaybackTrack& t = tracks_[i];
         if (t.node < 0 || t.size == 0 || !t.keyed) continue;
         const bool rotation = t.kind == TrackKind::QuatRotation || t.kind == TrackKind::EulerRotation;
-        if (t.kind == TrackKind::Translation || t.kind == TrackKind::Scale || rotation)
-            d.applyTrs.push_back({static_cast<std::uint32_t>(t.node), t.offset,
-                                  rotation ? 1u : t.kind == TrackKind::Scale ? 2u : 0u});
+        const detail::PlaybackApply apply{static_cast<std::uint32_t>(t.node), t.offset};
+        if (rotation || t.kind == TrackKind::Translation || t.kind == TrackKind::Scale)
+            d.applyNodes = std::max(d.applyNodes, std::size_t{apply.node} + 1);
+        if (rotation)
+            d.applyRotation.push_back(apply);
+        else if (t.kind == TrackKind::Translation)
+            d.applyTranslation.push_back(apply);
+        else if (t.kind == TrackKind::Scale)
+            d.applyScale.push_back(apply);
         else
             d.applyOther.push_back(narrow(i));
     }

@@ -1,5 +1,5 @@
-// Sampling of model/playback.h: start the stream's records up to t (or reseek), then
-// evaluate every lane and every slerp from the context's flat arrays.
+// Sampling of model/playback.h: start the stream's blocks up to t (or reseek), then
+// evaluate every group's current block, its records in memory order.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,9 +9,8 @@
 
 namespace kinema {
 
-using detail::PlaybackChannel;
 using detail::PlaybackData;
-using detail::PlaybackMode;
+using detail::PlaybackGroup;
 using detail::PlaybackState;
 
 PlaybackContext::PlaybackContext() : state_(std::make_unique<PlaybackState>()) {}
@@ -23,14 +22,14 @@ namespace {
 
 void resize(const PlaybackData& d, PlaybackState& s, std::vector<double>& values)
 {
-    s.current.assign(d.channels.size(), 0);
+    s.current.assign(d.groups.size(), 0);
     values.assign(d.valueCount, 0.0);
     s.seeked = false;
     s.built = d.built;
 }
 
-// The record of channel ch in effect at t (model/detail/playback_data.h numbers them).
-std::size_t recordAt(const PlaybackData& d, const PlaybackChannel& ch, double t)
+// The block of group ch in effect at t (model/detail/playback_data.h numbers them).
+std::size_t blockAt(const PlaybackData& d, const PlaybackGroup& ch, double t)
 {
     const std::size_t n = ch.keyCount;
     if (n == 0) return 0;
@@ -47,9 +46,9 @@ std::size_t recordAt(const PlaybackData& d, const PlaybackChannel& ch, double t)
 
 void reseek(const PlaybackData& d, double t, PlaybackState& s)
 {
-    for (std::size_t c = 0; c < d.channels.size(); ++c) {
-        const PlaybackChannel& ch = d.channels[c];
-        s.current[c] = d.recordData[ch.firstRecord + recordAt(d, ch, t)];
+    for (std::size_t g = 0; g < d.groups.size(); ++g) {
+        const PlaybackGroup& group = d.groups[g];
+        s.current[g] = d.blockData[group.firstBlock + blockAt(d, group, t)];
     }
     const double at = t >= -std::numeric_limits<double>::infinity() ? t : -std::numeric_limits<double>::infinity();
     s.next = static_cast<std::size_t>(std::upper_bound(d.streamStart.begin(), d.streamStart.end(), at) - d.streamStart.begin());
@@ -57,83 +56,82 @@ void reseek(const PlaybackData& d, double t, PlaybackState& s)
     s.seeked = true;
 }
 
-// Playing forward: starts the records that start by t, in stream order; a jump that
-// would start more records than there are channels reseeks instead.
+// Playing forward: starts the blocks that start by t, in stream order; a jump that would
+// start more blocks than there are groups reseeks instead (streamStart's +infinity at
+// the end stops both tests).
 void advance(const PlaybackData& d, double t, PlaybackState& s)
 {
     if (!s.seeked || !(t >= s.time)) return reseek(d, t, s);
-    const std::size_t budget = s.next + d.channels.size();
-    std::size_t r = s.next;
-    for (; r < d.streamStart.size() && d.streamStart[r] <= t; ++r) {
-        if (r == budget) return reseek(d, t, s);
-        s.current[d.stream[r].channel] = d.stream[r].data;
-    }
-    s.next = r;
+    const double* start = d.streamStart.data();  // ends with +infinity
+    const std::size_t records = d.stream.size();
+    const std::size_t budget = s.next + d.groups.size();
+    if (start[budget < records ? budget : records] <= t) return reseek(d, t, s);
+    std::size_t end = s.next;
+    while (start[end] <= t) ++end;
+    const detail::PlaybackData::StreamRecord* stream = d.stream.data();
+    std::uint32_t* current = s.current.data();
+    for (std::size_t r = s.next; r < end; ++r) current[stream[r].group] = stream[r].data;
+    s.next = end;
     s.time = t;
 }
 
-// sin and cos on [0, pi/2] (slerp angles: theta is at most pi/2 on the shortest way) by
-// their Taylor series to x^13 and x^14: errors below 7e-10 and 7e-11.
-inline double sinSmall(double x)
-{
-    const double z = x * x;
-    return x * (1 + z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 +
-           z * (-1.0 / 39916800 + z * (1.0 / 6227020800.0)))))));
-}
-inline double cosSmall(double x)
-{
-    const double z = x * x;
-    return 1 + z * (-1.0 / 2 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 +
-           z * (1.0 / 479001600.0 + z * (-1.0 / 87178291200.0)))))));
-}
-
-// s within [0, 1]: a hold (inv 0) and an infinite or NaN t give s = 0.
-inline double fraction(double t, double t0, double inv)
-{
-    const double s = (t - t0) * inv;
-    return std::min(s > 0 ? s : 0.0, 1.0);
-}
-
-// Lanes channels (Lanes 0: any number) read from their current records.
+// The records of a group's Poly members [begin, end) of `Lanes` lanes (0: each its own
+// number), from p; returns the record after them. Their coefficients are stored power by
+// power, so each power's lanes are adjacent.
 template <std::size_t Lanes>
-void evaluatePoly(const PlaybackData& d, const PlaybackState& s, const std::vector<std::uint32_t>& channels,
-                  double t, double* __restrict values)
+const double* evaluatePoly(const PlaybackData& d, const double* p, std::uint32_t begin, std::uint32_t end, double u,
+                           double* __restrict values)
 {
-    const double* payload = d.payload.data();
-    for (std::uint32_t c : channels) {
-        const PlaybackChannel& ch = d.channels[c];
-        const double* p = payload + s.current[c];
-        const double u = fraction(t, p[0], p[1]);
-        double* out = values + ch.slot;
-        const std::size_t lanes = Lanes ? Lanes : ch.lanes;
+    const std::uint32_t* slots = d.memberSlot.data();
+    for (std::uint32_t i = begin; i < end; ++i) {
+        double* __restrict out = values + slots[i];
+        const std::size_t lanes = Lanes ? Lanes : d.memberLanes[i];
+        const double* c = p + 3;
         if (p[2] == 0) {
-            for (std::size_t l = 0; l < lanes; ++l) out[l] = p[3 + 4 * l] + u * p[4 + 4 * l];
+            for (std::size_t l = 0; l < lanes; ++l) out[l] = c[l] + u * c[lanes + l];
+            p = c + 2 * lanes;
             continue;
         }
-        for (std::size_t l = 0; l < lanes; ++l) {
-            const double* k = p + 3 + 4 * l;
-            out[l] = k[0] + u * (k[1] + u * (k[2] + u * k[3]));
-        }
+        for (std::size_t l = 0; l < lanes; ++l)
+            out[l] = c[l] + u * (c[lanes + l] + u * (c[2 * lanes + l] + u * c[3 * lanes + l]));
+        p = c + 4 * lanes;
     }
+    return p;
 }
 
-void evaluateSlerps(const PlaybackData& d, const PlaybackState& s, double t, double* __restrict values)
+// Two doubles in one SSE register (GCC's vector extension): sin and cos side by side.
+typedef double Double2 __attribute__((vector_size(16)));
+
+// (sin y, cos y) for |y| <= pi/4 (the centred slerp's angle) by their Taylor series to
+// y^11 and y^10: errors below 7e-12 and 1.1e-10, in one Horner pass for both.
+inline Double2 sinCos(double y)
 {
-    const double* payload = d.payload.data();
-    for (std::uint32_t c : d.slerp) {
-        const double* p = payload + s.current[c];
-        const double u = fraction(t, p[0], p[1]);
-        const double* a = p + 2;
-        const double* k = p + 6;
-        double* q = values + 4 * std::size_t{d.channels[c].slot};
+    const double z = y * y;
+    const Double2 zz = {z, z};
+    Double2 r = Double2{-1.0 / 39916800, -1.0 / 3628800};
+    r = r * zz + Double2{1.0 / 362880, 1.0 / 40320};
+    r = r * zz + Double2{-1.0 / 5040, -1.0 / 720};
+    r = r * zz + Double2{1.0 / 120, 1.0 / 24};
+    r = r * zz + Double2{-1.0 / 6, -1.0 / 2};
+    r = r * zz + Double2{1.0, 1.0};
+    return r * Double2{y, 1.0};
+}
+
+void evaluateSlerps(const PlaybackData& d, const double* p, std::uint32_t begin, std::uint32_t end, double u,
+                    double* __restrict values)
+{
+    const std::uint32_t* slots = d.memberSlot.data();
+    for (std::uint32_t i = begin; i < end; ++i, p += 12) {
+        const double* m = p + 2;
+        const double* n = p + 6;
+        double* __restrict q = values + slots[i];
         if (p[11] == 0) {
-            const double phi = u * p[10];
-            const double co = cosSmall(phi), si = sinSmall(phi);
-            for (int l = 0; l < 4; ++l) q[l] = a[l] * co + k[l] * si;
+            const Double2 sc = sinCos((u - 0.5) * p[10]);
+            for (int l = 0; l < 4; ++l) q[l] = m[l] * sc[1] + n[l] * sc[0];
             continue;
         }
-        // slerpFlat's lerp branch: k holds b - a.
-        for (int l = 0; l < 4; ++l) q[l] = a[l] + u * k[l];
+        // slerpFlat's lerp branch: m holds a, n holds b - a.
+        for (int l = 0; l < 4; ++l) q[l] = m[l] + u * n[l];
         const double f = 1 / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
         for (int l = 0; l < 4; ++l) q[l] *= f;
     }
@@ -152,19 +150,57 @@ void normalise(double* q)
     for (int l = 0; l < 4; ++l) q[l] *= f;
 }
 
+// One loop per kind, without a branch on it; Checked for a pose smaller than the scene
+// the clip was built for (a node past its end is left out).
+template <bool Checked>
+void applyTrs(const PlaybackData& d, const double* v, Pose& pose)
+{
+    const std::size_t nodes = pose.nodes.size();
+    NodePose* out = pose.nodes.data();
+    for (const detail::PlaybackApply& a : d.applyTranslation) {
+        if (Checked && a.node >= nodes) continue;
+        const double* x = v + a.offset;
+        out[a.node].translation = {x[0], x[1], x[2]};
+    }
+    for (const detail::PlaybackApply& a : d.applyRotation) {
+        if (Checked && a.node >= nodes) continue;
+        const double* x = v + a.offset;
+        out[a.node].rotation = {x[0], x[1], x[2], x[3]};
+    }
+    for (const detail::PlaybackApply& a : d.applyScale) {
+        if (Checked && a.node >= nodes) continue;
+        const double* x = v + a.offset;
+        out[a.node].scale = {x[0], x[1], x[2]};
+    }
+}
+
 }  // namespace
 
 const double* samplePlayback(const PlaybackClip& clip, double t, PlaybackContext& context)
 {
     const PlaybackData& d = clip.data();
     PlaybackState& s = context.state();
+    // NaN plays as before the first key (recordAt), infinities as the ends; finite, so
+    // that a hold's s = (t - 0) * 0 is 0.
+    constexpr double kMax = std::numeric_limits<double>::max();
+    t = t >= -kMax ? std::min(t, kMax) : -kMax;
     if (s.built != d.built || context.values.size() != d.valueCount) resize(d, s, context.values);
     advance(d, t, s);
     double* values = context.values.data();
-    evaluatePoly<1>(d, s, d.poly1, t, values);
-    evaluatePoly<3>(d, s, d.poly3, t, values);
-    evaluatePoly<0>(d, s, d.polyOther, t, values);
-    evaluateSlerps(d, s, t, values + d.polyLanes);
+    const double* payload = d.payload.data();
+    for (std::size_t g = 0; g < d.groups.size(); ++g) {
+        const std::uint32_t* m = d.groups[g].members;
+        const double* p = payload + s.current[g];
+        // s along the group's current segment, from its first record (every member's has
+        // the same t_k and 1 / (t_k+1 - t_k)). No clamp: the current block always holds t
+        // (t_k <= t < t_k+1, up to the rounding of the reciprocal), and a hold has 0 for
+        // the reciprocal, so s = 0 for any finite t.
+        const double u = (t - p[0]) * p[1];
+        p = evaluatePoly<1>(d, p, m[0], m[1], u, values);
+        p = evaluatePoly<3>(d, p, m[1], m[2], u, values);
+        p = evaluatePoly<0>(d, p, m[2], m[3], u, values);
+        evaluateSlerps(d, p, m[3], m[4], u, values);
+    }
     for (std::uint32_t lane : d.normalise) normalise(values + lane);
     for (const detail::PlaybackEuler& e : d.euler) {
         const double* a = values + e.angles;
@@ -180,15 +216,10 @@ void applyPlayback(const PlaybackClip& clip, const PlaybackContext& context, Pos
     const PlaybackData& d = clip.data();
     const double* v = context.values.data();
     const std::size_t nodes = pose.nodes.size();
-    for (const detail::PlaybackApply& a : d.applyTrs) {
-        if (a.node >= nodes) continue;
-        NodePose& node = pose.nodes[a.node];
-        const double* x = v + a.offset;
-        if (a.kind == 1)
-            node.rotation = {x[0], x[1], x[2], x[3]};
-        else
-            (a.kind == 0 ? node.translation : node.scale) = {x[0], x[1], x[2]};
-    }
+    if (nodes >= d.applyNodes)
+        applyTrs<false>(d, v, pose);
+    else
+        applyTrs<true>(d, v, pose);
     for (std::uint32_t i : d.applyOther) {
         const PlaybackTrack& track = clip.tracks()[i];
         if (static_cast<std::size_t>(track.node) >= nodes) continue;

@@ -4,11 +4,22 @@
 // A channel's records, j = 0 .. keyCount: j = 0 holds the first key (before t_0),
 // j = k + 1 is segment k (from t_k), j = keyCount holds the last key (from t_n-1).
 // Record payloads:
-//   Poly (lanes L): t_k, 1 / (t_k+1 - t_k), cubic (0: every c2 and c3 is 0), then
-//     c0 c1 c2 c3 per lane; a hold has t_k = 0 and 1 / (t_k+1 - t_k) = 0.
-//   Slerp: t_k, 1 / (t_k+1 - t_k), a (4), c (4), theta, lerp (1: normalise(a + s c)).
-// The stream lists the records j >= 1 of every channel by start time (ties in channel,
-// then segment order), so the latest started record of a channel is its current one.
+//   Poly (lanes L): t_k, 1 / (t_k+1 - t_k), cubic (0: every c2 and c3 is 0), then the
+//     coefficients by power, L of each: c0[L], c1[L], c2[L], c3[L] (so that the lanes of
+//     one power are adjacent and the compiler pairs them), c2 and c3 left out when cubic
+//     is 0 (linear and constant segments: 3 + 2L values, not 3 + 4L); a hold has t_k = 0
+//     and 1 / (t_k+1 - t_k) = 0.
+//   Slerp: t_k, 1 / (t_k+1 - t_k), m (4), n (4), theta, lerp. The slerp is centred on
+//     the segment's middle: with y = (s - 1/2) theta, q = m cos y + n sin y, where m is
+//     the slerp at s = 1/2 and n its orthogonal unit direction, so |y| <= theta / 2 <=
+//     pi / 4 and short series for sin and cos are exact to 1e-10. lerp 1 is three.js
+//     slerpFlat's branch for near-equal ends: q = normalise(m + s n), m = a, n = b - a.
+//
+// Channels whose key times are the same (the curves of a sampled export, every track of
+// a baked clip) form one group: a group's block j is the records j of its channels side
+// by side, so one cursor, one s and one stream entry serve them all. The stream lists the
+// blocks j >= 1 of every group by start time (ties in group, then segment order), so the
+// latest started block of a group is its current one.
 #include <cstdint>
 #include <vector>
 
@@ -24,8 +35,18 @@ struct PlaybackChannel {
     std::uint32_t slot = 0;       // Poly: first lane; Slerp: index of the quaternion
     std::uint32_t firstKey = 0;   // into times and lookup
     std::uint32_t keyCount = 0;   // 0: a constant (only record 0)
-    std::uint32_t firstRecord = 0;  // into recordData: keyCount + 1 records
     double lookupScale = 0;       // lookup entries per second
+};
+
+// Channels with the same key times. Its members are [members[0], members[4]) of
+// PlaybackData's member arrays, by shape: Poly of 1 lane up to members[1], of 3 up to
+// members[2], of other counts up to members[3], then Slerp; so are its blocks' records.
+struct PlaybackGroup {
+    std::uint32_t firstKey = 0;    // its first channel's times and lookup
+    std::uint32_t keyCount = 0;
+    double lookupScale = 0;
+    std::uint32_t firstBlock = 0;  // into blockData: keyCount + 1 blocks
+    std::uint32_t members[5] = {};
 };
 
 struct PlaybackEuler {
@@ -34,11 +55,10 @@ struct PlaybackEuler {
     EulerOrder order = EulerOrder::XYZ;
 };
 
-// A keyed, bound translation, rotation or scale track, for applyPlayback's loop.
+// A keyed, bound translation, rotation or scale track, for applyPlayback's loops.
 struct PlaybackApply {
     std::uint32_t node = 0;
     std::uint32_t offset = 0;
-    std::uint32_t kind = 0;  // 0 translation, 1 rotation, 2 scale
 };
 
 struct PlaybackData {
@@ -46,33 +66,35 @@ struct PlaybackData {
     std::vector<PlaybackChannel> channels;
     std::vector<double> times;            // each channel's key times
     std::vector<std::uint32_t> lookup;    // per key interval: the segment its start is in
-    std::vector<double> payload;          // record payloads, stream records in stream order
-    std::vector<std::uint32_t> recordData;  // per channel record: offset into payload
+    std::vector<PlaybackGroup> groups;
+    std::vector<double> payload;          // blocks, the stream's in stream order
+    std::vector<std::uint32_t> blockData;   // per group block: offset into payload
     struct StreamRecord {
         std::uint32_t data = 0;     // offset into payload
-        std::uint32_t channel = 0;
+        std::uint32_t group = 0;
     };
-    std::vector<double> streamStart;      // the stream's records: start time, ascending
+    std::vector<double> streamStart;      // the stream's records: start time, ascending; then +inf
     std::vector<StreamRecord> stream;
-    // Channel indices by shape, ascending, so that evaluation reads each shape's current
-    // records in payload order.
-    std::vector<std::uint32_t> poly1, poly3, polyOther, slerp;
+    // Per group member (a channel), in block order: the first value slot it writes and
+    // its lanes (4 for a Slerp).
+    std::vector<std::uint32_t> memberSlot, memberLanes;
     std::vector<std::uint32_t> normalise;   // first lanes of cubic quaternions
     std::vector<PlaybackEuler> euler;
-    std::vector<PlaybackApply> applyTrs;
+    std::vector<PlaybackApply> applyTranslation, applyRotation, applyScale;
+    std::size_t applyNodes = 0;             // 1 + the largest node they write
     std::vector<std::uint32_t> applyOther;  // indices of the other keyed, bound tracks
     std::uint32_t polyLanes = 0;   // value slots [0, polyLanes)
     std::uint32_t slerps = 0;      // then 4 slots per slerped quaternion
     std::uint32_t valueCount = 0;  // then 4 per Euler track's quaternion
 };
 
-// A context's cursor: where each channel's current record is.
+// A context's cursors: where each group's current block is.
 struct PlaybackState {
     std::uint64_t built = 0;  // PlaybackData::built of the clip the cursors are for
     double time = 0;
     bool seeked = false;
     std::size_t next = 0;  // the first stream record not started at `time`
-    std::vector<std::uint32_t> current;  // per channel: offset of its record in payload
+    std::vector<std::uint32_t> current;  // per group: offset of its current block in payload
 };
 
 }  // namespace kinema::detail
