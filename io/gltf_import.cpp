@@ -157,6 +157,7 @@ public:
         if (!j.is_object()) fail("the JSON is not an object");
         for (const std::string& p : gltf::checkStructure(j, glb, hasBin)) warn(p);
         checkUris(j);
+        if (glb) checkEmbeddedBuffers(j);
         loadWithTinygltf(bytes, glb);
         for (const std::string& p : gltf::checkData(j, model_, options_.limits.maxUnbackedElements)) warn(p);
         buildScene();
@@ -210,6 +211,22 @@ private:
         }
     }
 
+    // A GLB's buffer without a uri is the BIN chunk. With a byteLength of 0, tinygltf copies
+    // its zero bytes through data.at(0), which throws out of its loader (fuzz_glb found it:
+    // fuzz/regressions/glb/empty-embedded-buffer.glb). glTF asks byteLength >= 1.
+    void checkEmbeddedBuffers(const nlohmann::json& j)
+    {
+        auto it = j.find("buffers");
+        if (it == j.end() || !it->is_array()) return;
+        for (std::size_t i = 0; i < it->size(); ++i) {
+            const auto& b = (*it)[i];
+            if (!b.is_object() || b.contains("uri") || !b.contains("byteLength") || !b["byteLength"].is_number()) continue;
+            if (b["byteLength"].get<double>() < 1)
+                fail("buffers[" + std::to_string(i) + "]: byteLength " + b["byteLength"].dump() +
+                     ": a buffer holds at least 1 byte (glTF 2.0: byteLength >= 1)");
+        }
+    }
+
     void loadWithTinygltf(const std::string& bytes, bool glb)
     {
         tinygltf::TinyGLTF loader;
@@ -218,9 +235,15 @@ private:
         loader.SetFsCallbacks(fs);
         std::string err, twarn;
         const std::string base = folderOf(path_);
-        const bool ok = glb ? loader.LoadBinaryFromMemory(&model_, &err, &twarn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                          static_cast<unsigned int>(bytes.size()), base)
-                            : loader.LoadASCIIFromString(&model_, &err, &twarn, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
+        bool ok = false;
+        try {
+            ok = glb ? loader.LoadBinaryFromMemory(&model_, &err, &twarn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                   static_cast<unsigned int>(bytes.size()), base)
+                     : loader.LoadASCIIFromString(&model_, &err, &twarn, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
+        } catch (const std::exception& e) {
+            // Whatever else tinygltf throws on a file it did not expect is a refusal, not a crash.
+            fail(std::string("tinygltf could not read the file (") + e.what() + ")");
+        }
         if (!ok) fail(oneLine(err.empty() ? "tinygltf could not read the file" : err));
         if (!twarn.empty()) {
             // tinygltf says "image[0]"; Kinema names objects as the JSON does, "images[0]".

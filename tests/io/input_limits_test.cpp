@@ -186,6 +186,25 @@ TEST(InputLimits, GlbChunkLengthBeyondTheFileIsRefused)
     EXPECT_EQ(importGltf(path).doc.clips.size(), 1u);
 }
 
+TEST(InputLimits, AnEmptyEmbeddedGlbBufferIsRefusedNamingTheBuffer)
+{
+    // fuzz_glb's find (fuzz/regressions/glb/empty-embedded-buffer.glb): tinygltf threw
+    // std::out_of_range out of its loader for a BIN-chunk buffer of byteLength 0.
+    const std::string path = temp("empty-buffer.glb");
+    const std::string good = animatedGlb();
+    std::string json = animatedGltf("{}", 2);
+    json.erase(json.find(",\"uri\":\""), json.find('"', json.find(",\"uri\":\"") + 8) + 1 - json.find(",\"uri\":\""));
+    const auto at = json.find("\"byteLength\":");
+    ASSERT_NE(at, std::string::npos);
+    const auto end = json.find_first_of(",}", at);
+    json.replace(at, end - at, "\"byteLength\":0");
+    write(path, glb(json, twoKeyBytes()));
+    EXPECT_EQ(importRefusal(path).message,
+              path + ": buffers[0]: byteLength 0: a buffer holds at least 1 byte (glTF 2.0: byteLength >= 1)");
+    write(path, good);
+    EXPECT_EQ(importGltf(path).doc.clips.size(), 1u);
+}
+
 TEST(InputLimits, FilesOverTheSizeLimitAreRefusedBeforeTheyAreRead)
 {
     const std::string path = temp("big.gltf");
