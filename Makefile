@@ -81,6 +81,7 @@ clean:
 # libFuzzer targets for the readers (docs/FUZZING.md), each run for FUZZ_SECONDS. Not part
 # of `make test`. Installs clang-14 and its runtime only here, when missing.
 FUZZ_SECONDS ?= 60
+FUZZ_SEED ?=
 FUZZ_DIR ?= build-fuzz
 FUZZ_TARGETS ?= gltf glb kinema bvh three_json json_sax
 FUZZ_APT := clang-14 libclang-rt-14-dev llvm-14
@@ -95,4 +96,4 @@ fuzz-build:
 	cmake --build $(FUZZ_DIR) -j $(JOBS)
 
 fuzz: fuzz-build
-	fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+	FUZZ_SEED=$(FUZZ_SEED) fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)

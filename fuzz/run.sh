@@ -3,6 +3,8 @@
 # from ../shared/assets, resources/ and fuzz/regressions/T, runs it for SECONDS, and prints
 # its executions and coverage. A crash, leak or timeout leaves its input in
 # BUILD_DIR/artifacts/T and fails the run (docs/FUZZING.md: every one becomes a test).
+# FUZZ_SEED=<n> fixes libFuzzer's seed, so that a run from the same seeds is repeated
+# input for input (CI does this); without it each run explores anew.
 set -u
 build=$1; seconds=$2; shift 2
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -26,7 +28,7 @@ for t in "$@"; do
   esac
   [ -d "$root/fuzz/regressions/$t" ] && cp -n "$root/fuzz/regressions/$t"/* "$corpus/" 2>/dev/null
   echo "== fuzz_$t for $seconds s, $(ls "$corpus" | wc -l) inputs in the corpus"
-  "$build/fuzz_$t" "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  "$build/fuzz_$t" "$corpus" ${FUZZ_SEED:+-seed=$FUZZ_SEED} -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
       -artifact_prefix="$artifacts/" -print_final_stats=1 2>"$build/fuzz_$t.log"
   rc=$?
   grep -E "^(#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|stat::peak_rss_mb|==.*ERROR)" "$build/fuzz_$t.log" | tail -4
