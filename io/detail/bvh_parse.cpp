@@ -168,6 +168,9 @@ BvhFile parseBvh(std::string_view text, const std::string& name)
     if (w.size() != 2 || !iequals(w[0], "Frames:")) r.fail(r.line(), "expected \"Frames: N\"");
     const double claimed = r.number(w[1], "Frames");
     if (claimed < 1 || claimed != std::floor(claimed)) r.fail(r.line(), "Frames: " + std::string(w[1]) + " is not a whole number of at least 1");
+    // As the file wrote it: a claim past long long's range has no cast (fuzz_bvh found
+    // "Frames: 2.2e123", whose cast for the message was undefined).
+    const std::string claimedText(w[1]);
     w = r.need("Frame Time:");
     if (w.size() != 3 || !iequals(w[0], "Frame") || !iequals(w[1], "Time:")) r.fail(r.line(), "expected \"Frame Time: seconds\"");
     file.frameTime = r.number(w[2], "Frame Time");
@@ -177,7 +180,7 @@ BvhFile parseBvh(std::string_view text, const std::string& name)
     // Frames are kept as read: a file claiming a billion frames costs what it holds.
     while (static_cast<double>(frame) < claimed) {
         if (!r.next(w))
-            r.fail(r.line() - 1, "MOTION ends after " + std::to_string(frame) + " frames; Frames: says " + std::to_string(static_cast<long long>(claimed)));
+            r.fail(r.line() - 1, "MOTION ends after " + std::to_string(frame) + " frames; Frames: says " + claimedText);
         if (w.size() != cols)
             r.fail(r.line(), "frame " + std::to_string(frame) + " has " + std::to_string(w.size()) + " numbers; the hierarchy has " + std::to_string(cols) + " channels");
         for (std::string_view v : w) file.frames.push_back(r.number(v, "frame " + std::to_string(frame)));

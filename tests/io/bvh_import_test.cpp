@@ -114,6 +114,10 @@ TEST(BvhImportBadInput, ClaimedFramesAreNotAllocated)
     const auto start = std::chrono::steady_clock::now();
     EXPECT_EQ(refusal(replaced(kSmall, "Frames: 3", "Frames: 1000000000")), "bad.bvh: line 21: MOTION ends after 3 frames; Frames: says 1000000000");
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+    // A claim past long long's range is quoted as written (fuzz_bvh: its cast to long long for
+    // this message was undefined; fuzz/regressions/bvh/huge-frames-claim.bvh).
+    const std::string huge(126, '2');
+    EXPECT_EQ(refusal(replaced(kSmall, "Frames: 3", "Frames: " + huge)), "bad.bvh: line 21: MOTION ends after 3 frames; Frames: says " + huge);
 }
 
 // --fps resampling a huge Frame Time: refused with the count before anything is allocated
