@@ -7,13 +7,14 @@
 #include "cli/graph.h"
 #include "cli/progress.h"
 #include "model/evaluate.h"
+#include "model/playback.h"
 
 namespace kinema::cli {
 
 namespace {
 const char* kSampleHelp = R"(usage: kinema-cli sample FILE [--clip NAME] (--times T1,T2,... | --n N) --json
 
-Samples clips with Kinema's own evaluation and prints, for every node a clip animates,
+Samples clips with Kinema's playback runtime (model/playback.h) and prints, for every node a clip animates,
 its full local TRS at each time (rotation always as a quaternion x, y, z, w):
   {"clips": [{"name", "duration", "times": [...], "nodes": [{"index", "name",
     "translation": [[x,y,z],...], "rotation": [[x,y,z,w],...], "scale": [[x,y,z],...],
@@ -27,13 +28,17 @@ its full local TRS at each time (rotation always as a quaternion x, y, z, w):
   --json         JSON output (the only format)
 )";
 
+// Through the playback runtime, as the viewport and the blend graph play a clip: times in
+// any order (a step back or a jump reseeks), each pose the rest pose with the clip applied.
 nlohmann::json sampleClip(const Scene& scene, const Clip& clip, const std::vector<double>& times)
 {
-    const ClipBinding binding = bindClip(scene, clip);
+    const PlaybackClip playback(scene, clip);
+    PlaybackContext context;
     const Pose rest = restPose(scene);
     return sampleEntry(scene, clip.name, clip.duration, times, animatedNodes(scene, clip), [&](double t, Pose& pose) {
         pose = rest;
-        applyClip(clip, binding, t, pose);
+        samplePlayback(playback, t, context);
+        applyPlayback(playback, context, pose);
     });
 }
 }  // namespace
