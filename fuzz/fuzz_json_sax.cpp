@@ -4,44 +4,17 @@
 #include <cstdint>
 #include <string>
 
-#include "io/detail/json_sax.h"
-
-namespace {
+#include "io/detail/json_dom.h"
 
 using nlohmann::json;
-
-// nlohmann's tree builder behind the virtual interface parseJsonSax takes.
-class Dom : public nlohmann::json_sax<json> {
-public:
-    explicit Dom(json& value) : dom_(value, false) {}
-    bool null() override { return dom_.null(); }
-    bool boolean(bool v) override { return dom_.boolean(v); }
-    bool number_integer(number_integer_t v) override { return dom_.number_integer(v); }
-    bool number_unsigned(number_unsigned_t v) override { return dom_.number_unsigned(v); }
-    bool number_float(number_float_t v, const string_t& s) override { return dom_.number_float(v, s); }
-    bool string(string_t& v) override { return dom_.string(v); }
-    bool binary(binary_t& v) override { return dom_.binary(v); }
-    bool start_object(std::size_t n) override { return dom_.start_object(n); }
-    bool key(string_t& k) override { return dom_.key(k); }
-    bool end_object() override { return dom_.end_object(); }
-    bool start_array(std::size_t n) override { return dom_.start_array(n); }
-    bool end_array() override { return dom_.end_array(); }
-    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
-
-private:
-    nlohmann::detail::json_sax_dom_parser<json> dom_;
-};
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     const std::string text(reinterpret_cast<const char*>(data), size);
     json ours;
-    Dom dom(ours);
     // Depth limited as every reader limits it first (nlohmann's parse is iterative too, but
     // its dump() and destructor of a deep value are not).
-    const auto error = kinema::detail::parseJsonSax(text, dom, {256, 1'000'000});
+    const auto error = kinema::detail::parseJsonDom(text, ours, {256, 1'000'000});
     const json theirs = json::parse(text, nullptr, false);
     if (error) {
         // A refusal for a limit may be good JSON to nlohmann; any other must be nlohmann's

@@ -9,34 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "io/detail/json_sax.h"
+#include "io/detail/json_dom.h"
 
 namespace kinema::detail {
 namespace {
 
 using nlohmann::json;
-
-// nlohmann's own tree builder behind the virtual interface parseJsonSax takes.
-class Dom : public nlohmann::json_sax<json> {
-public:
-    explicit Dom(json& value) : dom_(value, false) {}
-    bool null() override { return dom_.null(); }
-    bool boolean(bool v) override { return dom_.boolean(v); }
-    bool number_integer(number_integer_t v) override { return dom_.number_integer(v); }
-    bool number_unsigned(number_unsigned_t v) override { return dom_.number_unsigned(v); }
-    bool number_float(number_float_t v, const string_t& s) override { return dom_.number_float(v, s); }
-    bool string(string_t& v) override { return dom_.string(v); }
-    bool binary(binary_t& v) override { return dom_.binary(v); }
-    bool start_object(std::size_t n) override { return dom_.start_object(n); }
-    bool key(string_t& k) override { return dom_.key(k); }
-    bool end_object() override { return dom_.end_object(); }
-    bool start_array(std::size_t n) override { return dom_.start_array(n); }
-    bool end_array() override { return dom_.end_array(); }
-    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
-
-private:
-    nlohmann::detail::json_sax_dom_parser<json> dom_;
-};
 
 struct Read {
     bool ok = false;
@@ -47,9 +25,8 @@ struct Read {
 Read ours(const std::string& text)
 {
     json value;
-    Dom dom(value);
     Read r;
-    r.error = parseJsonSax(text, dom);
+    r.error = parseJsonDom(text, value);
     r.ok = !r.error;
     if (r.ok) r.dump = value.dump();
     return r;
@@ -167,15 +144,13 @@ TEST(JsonSax, PositionsAndOverflow)
     // One past the offending character, as nlohmann counts: "{\"a\": 1," is 8 characters
     // and the second ',' is the 9th.
     json value;
-    Dom dom(value);
-    const auto error = parseJsonSax("{\"a\": 1,,}", dom);
+    const auto error = parseJsonDom("{\"a\": 1,,}", value);
     ASSERT_TRUE(error);
     EXPECT_EQ(error->byte, 9u);
     EXPECT_FALSE(error->overflow);
 
     json other;
-    Dom dom2(other);
-    const auto overflow = parseJsonSax("[1, 1e999]", dom2);
+    const auto overflow = parseJsonDom("[1, 1e999]", other);
     ASSERT_TRUE(overflow);
     EXPECT_TRUE(overflow->overflow);
     EXPECT_EQ(overflow->what, "number overflow parsing '1e999'");
