@@ -2,6 +2,10 @@
 // lib/reduce_compare.mjs has the measuring and the tolerance mapping):
 //   node reduce_vs_resample.mjs generate OUT.glb
 //       writes the dense 60 fps bake of smooth motion (made without Kinema)
+//   node reduce_vs_resample.mjs corners OUT.glb C
+//       writes one LINEAR track with two corners of C (lib/reduce_compare.mjs writeCorners)
+//   node reduce_vs_resample.mjs lower-bound IN --tolerance E [--inside N]
+//       prints the fewest keys any file needs to play IN within E (keyLowerBound)
 //   node reduce_vs_resample.mjs tolerances E
 //       prints the `kinema-cli reduce` options that hold resample()'s tolerance E
 //   node reduce_vs_resample.mjs compare IN --kinema REDUCED --tolerance E [--resampled OUT] [--inside N] [--until-held]
@@ -14,9 +18,12 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import * as path from 'node:path';
 
-import { holds, kinemaTolerances, measureAgainst, resampleFile, resampleUntilHeld, sharpCorners, writeDenseMotion } from './lib/reduce_compare.mjs';
+import {
+    holds, keyLowerBound, kinemaTolerances, measureAgainst, resampleFile, resampleUntilHeld, sharpCorners, writeCorners, writeDenseMotion,
+} from './lib/reduce_compare.mjs';
+import { loadGltfFile } from './lib/three_node.mjs';
 
-const usage = 'usage: node reduce_vs_resample.mjs (generate OUT.glb | tolerances E | compare IN --kinema REDUCED --tolerance E [--resampled OUT] [--inside N] [--until-held])';
+const usage = 'usage: node reduce_vs_resample.mjs (generate OUT.glb | corners OUT.glb C | lower-bound IN --tolerance E [--inside N] | tolerances E | compare IN --kinema REDUCED --tolerance E [--resampled OUT] [--inside N] [--until-held])';
 
 function tolerance(text) {
     const e = Number(text);
@@ -47,7 +54,7 @@ async function compare(argv) {
             tolerance: args.tolerance,
             kinemaTolerances: kinemaTolerances(args.tolerance),
             pointsInsideEachInterval: args.inside,
-            input: { ...m.input, ...sharpCorners(m.source.animations, args.tolerance) },
+            input: { ...m.input, ...sharpCorners(m.source.animations, args.tolerance), ...(args.inside % 2 === 1 ? keyLowerBound(m.source.animations, args.tolerance, args.inside) : {}) },
             timesPerAnimation: m.timesPerAnimation,
             kinema: { ...m.results[0], held: holds(m.results[0], args.tolerance) },
             resample: { ...m.results[1], held: holds(m.results[1], args.tolerance) },
@@ -64,6 +71,12 @@ async function main() {
     if (command === 'generate' && rest.length === 1) {
         await writeDenseMotion(rest[0]);
         out = { output: rest[0] };
+    } else if (command === 'corners' && rest.length === 2) {
+        await writeCorners(rest[0], Number(rest[1]));
+        out = { output: rest[0] };
+    } else if (command === 'lower-bound' && (rest.length === 3 || rest.length === 5) && rest[1] === '--tolerance' && (rest.length === 3 || rest[3] === '--inside')) {
+        const gltf = await loadGltfFile(rest[0]);
+        out = keyLowerBound(gltf.animations, tolerance(rest[2]), rest.length === 5 ? Number(rest[4]) : 15);
     } else if (command === 'tolerances' && rest.length === 1) {
         out = kinemaTolerances(tolerance(rest[0]));
     } else if (command === 'compare') {

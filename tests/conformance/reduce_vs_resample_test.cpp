@@ -14,6 +14,8 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "run_command.h"
 
@@ -107,17 +109,50 @@ TEST(ReduceVsResample, BlenderSampledRotationAtAFifthOfResampleKeysWithinTheTole
     expectTheGoal(c);
 }
 
-TEST(ReduceVsResample, BlenderBakeWhoseKeysAreAllCornersKeepsNoMoreThanResample)
+TEST(ReduceVsResample, KeyLowerBoundFindsACornerPastEightTolerances)
 {
-    // 24 samples a second of eased moves of 4 units: keys stand 0.02 to 0.19 from the
-    // chord of their neighbours, so LINEAR playback has a corner at nearly every key that no
-    // cubic can follow within 1e-4 (docs/REDUCE.md): the goal's 1/5 is out of reach here,
-    // and Kinema keeps at most what resample() keeps, within the tolerance.
-    const Compared c = reduceBoth(kAssets + "blender-io-scenes/00_looping_animation__default.glb", "looping");
-    EXPECT_GE(c.input["sharpCorners"].get<std::size_t>() * 10, c.input["interiorKeys"].get<std::size_t>() * 9) << c.input.dump();
-    EXPECT_LE(c.kinema["keys"].get<std::size_t>(), c.resample["keys"].get<std::size_t>());
-    EXPECT_LE(c.kinema["position"].get<double>(), kTolerance + kFloatUnits) << c.kinema.dump();
-    EXPECT_LE(c.kinema["rotationDeg"].get<double>(), rotationToleranceDeg(kTolerance) + kFloatDegrees) << c.kinema.dump();
+    // By hand: the measured times over a corner are its key, its neighbours and the two
+    // midpoints, h = 0.125 s apart; the corner stands c = h |slope change| from the chord.
+    // The fourth difference of the LINEAR playback there is 2h |slope change| = 2c, so its
+    // fourth divided difference is 2c / (4! h^4) = c / (12 h^4), while e' times the sum of
+    // the reciprocal weights is e' (1/24 + 1/6 + 1/4 + 1/6 + 1/24) / h^4 = (2/3) e' / h^4:
+    // a key is needed where c > 8 e', with e' = 1e-4 + 2e-6 (the float32 slack). Two such
+    // corners need two keys; below 8 e' one key may do.
+    const double threshold = 8 * (kTolerance + kFloatUnits);
+    for (const auto& [corner, keys] : std::vector<std::pair<double, int>>{{1.05 * threshold, 2}, {0.95 * threshold, 1}}) {
+        const std::string file = temp("corners.glb");
+        char c[40];
+        std::snprintf(c, sizeof c, "%.17g", corner);
+        runJson(nodeScript("reduce_vs_resample.mjs", "corners " + shellQuote(file) + " " + c));
+        const json bound = runJson(nodeScript("reduce_vs_resample.mjs", "lower-bound " + shellQuote(file) + " --tolerance 1e-4 --inside 15"));
+        EXPECT_EQ(bound["keyLowerBound"].get<int>(), keys) << "corner " << corner;
+    }
+}
+
+TEST(ReduceVsResample, TheTwentyFourFpsBlenderBakesCannotBeReducedToAFifthOfResample)
+{
+    // Blender 3.4's sampled exports at 24 samples a second: eased moves of 1 to 4 units over
+    // 10 frames, so the LINEAR playback has a corner at nearly every key. keyLowerBound
+    // (lib/reduce_compare.mjs) proves how many keys ANY file that holds the tolerance at
+    // the measured times must keep; it is more than 1/5 of what resample() keeps, so the
+    // goal's 1/5 cannot be reached here by any reducer (docs/REDUCE.md). Kinema keeps at
+    // most what resample() keeps, within the tolerance, and never fewer than the bound
+    // (fewer would make the bound wrong).
+    for (const char* name : {"00_looping_animation", "12_anim_range_not_sampled", "30_baking_animation", "31_interpolation_sampled"}) {
+        SCOPED_TRACE(name);
+        const Compared c = reduceBoth(kAssets + "blender-io-scenes/" + name + "__default.glb", name);
+        const std::size_t bound = c.input["keyLowerBound"], kinema = c.kinema["keys"], resampled = c.resample["keys"];
+        EXPECT_GT(bound * 5, resampled) << c.input.dump();
+        EXPECT_GE(kinema, bound);
+        if (c.resample["held"].get<bool>()) {
+            EXPECT_GE(resampled, bound);
+        }
+        EXPECT_LE(kinema, resampled);
+        EXPECT_LE(c.kinema["position"].get<double>(), kTolerance + kFloatUnits) << c.kinema.dump();
+        EXPECT_LE(c.kinema["scale"].get<double>(), kTolerance + kFloatUnits) << c.kinema.dump();
+        EXPECT_LE(c.kinema["weights"].get<double>(), kTolerance + kFloatUnits) << c.kinema.dump();
+        EXPECT_LE(c.kinema["rotationDeg"].get<double>(), rotationToleranceDeg(kTolerance) + kFloatDegrees) << c.kinema.dump();
+    }
 }
 
 }  // namespace

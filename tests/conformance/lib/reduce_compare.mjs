@@ -52,6 +52,19 @@ export async function writeDenseMotion(file) {
     await io.write(file, doc);
 }
 
+// One LINEAR translation of 11 keys 0.25 s apart, flat in y up to key 3, rising at a
+// constant slope to key 7 and flat again: two corners, at keys 3 and 7, each standing
+// `corner` from the chord of its neighbours (corner = 0.25 * slope / 2), and no other.
+export async function writeCorners(file, corner) {
+    const dt = 0.25, slope = (2 * corner) / dt;
+    const times = Array.from({ length: 11 }, (_, i) => i * dt);
+    const values = times.flatMap((t, i) => [0.5 * t, slope * dt * (Math.min(Math.max(i, 3), 7) - 3), 0]);
+    const gltf = buildAnimationGltf([{ path: 'translation', interpolation: 'LINEAR', times, values }], 'corners');
+    const io = new NodeIO();
+    const doc = await io.readJSON({ json: gltf, resources: {} });
+    await io.write(file, doc);
+}
+
 // glTF-Transform's resample() at tolerance e, from `input` to `output` (.glb or .gltf).
 export async function resampleFile(input, output, e) {
     const io = new NodeIO();
@@ -134,7 +147,8 @@ function samplesOf(gltf, animation, nodes, times) {
 // its time; for rotations the angle to the slerp) exceeds 8 times the tolerance: a smooth
 // curve that runs between the keys and the chords departs by about a quarter of the
 // corner from the LINEAR playback on each side, so no cubic can hold E across a corner of
-// 8 E, and the corner's key must stay (a heuristic bound, not a proof; docs/REDUCE.md).
+// 8 E, and the corner's key must stay (keyLowerBound below makes this a proof, counting
+// the keys any output needs; docs/REDUCE.md).
 export function sharpCorners(clips, e) {
     const limits = kinemaTolerances(e);
     let interior = 0, sharp = 0;
@@ -163,6 +177,59 @@ export function sharpCorners(clips, e) {
         }
     }
     return { interiorKeys: interior, sharpCorners: sharp };
+}
+
+// A proven lower bound on the keys of any file that plays every LINEAR translation, scale
+// and weights track of `clips` within `e` (plus `slack` for float32 storage) at every key
+// time and at the midpoint of every interval (measured when `inside` is odd).
+//
+// Between two of its keys (and before the first, after the last) a channel of any output
+// plays one cubic polynomial in time per component: LINEAR and CUBICSPLINE segments and
+// STEP holds are all of degree 3 or less. The fourth divided difference of a polynomial of
+// degree 3 or less over five distinct times is 0, and it is a linear form in the five
+// values, f[x0..x4] = sum_i f(x_i) / prod_{j != i} (x_i - x_j). An output within e' of the
+// input at the five times therefore has |f_in[x0..x4]| <= e' sum_i 1 / |prod_{j != i}
+// (x_i - x_j)|. Where the input's divided difference over a key, its two neighbours and the
+// two midpoints (all measured times) exceeds that, the output needs a key inside (x0, x4].
+// The fewest keys that stab every such span of a track's components is found greedily by
+// right ends (exact for intervals), and every channel needs one key at least. Rotations
+// count one key each: slerp is no polynomial, so this bound says nothing about them.
+export function keyLowerBound(clips, e, inside, slack = 2e-6) {
+    if (inside % 2 !== 1) throw new Error(`keyLowerBound: ${inside} points inside an interval miss its midpoint`);
+    const bound = e + slack;
+    let keys = 0, channels = 0;
+    for (const clip of clips) {
+        for (const track of clip.tracks) {
+            channels++;
+            const t = track.times, v = track.values, n = track.getValueSize();
+            const spans = [];
+            if (track.getInterpolation() === THREE.InterpolateLinear && !track.name.endsWith('.quaternion')) {
+                for (let k = 1; k + 1 < t.length; k++) {
+                    const x = [t[k - 1], (t[k - 1] + t[k]) / 2, t[k], (t[k] + t[k + 1]) / 2, t[k + 1]];
+                    const w = x.map((xi, i) => x.reduce((p, xj, j) => (j === i ? p : p * (xi - xj)), 1));
+                    const allowed = bound * w.reduce((sum, wi) => sum + 1 / Math.abs(wi), 0);
+                    for (let c = 0; c < n; c++) {
+                        const at = (i) => v[i * n + c];
+                        const f = [at(k - 1), (at(k - 1) + at(k)) / 2, at(k), (at(k) + at(k + 1)) / 2, at(k + 1)];
+                        const dd = f.reduce((sum, fi, i) => sum + fi / w[i], 0);
+                        if (Math.abs(dd) > allowed) {
+                            spans.push([x[0], x[4]]);
+                            break;
+                        }
+                    }
+                }
+            }
+            spans.sort((a, b) => a[1] - b[1]);
+            let stabs = 0, last = -Infinity;
+            for (const [from, to] of spans) {
+                if (last > from && last <= to) continue;
+                stabs++;
+                last = to;
+            }
+            keys += Math.max(1, stabs);
+        }
+    }
+    return { keyLowerBound: keys, channels };
 }
 
 // Measures each of `outputs` against `input` as three.js plays them: every animation of
