@@ -36,6 +36,21 @@ TEST(AtomicFile, WritesAndReplaces)
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "a temporary file was left";
 }
 
+TEST(AtomicFile, ALargeFileReadsBackByteForByte)
+{
+    // 9 MiB and 3 bytes, past the size where readFile asks for huge pages, from an odd
+    // offset pattern so a lost or shifted page would show.
+    const fs::path dir = freshDir("atomic_large");
+    const std::string path = (dir / "large.bin").string();
+    std::string bytes((std::size_t{9} << 20) + 3, '\0');
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>((i * 2654435761u) >> 13);
+    writeFileAtomically(path, bytes);
+    EXPECT_EQ(fs::file_size(path), bytes.size());
+    const std::string back = readFile(path);
+    ASSERT_EQ(back.size(), bytes.size());
+    EXPECT_TRUE(back == bytes);
+}
+
 TEST(AtomicFile, FailureLeavesTheOldFileAndNamesThePath)
 {
     if (::geteuid() == 0) {
