@@ -11,7 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "run_command.h"
+#include "run_json.h"
 #include "sample_compare.h"
 
 namespace kinema::conformance {
@@ -243,14 +243,6 @@ std::string writeCase(const std::string& name, const std::vector<Channel>& chann
     writeGlb(file, built.gltf, built.bin);
     return file;
 }
-
-nlohmann::json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return nlohmann::json::parse(r.out);
-}
-
 
 // Unit quaternion about a normalised axis.
 std::vector<double> quat(double x, double y, double z, double angle)

@@ -15,7 +15,7 @@
 #include <random>
 #include <sstream>
 
-#include "run_command.h"
+#include "run_json.h"
 #include "sample_compare.h"
 
 namespace kinema::conformance {
@@ -103,13 +103,6 @@ std::string generateBvh(unsigned seed, const std::string& rootOrder, std::size_t
         out << "\n";
     }
     return out.str();
-}
-
-json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command.substr(0, 300) + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return json::parse(r.out);
 }
 
 std::string temp(const std::string& name) { return ::testing::TempDir() + "/bvh-" + std::to_string(::getpid()) + "-" + name; }

@@ -36,7 +36,7 @@
 #include "model/tangents.h"
 #include "model/validate.h"
 #include "model/track.h"
-#include "run_command.h"
+#include "run_json.h"
 #include "sample_compare.h"
 
 namespace kinema::conformance {
@@ -638,12 +638,6 @@ const std::vector<Case>& cases()
 }
 
 // --- sampling and comparing ---
-json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command.substr(0, 400) + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return json::parse(r.out);
-}
 
 std::string number(double v)
 {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "run_command.h"
+#include "run_json.h"
 #include "sample_compare.h"
 
 namespace kinema::conformance {
@@ -47,13 +47,6 @@ const char* const kAnimatedFiles[] = {
     "blender-io-scenes/31_interpolation_sampled__default.glb",
     "blender-io-scenes/31_interpolation_sampled__nosampling.glb",
 };
-
-nlohmann::json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return nlohmann::json::parse(r.out);
-}
 
 // Times to compare at: evenly spread over each clip, and every one exactly at a key is
 // covered too because 0 and the duration are keys of most files.

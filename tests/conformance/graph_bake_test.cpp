@@ -7,18 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run_command.h"
+#include "run_json.h"
 #include "sample_compare.h"
 
 namespace kinema::conformance {
 namespace {
-
-nlohmann::json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return nlohmann::json::parse(r.out);
-}
 
 std::string temp(const std::string& name) { return ::testing::TempDir() + "/" + std::to_string(::getpid()) + "-" + name; }
 

@@ -14,7 +14,7 @@
 #include "io/kinema_file.h"
 #include "model/rotation.h"
 #include "model/track.h"
-#include "run_command.h"
+#include "run_json.h"
 #include "sample_compare.h"
 
 namespace kinema::conformance {
@@ -29,13 +29,6 @@ constexpr double kFloatUnits = 2e-6, kFloatDegrees = 2e-4;
 std::string temp(const std::string& name)
 {
     return ::testing::TempDir() + "/reduce-conf-" + std::to_string(::getpid()) + "-" + name;
-}
-
-json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return json::parse(r.out);
 }
 
 std::string timesList(double t1, double rate)

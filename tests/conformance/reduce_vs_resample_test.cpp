@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "run_command.h"
+#include "run_json.h"
 
 namespace kinema::conformance {
 namespace {
@@ -33,13 +33,6 @@ constexpr double kFloatUnits = 2e-6, kFloatDegrees = 2e-4;
 std::string temp(const std::string& name)
 {
     return ::testing::TempDir() + "/reduce-vs-resample-" + std::to_string(::getpid()) + "-" + name;
-}
-
-json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return json::parse(r.out);
 }
 
 // The rotation whose quaternions are e apart: |q1 - q2| = 2 sin(angle / 4) for unit

@@ -18,7 +18,7 @@
 #include "io/detail/three_track_name.h"
 #include "io/kinema_file.h"
 #include "model/evaluate.h"
-#include "run_command.h"
+#include "run_json.h"
 #include "sample_compare.h"
 
 namespace kinema::conformance {
@@ -35,13 +35,6 @@ std::string dir()
         return path;
     }();
     return d;
-}
-
-json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command.substr(0, 300) + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return json::parse(r.out);
 }
 
 std::string exact(double v)

@@ -18,7 +18,7 @@
 #include "io/kinema_file.h"
 #include "model/evaluate.h"
 #include "random_inputs.h"
-#include "run_command.h"
+#include "run_json.h"
 #include "sample_compare.h"
 
 namespace kinema::conformance {
@@ -28,13 +28,6 @@ using nlohmann::json;
 
 const std::string kAssets = std::string(KINEMA_SHARED_DIR) + "/assets/";
 const std::string kDemo = std::string(KINEMA_SOURCE_DIR) + "/resources/demo.kinema";
-
-json runJson(const std::string& command)
-{
-    const CommandResult r = runCommand(command);
-    if (r.status != 0) throw std::runtime_error(command.substr(0, 400) + "\nexit " + std::to_string(r.status) + ": " + r.err);
-    return json::parse(r.out);
-}
 
 std::string tempPath(const std::string& name)
 {
