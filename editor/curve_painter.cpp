@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "editor/curve_geometry.h"
+#include "editor/transport.h"
 
 namespace kinema::editor {
 
@@ -222,7 +223,7 @@ void paintRulers(QPainter& p, const CurveScene& s, QRect area, double tStep, dou
     if (px >= kValueRulerWidth && px <= area.width()) {
         p.setPen(QPen(kPlayhead, 1.5));
         p.drawLine(QPointF(px, 0), QPointF(px, area.height()));
-        const QString label = QString::number(std::llround(s.playhead * s.fps));
+        const QString label = playheadLabel(s.playhead, s.fps);
         const QRectF tag(px - 16, 0, 32, 14);
         p.setPen(Qt::NoPen);
         p.setBrush(kPlayhead);
@@ -244,6 +245,8 @@ QString timeLabel(double t, double fps)
         return QStringLiteral("%1s %2f").arg(std::llround(seconds)).arg(frame);
     return QStringLiteral("%1f").arg(frame);
 }
+
+QString playheadLabel(double t, double fps) { return fps > 0 ? QString::number(frameAt(t, fps)) : QString(); }
 
 // Below a second the grid steps in whole frames that divide the second when the frame
 // rate is whole (24 fps: 1, 2, 3, 4, 6, 8, 12), so every second gets its label.

@@ -43,6 +43,10 @@ double niceStep(double minimum);
 // A ruler label in frames, with the seconds at whole seconds ("12f", "1s 24f"); seconds
 // without a frame rate. Shared with the dope sheet's ruler.
 QString timeLabel(double t, double fps);
+// The playhead's frame number as the timeline shows it (editor/transport.h frameAt: the
+// frame whose span holds t, 33 at 1.4 s and 24 fps), for the curve editor's and the dope
+// sheet's playhead tags.
+QString playheadLabel(double t, double fps);
 // A grid step in whole frames of at least `minimumFrames`; below a second, one that
 // divides the second when the frame rate is whole.
 double frameStep(double minimumFrames, double fps);

@@ -131,7 +131,7 @@ void paintRuler(QPainter& p, QRect area, const DopeScene& s, double step)
     const QRectF tag(px - 16, 0, 32, 14);
     p.fillRect(tag, kPlayhead);
     p.setPen(Qt::white);
-    p.drawText(tag, Qt::AlignCenter, QString::number(std::llround(s.playhead * s.fps)));
+    p.drawText(tag, Qt::AlignCenter, playheadLabel(s.playhead, s.fps));
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "editor/curve_painter.h"
 #include "editor/curve_view.h"
 #include "editor/document_model.h"
+#include "editor/transport.h"
 #include "model/edits.h"
 #include "model/ids.h"
 
@@ -99,6 +100,20 @@ class CurveViewTest : public QObject {
     Document original;
 
 private slots:
+    void playheadTagShowsTheTimelinesFrame()
+    {
+        // 1.4 s at 24 fps is 33.6 frames: the playhead is in frame 33, as the timeline's
+        // frame field says; the tag rounded to 34 before.
+        QCOMPARE(playheadLabel(1.4, 24), QStringLiteral("33"));
+        QCOMPARE(playheadLabel(34.0 / 24, 24), QStringLiteral("34"));
+        QCOMPARE(playheadLabel(7.0 / 30, 30), QStringLiteral("7"));  // 7 / 30 * 30 is not exactly 7
+        QCOMPARE(playheadLabel(1.0, 0), QString());
+        for (int i = 0; i <= 1000; ++i) {
+            const double t = i * 0.0137;
+            QCOMPARE(playheadLabel(t, 24), QString::number(frameAt(t, 24)));
+        }
+    }
+
     void init()
     {
         original = makeDocument();
