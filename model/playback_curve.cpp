@@ -1,0 +1,264 @@
+// One curve in the runtime's form (model/playback_curve.h). The segment coefficients and
+// the centred slerp are model/playback_build.cpp's; the series for sin and cos is
+// model/playback_sample.cpp's, in the same operation order, so a curve draws what the
+// runtime plays.
+#include "model/playback_curve.h"
+
+#include <atomic>
+#include <cmath>
+
+namespace kinema {
+
+namespace {
+
+// Values per segment record: 1 / (t_k+1 - t_k), then the mode's payload.
+//   Scalar (and STEP quaternions): c0 c1 c2 c3 of the cubic in s.
+//   QuatSlerp: m (4), n (4), theta, lerp (model/detail/playback_data.h's Slerp record).
+//   QuatCubic: c0 (4 lanes), c1 (4), c2 (4), c3 (4).
+constexpr std::size_t kScalarRecord = 5, kSlerpRecord = 11, kCubicRecord = 17;
+
+std::uint64_t nextBuild()
+{
+    static std::atomic<std::uint64_t> builds{0};
+    return ++builds;
+}
+
+double component(const Quat& q, int c) { return c == 0 ? q.x : c == 1 ? q.y : c == 2 ? q.z : q.w; }
+
+// glTF 2.0 Appendix C's Hermite expanded in s (the tangents scale by t_d), into r[0..3].
+void hermiteCoefficients(double v0, double outSlope, double v1, double inSlope, double td, double* r)
+{
+    const double m0 = outSlope * td, m1 = inSlope * td;
+    r[0] = v0;
+    r[1] = m0;
+    r[2] = 3 * (v1 - v0) - 2 * m0 - m1;
+    r[3] = 2 * (v0 - v1) + m0 + m1;
+}
+
+void put(const Quat& q, double* r)
+{
+    r[0] = q.x;
+    r[1] = q.y;
+    r[2] = q.z;
+    r[3] = q.w;
+}
+
+// three.js slerpFlat(a, b, s) centred on s = 1/2, as the runtime's builder keeps it:
+// slerp(s) = m cos y + n sin y with y = (s - 1/2) theta, m the slerp at 1/2 and n its
+// unit direction of travel; at a dot of 0.9995 or more, slerpFlat's lerp-and-normalise
+// (m = a, n = b - a, lerp 1). Writes m, n, theta, lerp into r[0..9].
+void centredSlerp(const Quat& a, const Quat& b, double* r)
+{
+    if (a == b) {  // slerpFlat returns a
+        put(a, r);
+        put({0, 0, 0, 0}, r + 4);
+        r[8] = r[9] = 0;
+        return;
+    }
+    Quat q1 = b;
+    double cosine = dot(a, q1);
+    if (cosine < 0) {
+        q1 = -q1;
+        cosine = -cosine;
+    }
+    if (cosine < 0.9995) {
+        const double theta = std::acos(cosine);
+        const Quat c = (q1 + a * -cosine) * (1 / std::sin(theta));
+        const double ch = std::cos(theta / 2), sh = std::sin(theta / 2);
+        put(a * ch + c * sh, r);
+        put(c * ch + a * -sh, r + 4);
+        r[8] = theta;
+        r[9] = 0;
+        return;
+    }
+    put(a, r);
+    put(q1 + -a, r + 4);
+    r[8] = 0;
+    r[9] = 1;
+}
+
+// (sin y, cos y) for |y| <= pi/4 by their Taylor series to y^11 and y^10 (errors below
+// 7e-12 and 1.1e-10): model/playback_sample.cpp's sinCos, lane by lane.
+inline void sinCos(double y, double& s, double& c)
+{
+    const double z = y * y;
+    double rs = -1.0 / 39916800, rc = -1.0 / 3628800;
+    rs = rs * z + 1.0 / 362880, rc = rc * z + 1.0 / 40320;
+    rs = rs * z + -1.0 / 5040, rc = rc * z + -1.0 / 720;
+    rs = rs * z + 1.0 / 120, rc = rc * z + 1.0 / 24;
+    rs = rs * z + -1.0 / 6, rc = rc * z + -1.0 / 2;
+    rs = rs * z + 1.0, rc = rc * z + 1.0;
+    s = rs * y;
+    c = rc;
+}
+
+}  // namespace
+
+void PlaybackCurve::assign(const Curve& curve, double fallback)
+{
+    const std::vector<Key>& keys = curve.keys;
+    const std::size_t n = keys.size();
+    built_ = nextBuild();
+    mode_ = Mode::Scalar;
+    component_ = 0;
+    fallback_ = fallback;
+    times_.resize(n);
+    records_.resize(n > 1 ? kScalarRecord * (n - 1) : 0);
+    if (n == 0) return finishLookup();
+    first_ = keys.front().value;
+    last_ = keys.back().value;
+    for (std::size_t k = 0; k < n; ++k) times_[k] = keys[k].time;
+    double* r = records_.data();
+    for (std::size_t k = 0; k + 1 < n; ++k, r += kScalarRecord) {
+        const Key& a = keys[k];
+        const Key& b = keys[k + 1];
+        const double td = b.time - a.time;
+        r[0] = 1 / td;
+        switch (a.interpolation) {
+        case Interpolation::Constant: r[1] = a.value, r[2] = r[3] = r[4] = 0; break;
+        case Interpolation::Linear: r[1] = a.value, r[2] = b.value - a.value, r[3] = r[4] = 0; break;
+        case Interpolation::Cubic: hermiteCoefficients(a.value, a.outSlope, b.value, b.inSlope, td, r + 1); break;
+        }
+    }
+    finishLookup();
+}
+
+void PlaybackCurve::assign(const QuatCurve& curve, int c, const Quat& fallback)
+{
+    const std::vector<QuatKey>& keys = curve.keys;
+    const std::size_t n = keys.size();
+    built_ = nextBuild();
+    component_ = c < 0 ? 0 : c > 3 ? 3 : c;
+    fallback_ = component(fallback, component_);
+    const Interpolation interpolation = curve.interpolation;
+    mode_ = interpolation == Interpolation::Linear ? Mode::QuatSlerp
+            : interpolation == Interpolation::Cubic ? Mode::QuatCubic
+                                                    : Mode::Scalar;
+    const std::size_t size = mode_ == Mode::QuatSlerp ? kSlerpRecord : mode_ == Mode::QuatCubic ? kCubicRecord : kScalarRecord;
+    times_.resize(n);
+    records_.resize(n > 1 ? size * (n - 1) : 0);
+    if (n == 0) return finishLookup();
+    // The end keys as stored, not renormalised (three.js holds them so).
+    first_ = component(keys.front().value, component_);
+    last_ = component(keys.back().value, component_);
+    for (std::size_t k = 0; k < n; ++k) times_[k] = keys[k].time;
+    double* r = records_.data();
+    for (std::size_t k = 0; k + 1 < n; ++k, r += size) {
+        const QuatKey& a = keys[k];
+        const QuatKey& b = keys[k + 1];
+        const double td = b.time - a.time;
+        r[0] = 1 / td;
+        if (mode_ == Mode::Scalar) {  // STEP: the key at the segment's start
+            r[1] = component(a.value, component_), r[2] = r[3] = r[4] = 0;
+        } else if (mode_ == Mode::QuatSlerp) {
+            centredSlerp(a.value, b.value, r + 1);
+        } else {
+            // GLTFCubicSplineQuaternionInterpolant: Hermite per lane, by power.
+            for (int l = 0; l < 4; ++l) {
+                double h[4];
+                hermiteCoefficients(component(a.value, l), component(a.outTangent, l), component(b.value, l),
+                                    component(b.inTangent, l), td, h);
+                for (int p = 0; p < 4; ++p) r[1 + 4 * p + l] = h[p];
+            }
+        }
+    }
+    finishLookup();
+}
+
+// One entry per key interval: the segment holding the entry's start time (the runtime's
+// table, model/playback_build.cpp finishLookup).
+void PlaybackCurve::finishLookup()
+{
+    const std::size_t n = times_.size();
+    lookup_.clear();
+    lookupScale_ = 0;
+    if (n < 2) return;
+    const double* t = times_.data();
+    const std::size_t entries = n - 1;
+    const double span = t[n - 1] - t[0];
+    const double scale = static_cast<double>(entries) / span;
+    lookupScale_ = span > 0 && std::isfinite(scale) ? scale : 0.0;
+    std::size_t k = 0;
+    for (std::size_t e = 0; e < entries; ++e) {
+        if (lookupScale_ > 0) {
+            const double start = t[0] + static_cast<double>(e) / lookupScale_;
+            while (k + 2 < n && t[k + 1] <= start) ++k;
+        }
+        lookup_.push_back(static_cast<std::uint32_t>(k));
+    }
+}
+
+// The segment k with t_k <= t < t_k+1; requires t_0 <= t < t_n-1. Playing forward steps
+// from the cursor's segment; more than a few keys ahead, or behind it, goes through the
+// table, then steps to the segment (a wrong table entry, at worst, costs steps).
+std::size_t PlaybackCurve::seek(double t, PlaybackCurveCursor& cursor) const
+{
+    constexpr int kSteps = 4;
+    const double* times = times_.data();
+    const std::size_t segments = times_.size() - 1;
+    std::size_t k = 0;
+    bool found = false;
+    if (cursor.built == built_ && cursor.segment < segments && t >= times[cursor.segment]) {
+        k = cursor.segment;
+        for (int step = 0; step <= kSteps; ++step, ++k)
+            if (t < times[k + 1]) {
+                found = true;
+                break;
+            }
+    }
+    if (!found) {
+        const double f = (t - times[0]) * lookupScale_;
+        k = lookup_[f < static_cast<double>(segments) ? static_cast<std::size_t>(f) : segments - 1];
+        while (t >= times[k + 1]) ++k;
+        while (t < times[k]) --k;
+    }
+    cursor.built = built_;
+    cursor.segment = k;
+    return k;
+}
+
+double PlaybackCurve::sample(double t, PlaybackCurveCursor& cursor) const
+{
+    const std::size_t n = times_.size();
+    if (n == 0) return fallback_;
+    if (!(t >= times_[0])) return first_;  // before the first key, or NaN
+    if (t >= times_[n - 1]) return last_;
+    const std::size_t k = seek(t, cursor);
+    switch (mode_) {
+    case Mode::Scalar: {
+        const double* r = records_.data() + kScalarRecord * k;
+        const double u = (t - times_[k]) * r[0];
+        return r[1] + u * (r[2] + u * (r[3] + u * r[4]));
+    }
+    case Mode::QuatSlerp: {
+        const double* r = records_.data() + kSlerpRecord * k;
+        const double u = (t - times_[k]) * r[0];
+        const double* m = r + 1;
+        const double* d = r + 5;
+        if (r[10] == 0) {
+            double s, c;
+            sinCos((u - 0.5) * r[9], s, c);
+            return m[component_] * c + d[component_] * s;
+        }
+        // slerpFlat's lerp branch: m holds a, d holds b - a; normalised as a whole.
+        double q[4];
+        for (int l = 0; l < 4; ++l) q[l] = m[l] + u * d[l];
+        const double f = 1 / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        return q[component_] * f;
+    }
+    case Mode::QuatCubic: {
+        const double* r = records_.data() + kCubicRecord * k;
+        const double u = (t - times_[k]) * r[0];
+        const double* c = r + 1;
+        double q[4];
+        for (int l = 0; l < 4; ++l) q[l] = c[l] + u * (c[4 + l] + u * (c[8 + l] + u * c[12 + l]));
+        // three.js Quaternion.normalize: a zero quaternion becomes the identity.
+        const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        if (norm == 0) return component_ == 3 ? 1.0 : 0.0;
+        return q[component_] * (1 / norm);
+    }
+    }
+    return fallback_;
+}
+
+}  // namespace kinema
