@@ -18,6 +18,7 @@ add_library(kinema_editor STATIC
   curve_geometry.cpp curve_geometry.h
   curve_edits.cpp curve_edits.h
   curve_painter.cpp curve_painter.h
+  curve_forms.cpp curve_forms.h
   curve_view.cpp curve_view.h
   curve_editor.cpp curve_editor.h
   graph_output_preview.cpp graph_output_preview.h sampled_curve.h

@@ -80,6 +80,14 @@ public:
     double evaluate(double t) const;
     // First key at or after t (binary search).
     std::size_t lowerBound(double t) const;
+    // What evaluate() reads, for building its runtime form (editor/curve_forms.h): the
+    // scalar curve and its fallback, or the quaternion curve, the component and the rest
+    // rotation; both null for a graph's samples.
+    const Curve* curve() const { return curve_; }
+    double rest() const { return rest_; }
+    const QuatCurve* quatCurve() const { return quat_; }
+    int quatComponent() const { return component_; }
+    const Quat& restQuat() const { return restQuat_; }
 
 private:
     const std::vector<Key>* scalar_ = nullptr;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "editor/curve_forms.h"
 #include "editor/curve_geometry.h"
 
 namespace kinema::editor {
@@ -16,39 +17,10 @@ const QColor kBackground(40, 40, 40), kClipRange(52, 52, 52), kGrid(62, 62, 62),
     kKey(225, 225, 225), kSelected(255, 160, 40), kHandleLine(200, 200, 200), kPlayhead(80, 150, 255),
     kRuler(30, 30, 30);
 
-// One polyline per curve, one point per pixel column from the model's evaluation, plus
-// the keys that fall in a column (their min and max when several), so a curve with many
-// keys per pixel still shows every spike and a step shows its jump.
-void paintCurve(QPainter& p, const CurveScene& s, const Channel& ch, int width, std::vector<QPointF>& points)
+void paintCurve(QPainter& p, const CurveScene& s, const Channel& ch, const PlaybackCurve* form, int width,
+                std::vector<QPointF>& points)
 {
-    const ChannelKeys keys(*s.doc, ch);
-    const ViewTransform& v = s.view;
-    points.clear();
-    std::size_t k = keys.lowerBound(v.timeAt(0));
-    for (int x = 0; x <= width; ++x) {
-        const double tA = v.timeAt(x), tB = v.timeAt(x + 1);
-        points.emplace_back(x, v.y(ch.toDisplay(keys.evaluate(tA))));
-        if (k >= keys.size() || keys.time(k) >= tB) continue;
-        const std::size_t first = k;
-        double lo = keys.value(k), hi = lo;
-        for (; k < keys.size() && keys.time(k) < tB; ++k) {
-            lo = std::min(lo, keys.value(k));
-            hi = std::max(hi, keys.value(k));
-        }
-        if (k - first == 1) {
-            // A jump (constant segment) happens at the key: show it there.
-            const double kx = v.x(keys.time(first));
-            points.emplace_back(kx, v.y(ch.toDisplay(keys.evaluate(std::nextafter(keys.time(first), -1e300)))));
-            points.emplace_back(kx, v.y(ch.toDisplay(keys.value(first))));
-        } else {
-            // Several keys in one column: its vertical extent, from the end nearer the
-            // column's first value, so the line does not double back.
-            const double firstValue = keys.value(first);
-            const bool down = std::abs(firstValue - lo) < std::abs(firstValue - hi);
-            points.emplace_back(x + 0.5, v.y(ch.toDisplay(down ? lo : hi)));
-            points.emplace_back(x + 0.5, v.y(ch.toDisplay(down ? hi : lo)));
-        }
-    }
+    curvePoints(s, ch, form, width, points);
     // Width 1: the raster engine's fast cosmetic stroker; a wider pen goes through the
     // general stroker and costs about 30x more on a curve with many keys per pixel.
     QPen pen(ch.locked ? ch.colour.darker(160) : ch.colour, 1);
@@ -265,6 +237,41 @@ double niceStep(double minimum)
     return 10 * p10;
 }
 
+// The columns are increasing times, so the form's cursor steps forward.
+void curvePoints(const CurveScene& s, const Channel& ch, const PlaybackCurve* form, int width, std::vector<QPointF>& points)
+{
+    const ChannelKeys keys(*s.doc, ch);
+    PlaybackCurveCursor cursor;
+    auto valueAt = [&](double t) { return form ? form->sample(t, cursor) : keys.evaluate(t); };
+    const ViewTransform& v = s.view;
+    points.clear();
+    std::size_t k = keys.lowerBound(v.timeAt(0));
+    for (int x = 0; x <= width; ++x) {
+        const double tA = v.timeAt(x), tB = v.timeAt(x + 1);
+        points.emplace_back(x, v.y(ch.toDisplay(valueAt(tA))));
+        if (k >= keys.size() || keys.time(k) >= tB) continue;
+        const std::size_t first = k;
+        double lo = keys.value(k), hi = lo;
+        for (; k < keys.size() && keys.time(k) < tB; ++k) {
+            lo = std::min(lo, keys.value(k));
+            hi = std::max(hi, keys.value(k));
+        }
+        if (k - first == 1) {
+            // A jump (constant segment) happens at the key: show it there.
+            const double kx = v.x(keys.time(first));
+            points.emplace_back(kx, v.y(ch.toDisplay(valueAt(std::nextafter(keys.time(first), -1e300)))));
+            points.emplace_back(kx, v.y(ch.toDisplay(keys.value(first))));
+        } else {
+            // Several keys in one column: its vertical extent, from the end nearer the
+            // column's first value, so the line does not double back.
+            const double firstValue = keys.value(first);
+            const bool down = std::abs(firstValue - lo) < std::abs(firstValue - hi);
+            points.emplace_back(x + 0.5, v.y(ch.toDisplay(down ? lo : hi)));
+            points.emplace_back(x + 0.5, v.y(ch.toDisplay(down ? hi : lo)));
+        }
+    }
+}
+
 void paintCurves(QPainter& p, QRect area, const CurveScene& s)
 {
     const ViewTransform& v = s.view;
@@ -286,10 +293,13 @@ void paintCurves(QPainter& p, QRect area, const CurveScene& s)
     p.drawLine(QPointF(0, v.y(0)), QPointF(area.width(), v.y(0)));
 
     if (s.doc && s.channels && s.shown && s.selection) {
+        CurveForms local;  // without the view's cache: built for this paint
+        CurveForms& forms = s.forms ? *s.forms : local;
+        forms.update(*s.doc, *s.channels, *s.shown);
         std::vector<QPointF> points;
         points.reserve(static_cast<std::size_t>(area.width()) * 3 + 8);
         for (std::size_t c = 0; c < s.channels->size(); ++c)
-            if ((*s.shown)[c]) paintCurve(p, s, (*s.channels)[c], area.width(), points);
+            if ((*s.shown)[c]) paintCurve(p, s, (*s.channels)[c], forms.form(c), area.width(), points);
         p.setRenderHint(QPainter::Antialiasing, false);
         paintKeys(p, s, area);
         paintSelection(p, s, area);

@@ -1,5 +1,5 @@
 #pragma once
-// Paints the curve view: clip range, grid, curves (from the model's evaluation), keys,
+// Paints the curve view: clip range, grid, curves (from their runtime form), keys,
 // the handles of selected keys, the box being dragged, rulers and the playhead. The widget
 // and kinema-editor-bench both call paintCurves, so the benchmark measures the widget's
 // own drawing.
@@ -13,10 +13,13 @@
 #include "editor/channels.h"
 #include "editor/selection.h"
 #include "editor/view_transform.h"
+#include "model/playback_curve.h"
 
 class QPainter;
 
 namespace kinema::editor {
+
+class CurveForms;
 
 // The rulers' sizes in pixels: time along the top, values along the left.
 inline constexpr int kTimeRulerHeight = 30;
@@ -33,9 +36,20 @@ struct CurveScene {
     double fps = 30;
     std::optional<QRectF> box;  // rubber band, pixels
     QString banner;             // a line in the view's top left corner ("" for none)
+    // The curves' runtime forms kept between paints (the view's; editor/curve_forms.h).
+    // Null: built for this paint alone.
+    CurveForms* forms = nullptr;
 };
 
 void paintCurves(QPainter& painter, QRect area, const CurveScene& scene);
+
+// The polyline paintCurves draws for one channel in a view `width` pixels wide: one point
+// per pixel column from the curve's runtime form (model/playback_curve.h), plus the keys
+// that fall in a column (their min and max when several), so a curve with many keys per
+// pixel still shows every spike and a step shows its jump. Without a form (a graph's
+// samples; tests) the points come from ChannelKeys::evaluate.
+void curvePoints(const CurveScene& scene, const Channel& channel, const PlaybackCurve* form, int width,
+                 std::vector<QPointF>& points);
 
 // A "nice" step (1, 2 or 5 times a power of ten) of at least `minimum`.
 double niceStep(double minimum);

@@ -270,6 +270,7 @@ void CurveView::paintEvent(QPaintEvent*)
         scene.banner = graphOutput_.title();
     }
     scene.box = box_;
+    scene.forms = &forms_;
     paintCurves(p, rect(), scene);
 }
 

@@ -11,6 +11,7 @@
 
 #include "editor/channels.h"
 #include "editor/curve_edits.h"
+#include "editor/curve_forms.h"
 #include "editor/graph_output_preview.h"
 #include "editor/selection.h"
 #include "editor/view_actions.h"
@@ -136,6 +137,7 @@ private:
     bool autoFrame_ = false;  // framed by setClip and not navigated since: a resize frames again
     CopiedKeys clipboard_;
     GraphOutputPreview graphOutput_;
+    CurveForms forms_;  // the drawn curves' runtime forms, kept between paints
 
     Gesture gesture_ = Gesture::None;
     QPointF pressPos_, lastPos_;

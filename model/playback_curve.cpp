@@ -1,7 +1,6 @@
-// One curve in the runtime's form (model/playback_curve.h). The segment coefficients and
-// the centred slerp are model/playback_build.cpp's; the series for sin and cos is
-// model/playback_sample.cpp's, in the same operation order, so a curve draws what the
-// runtime plays.
+// One curve in the runtime's form (model/playback_curve.h). The segment coefficients, the
+// centred slerp and the lookup table are model/playback_build.cpp's; the series for sin
+// and cos is model/playback_sample.cpp's with more terms (below).
 #include "model/playback_curve.h"
 
 #include <atomic>
@@ -77,12 +76,17 @@ void centredSlerp(const Quat& a, const Quat& b, double* r)
     r[9] = 1;
 }
 
-// (sin y, cos y) for |y| <= pi/4 by their Taylor series to y^11 and y^10 (errors below
-// 7e-12 and 1.1e-10): model/playback_sample.cpp's sinCos, lane by lane.
+// (sin y, cos y) for |y| <= pi/4 by their Taylor series to y^17 and y^16: the runtime's
+// series (model/playback_sample.cpp sinCos, to y^11 and y^10, errors up to 1.1e-10) with
+// three more terms each, so that the truncation (below 1e-17) is under the rounding and a
+// drawn curve stays within 1e-9 px of model/evaluate's slerpFlat at any zoom.
 inline void sinCos(double y, double& s, double& c)
 {
     const double z = y * y;
-    double rs = -1.0 / 39916800, rc = -1.0 / 3628800;
+    double rs = 1.0 / 355687428096000, rc = 1.0 / 20922789888000;
+    rs = rs * z + -1.0 / 1307674368000, rc = rc * z + -1.0 / 87178291200;
+    rs = rs * z + 1.0 / 6227020800, rc = rc * z + 1.0 / 479001600;
+    rs = rs * z + -1.0 / 39916800, rc = rc * z + -1.0 / 3628800;
     rs = rs * z + 1.0 / 362880, rc = rc * z + 1.0 / 40320;
     rs = rs * z + -1.0 / 5040, rc = rc * z + -1.0 / 720;
     rs = rs * z + 1.0 / 120, rc = rc * z + 1.0 / 24;

@@ -8,7 +8,11 @@
 // square and cube terms); a LINEAR quaternion segment as the runtime's slerp centred on
 // its middle (m cos y + n sin y, y = (s - 1/2) theta; three.js slerpFlat's lerp branch at a
 // dot of 0.9995 or more kept as such), a CUBICSPLINE one as 4 Hermite lanes normalised.
-// Evaluation equals model/evaluate.h's within 1e-9 (tests/model/playback_curve_test.cpp).
+// Evaluation equals model/evaluate.h's within 1e-9 (tests/model/playback_curve_test.cpp;
+// rounding, in practice): the slerp's sin and cos come from the runtime's series with
+// three more terms, exact to double precision, because the curve editor draws a
+// quaternion component large (1e-10, the runtime's series error, is 3e-8 px at 300 px
+// per unit) and its drawing must be model/evaluate's (tests/editor/curve_forms_test.cpp).
 //
 // Why not a one-track PlaybackClip: the curve editor rebuilds the form of every curve a
 // drag changes, on every mouse move, and PlaybackClip's builder (groups, a stream sorted

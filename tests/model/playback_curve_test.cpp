@@ -205,8 +205,8 @@ TEST(PlaybackCurve, SlerpHandValues)
     q.keys.push_back({3, Quat{0, 0, -std::sin(h), -std::cos(h)}, {}, {}});
     PlaybackCurveCursor z, w;
     const PlaybackCurve fz(q, 2, Quat{}), fw(q, 3, Quat{});
-    EXPECT_NEAR(fz.sample(1, z), std::sin(std::numbers::pi / 8), 1e-10);
-    EXPECT_NEAR(fw.sample(1, w), std::cos(std::numbers::pi / 8), 1e-10);
+    EXPECT_NEAR(fz.sample(1, z), std::sin(std::numbers::pi / 8), 1e-15);
+    EXPECT_NEAR(fw.sample(1, w), std::cos(std::numbers::pi / 8), 1e-15);
     EXPECT_NEAR(fz.sample(2.5, z), std::sin(h), 1e-12);
     EXPECT_NEAR(fw.sample(2.5, w), std::cos(h), 1e-12);
     EXPECT_EQ(fw.sample(3, w), -std::cos(h));  // from the last key: the key as stored
@@ -286,7 +286,9 @@ TEST(PlaybackCurve, ACursorOutlivesARebuild)
     }
 }
 
-// The clip runtime plays the same curve within rounding: the form copies its records.
+// The clip runtime plays the same curve: the form copies its records, so a scalar curve
+// agrees within rounding; a slerp within the runtime's shorter series for sin and cos
+// (its error is up to 1.1e-10, the form's below 1e-17: model/playback_curve.cpp).
 TEST(PlaybackCurve, MatchesTheClipRuntime)
 {
     Rng rng(21);
@@ -322,7 +324,7 @@ TEST(PlaybackCurve, MatchesTheClipRuntime)
             ASSERT_NEAR(scalar.sample(t, sc), v[playback.tracks()[0].offset], 1e-12) << "t = " << t;
             for (int c = 0; c < 4; ++c)
                 ASSERT_NEAR(components[static_cast<std::size_t>(c)].sample(t, qc[static_cast<std::size_t>(c)]),
-                            v[playback.tracks()[1].offset + static_cast<std::uint32_t>(c)], 1e-12)
+                            v[playback.tracks()[1].offset + static_cast<std::uint32_t>(c)], 2e-10)
                     << "t = " << t << " component " << c;
         }
     }
