@@ -6,6 +6,9 @@
 //                        key of each curve): KeyDrag::apply from the start document plus
 //                        the total offset, the History push with the drag's merge key, the
 //                        selection update; /1 adds the repaint the move triggers.
+//   BM_CurveFormsBuild   what a drag move adds: the runtime forms of the 10 moved curves
+//                        built again (editor/curve_forms.h); and, for the decision in
+//                        model/playback_curve.h, the same curves as one-track PlaybackClips.
 // Run: build/bin/kinema-editor-bench (docs/PERFORMANCE.md has the figures and flags).
 #include <benchmark/benchmark.h>
 
@@ -18,9 +21,11 @@
 #include "bench/fixtures.h"
 #include "editor/channels.h"
 #include "editor/curve_edits.h"
+#include "editor/curve_forms.h"
 #include "editor/curve_geometry.h"
 #include "editor/curve_painter.h"
 #include "model/history.h"
+#include "model/playback.h"
 #include "model/track.h"
 
 namespace kinema::bench {
@@ -52,6 +57,9 @@ struct Fixture {
     std::vector<Channel> channels;
     std::vector<char> shown;
     ViewTransform view;
+    // The view's cache of runtime forms (editor/curve_forms.h): a repaint of an unchanged
+    // document reuses them, a drag move rebuilds the moved curves, as in the widget.
+    mutable CurveForms forms;
 
     explicit Fixture(std::size_t keysPerCurve) : doc(makeEditorDocument(keysPerCurve))
     {
@@ -73,6 +81,7 @@ struct Fixture {
         scene.selection = &selection;
         scene.view = view;
         scene.duration = clipAt(doc, 0).duration;
+        scene.forms = &forms;
         QPainter p(&image);
         paintCurves(p, image.rect(), scene);
     }
@@ -135,6 +144,48 @@ void BM_CurveEditorDrag(benchmark::State& state)
     state.counters["entries"] = static_cast<double>(history.size());
 }
 BENCHMARK(BM_CurveEditorDrag)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// What a drag move adds to the repaint: the moved curves' runtime forms built again (10
+// curves x 10,000 keys, all changed), into the buffers of the forms they replace.
+// Alternates between the document and a dragged copy so that every update rebuilds all 10.
+void BM_CurveFormsBuild(benchmark::State& state)
+{
+    const Fixture f(10'000);
+    const KeyDrag drag(f.doc, f.channels, everyTenthKey(f));
+    const Document moved = drag.apply(dragOffset(QPointF(3, -2), f.view, false, {}, 0, 0), nullptr);
+    CurveForms forms;
+    bool odd = false;
+    for (auto _ : state) {
+        forms.update(odd ? moved : f.doc, f.channels, f.shown);
+        odd = !odd;
+    }
+    state.counters["builds"] = static_cast<double>(forms.builds());
+}
+BENCHMARK(BM_CurveFormsBuild)->Unit(benchmark::kMillisecond);
+
+// The alternative not taken (model/playback_curve.h): each curve as a one-track
+// PlaybackClip, as export's deviation sampling plays a track.
+void BM_CurveFormsAsPlaybackClips(benchmark::State& state)
+{
+    const Fixture f(10'000);
+    Scene scene;
+    Node node;
+    node.id = 1;
+    scene.nodes.push_back(node);
+    const Track& weights = *clipAt(f.doc, 0).tracks[0];
+    for (auto _ : state) {
+        for (const auto& curve : weights.curves) {
+            Clip clip;
+            Track property = makeTrack(1, TrackKind::Property);
+            property.property = ".p";
+            property.curves[0] = curve;
+            clip.tracks.push_back(property);
+            const PlaybackClip playback(scene, clip);
+            benchmark::DoNotOptimize(playback.valueCount());
+        }
+    }
+}
+BENCHMARK(BM_CurveFormsAsPlaybackClips)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace kinema::bench
