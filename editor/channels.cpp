@@ -175,11 +175,6 @@ ChannelKeys::ChannelKeys(const Document& doc, const Channel& channel)
     }
 }
 
-double ChannelKeys::value(std::size_t i) const
-{
-    return scalar_ ? (*scalar_)[i].value : component(quat_->keys[i].value, component_);
-}
-
 double ChannelKeys::evaluate(double t) const
 {
     if (sampled_) return sampled_->at(t);

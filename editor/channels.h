@@ -74,7 +74,12 @@ public:
     ChannelKeys(const Document& doc, const Channel& channel);
     std::size_t size() const { return scalar_ ? scalar_->size() : quat_->keys.size(); }
     double time(std::size_t i) const { return scalar_ ? (*scalar_)[i].time : quat_->keys[i].time; }
-    double value(std::size_t i) const;
+    double value(std::size_t i) const
+    {
+        if (scalar_) return (*scalar_)[i].value;
+        const Quat& q = quat_->keys[i].value;
+        return component_ == 0 ? q.x : component_ == 1 ? q.y : component_ == 2 ? q.z : q.w;
+    }
     const Key* key(std::size_t i) const { return scalar_ ? &(*scalar_)[i] : nullptr; }
     // The model's evaluation (Curve::evaluate, or the quaternion curve's component).
     double evaluate(double t) const;

@@ -253,8 +253,9 @@ void curvePoints(const CurveScene& s, const Channel& ch, const PlaybackCurve* fo
         const std::size_t first = k;
         double lo = keys.value(k), hi = lo;
         for (; k < keys.size() && keys.time(k) < tB; ++k) {
-            lo = std::min(lo, keys.value(k));
-            hi = std::max(hi, keys.value(k));
+            const double value = keys.value(k);
+            lo = std::min(lo, value);
+            hi = std::max(hi, value);
         }
         if (k - first == 1) {
             // A jump (constant segment) happens at the key: show it there.

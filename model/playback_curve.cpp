@@ -1,8 +1,9 @@
-// One curve in the runtime's form (model/playback_curve.h). The segment coefficients, the
-// centred slerp and the lookup table are model/playback_build.cpp's; the series for sin
-// and cos is model/playback_sample.cpp's with more terms (below).
+// One curve in the runtime's form (model/playback_curve.h). The segment coefficients and
+// the centred slerp are model/playback_build.cpp's; the series for sin and cos is
+// model/playback_sample.cpp's with more terms (below).
 #include "model/playback_curve.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -108,23 +109,27 @@ void PlaybackCurve::assign(const Curve& curve, double fallback)
     fallback_ = fallback;
     times_.resize(n);
     records_.resize(n > 1 ? kScalarRecord * (n - 1) : 0);
-    if (n == 0) return finishLookup();
+    if (n == 0) return;
     first_ = keys.front().value;
     last_ = keys.back().value;
-    for (std::size_t k = 0; k < n; ++k) times_[k] = keys[k].time;
+    const Key* key = keys.data();
+    double* times = times_.data();
+    for (std::size_t k = 0; k < n; ++k) times[k] = key[k].time;
+    // One pass, without a branch per key (a drag move rebuilds 100,000 keys' records):
+    // every segment's cubic and linear terms are computed, and the interpolation picks.
     double* r = records_.data();
     for (std::size_t k = 0; k + 1 < n; ++k, r += kScalarRecord) {
-        const Key& a = keys[k];
-        const Key& b = keys[k + 1];
+        const Key& a = key[k];
+        const Key& b = key[k + 1];
         const double td = b.time - a.time;
+        const double m0 = a.outSlope * td, m1 = b.inSlope * td;
+        const bool cubic = a.interpolation == Interpolation::Cubic, linear = a.interpolation == Interpolation::Linear;
         r[0] = 1 / td;
-        switch (a.interpolation) {
-        case Interpolation::Constant: r[1] = a.value, r[2] = r[3] = r[4] = 0; break;
-        case Interpolation::Linear: r[1] = a.value, r[2] = b.value - a.value, r[3] = r[4] = 0; break;
-        case Interpolation::Cubic: hermiteCoefficients(a.value, a.outSlope, b.value, b.inSlope, td, r + 1); break;
-        }
+        r[1] = a.value;
+        r[2] = cubic ? m0 : linear ? b.value - a.value : 0.0;
+        r[3] = cubic ? 3 * (b.value - a.value) - 2 * m0 - m1 : 0.0;
+        r[4] = cubic ? 2 * (a.value - b.value) + m0 + m1 : 0.0;
     }
-    finishLookup();
 }
 
 void PlaybackCurve::assign(const QuatCurve& curve, int c, const Quat& fallback)
@@ -141,7 +146,7 @@ void PlaybackCurve::assign(const QuatCurve& curve, int c, const Quat& fallback)
     const std::size_t size = mode_ == Mode::QuatSlerp ? kSlerpRecord : mode_ == Mode::QuatCubic ? kCubicRecord : kScalarRecord;
     times_.resize(n);
     records_.resize(n > 1 ? size * (n - 1) : 0);
-    if (n == 0) return finishLookup();
+    if (n == 0) return;
     // The end keys as stored, not renormalised (three.js holds them so).
     first_ = component(keys.front().value, component_);
     last_ = component(keys.back().value, component_);
@@ -166,59 +171,35 @@ void PlaybackCurve::assign(const QuatCurve& curve, int c, const Quat& fallback)
             }
         }
     }
-    finishLookup();
 }
 
-// One entry per key interval: the segment holding the entry's start time (the runtime's
-// table, model/playback_build.cpp finishLookup).
-void PlaybackCurve::finishLookup()
-{
-    const std::size_t n = times_.size();
-    lookup_.clear();
-    lookupScale_ = 0;
-    if (n < 2) return;
-    const double* t = times_.data();
-    const std::size_t entries = n - 1;
-    const double span = t[n - 1] - t[0];
-    const double scale = static_cast<double>(entries) / span;
-    lookupScale_ = span > 0 && std::isfinite(scale) ? scale : 0.0;
-    std::size_t k = 0;
-    for (std::size_t e = 0; e < entries; ++e) {
-        if (lookupScale_ > 0) {
-            const double start = t[0] + static_cast<double>(e) / lookupScale_;
-            while (k + 2 < n && t[k + 1] <= start) ++k;
-        }
-        lookup_.push_back(static_cast<std::uint32_t>(k));
-    }
-}
-
-// The segment k with t_k <= t < t_k+1; requires t_0 <= t < t_n-1. Playing forward steps
-// from the cursor's segment; more than a few keys ahead, or behind it, goes through the
-// table, then steps to the segment (a wrong table entry, at worst, costs steps).
+// The segment k with t_k <= t < t_k+1; requires t_0 <= t < t_n-1. From the cursor's
+// segment, forward or backward, by galloping: steps of 1, 2, 4, ... until t is passed,
+// then a binary search in the last step. A column of the curve editor a few keys on costs
+// a comparison or two; a jump across n keys, 2 log2 n.
 std::size_t PlaybackCurve::seek(double t, PlaybackCurveCursor& cursor) const
 {
-    constexpr int kSteps = 4;
     const double* times = times_.data();
-    const std::size_t segments = times_.size() - 1;
-    std::size_t k = 0;
-    bool found = false;
-    if (cursor.built == built_ && cursor.segment < segments && t >= times[cursor.segment]) {
-        k = cursor.segment;
-        for (int step = 0; step <= kSteps; ++step, ++k)
-            if (t < times[k + 1]) {
-                found = true;
-                break;
-            }
+    const std::size_t last = times_.size() - 1;
+    const std::size_t k = cursor.built == built_ && cursor.segment < last ? cursor.segment : 0;
+    std::size_t lo = k, hi = k + 1;  // becomes t_lo <= t < t_hi
+    if (t >= times[k]) {
+        for (std::size_t step = 1; t >= times[hi]; step *= 2) {  // t < t_last ends it
+            lo = hi;
+            hi = last - lo > step ? lo + step : last;
+        }
+    } else {
+        hi = k;
+        for (std::size_t step = 1;; step *= 2) {  // t_0 <= t ends it
+            lo = hi > step ? hi - step : 0;
+            if (times[lo] <= t) break;
+            hi = lo;
+        }
     }
-    if (!found) {
-        const double f = (t - times[0]) * lookupScale_;
-        k = lookup_[f < static_cast<double>(segments) ? static_cast<std::size_t>(f) : segments - 1];
-        while (t >= times[k + 1]) ++k;
-        while (t < times[k]) --k;
-    }
+    const std::size_t found = static_cast<std::size_t>(std::upper_bound(times + lo + 1, times + hi, t) - times) - 1;
     cursor.built = built_;
-    cursor.segment = k;
-    return k;
+    cursor.segment = found;
+    return found;
 }
 
 double PlaybackCurve::sample(double t, PlaybackCurveCursor& cursor) const

@@ -21,9 +21,11 @@
 // the keys into buffers that a rebuild reuses.
 //
 // The caller owns the cursor (PlaybackCurveCursor), as a PlaybackContext: the form is
-// immutable once built and one form can be sampled with any number of cursors. Forward
-// reading steps the cursor key by key; a jump backward or past a few keys reseeks through
-// a table of one entry per key interval (constant time for evenly spaced keys).
+// immutable once built and one form can be sampled with any number of cursors. The
+// cursor gallops from its segment (steps of 1, 2, 4, ... then a binary search), so the
+// next pixel column a few keys on costs a comparison or two and any jump O(log n). The
+// runtime's table of one entry per key interval is left out: building it was a third of
+// the build, which a drag move pays for every moved curve.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -63,7 +65,6 @@ public:
 private:
     enum class Mode : unsigned char { Scalar, QuatSlerp, QuatCubic };  // STEP quaternions are Scalar
     std::size_t seek(double t, PlaybackCurveCursor& cursor) const;
-    void finishLookup();
 
     std::uint64_t built_ = 0;  // unique per build, so a cursor never trusts a stale segment
     Mode mode_ = Mode::Scalar;
@@ -71,9 +72,7 @@ private:
     double fallback_ = 0;
     double first_ = 0, last_ = 0;      // the holds before the first key and from the last
     std::vector<double> times_;
-    std::vector<double> records_;      // per segment, kRecord[mode_] values
-    std::vector<std::uint32_t> lookup_;  // per key interval: the segment its start is in
-    double lookupScale_ = 0;           // lookup entries per second
+    std::vector<double> records_;      // per segment: 1 / (t_k+1 - t_k), then the mode's payload
 };
 
 }  // namespace kinema

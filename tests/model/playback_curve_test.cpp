@@ -250,8 +250,8 @@ TEST(PlaybackCurve, RandomQuaternionCurvesEqualEvaluate)
 
 TEST(PlaybackCurve, UnevenAndExtremeKeyTimes)
 {
-    // Keys crowded at one end (the lookup table's entries then point far from t), and a
-    // span that overflows (no table at all: the cursor walks).
+    // Keys crowded at one end (long gallops between far times), and a span that
+    // overflows double.
     Curve crowded;
     for (int k = 0; k < 60; ++k) crowded.keys.push_back(key(std::pow(1.3, k) - 1, std::sin(k), Interpolation::Linear));
     expectSameAsEvaluate(crowded, 0, "crowded keys");
