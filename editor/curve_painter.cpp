@@ -17,6 +17,7 @@ const QColor kBackground(40, 40, 40), kClipRange(52, 52, 52), kGrid(62, 62, 62),
     kKey(225, 225, 225), kSelected(255, 160, 40), kHandleLine(200, 200, 200), kPlayhead(80, 150, 255),
     kRuler(30, 30, 30);
 
+// One polyline per curve (curvePoints: from the curve's runtime form, one point per column).
 void paintCurve(QPainter& p, const CurveScene& s, const Channel& ch, const PlaybackCurve* form, int width,
                 std::vector<QPointF>& points)
 {
