@@ -16,7 +16,7 @@
 //
 // Why not a one-track PlaybackClip: the curve editor rebuilds the form of every curve a
 // drag changes, on every mouse move, and PlaybackClip's builder (groups, a stream sorted
-// by time, fresh buffers) costs about 7.5 ms per 10,000-key curve on the project machine
+// by time, fresh buffers) costs about 5 ms per 10,000-key curve on the project machine
 // (docs/PERFORMANCE.md "Curve drawing through the runtime"). This builder is one pass over
 // the keys into buffers that a rebuild reuses.
 //
