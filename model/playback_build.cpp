@@ -10,12 +10,15 @@
 #include <unordered_map>
 
 #include "model/detail/playback_data.h"
+#include "model/detail/playback_segments.h"
 #include "model/playback.h"
 
 namespace kinema {
 
 namespace {
 
+using detail::centredSlerp;
+using detail::hermiteCoefficients;
 using detail::PlaybackChannel;
 using detail::PlaybackData;
 using detail::PlaybackGroup;
@@ -45,9 +48,9 @@ void appendSegment(const std::vector<Key>& keys, std::size_t k, std::vector<doub
     case Interpolation::Constant: out.insert(out.end(), {a.value, 0.0, 0.0, 0.0}); return;
     case Interpolation::Linear: out.insert(out.end(), {a.value, b.value - a.value, 0.0, 0.0}); return;
     case Interpolation::Cubic: {
-        const double td = b.time - a.time;
-        const double m0 = a.outSlope * td, m1 = b.inSlope * td;
-        out.insert(out.end(), {a.value, m0, 3 * (b.value - a.value) - 2 * m0 - m1, 2 * (a.value - b.value) + m0 + m1});
+        double r[4];
+        hermiteCoefficients(a.value, a.outSlope, b.value, b.inSlope, b.time - a.time, r);
+        out.insert(out.end(), r, r + 4);
         return;
     }
     }
@@ -55,8 +58,9 @@ void appendSegment(const std::vector<Key>& keys, std::size_t k, std::vector<doub
 
 void appendHermite(double v0, double outTangent, double v1, double inTangent, double td, std::vector<double>& out)
 {
-    const double m0 = outTangent * td, m1 = inTangent * td;
-    out.insert(out.end(), {v0, m0, 3 * (v1 - v0) - 2 * m0 - m1, 2 * (v0 - v1) + m0 + m1});
+    double r[4];
+    hermiteCoefficients(v0, outTangent, v1, inTangent, td, r);
+    out.insert(out.end(), r, r + 4);
 }
 
 void appendQuat(const Quat& q, std::vector<double>& out) { out.insert(out.end(), {q.x, q.y, q.z, q.w}); }
@@ -71,39 +75,13 @@ void appendSlerpHold(const Quat& q, std::vector<double>& out)
     out.insert(out.end(), {0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
 }
 
-// three.js slerpFlat(a, b, s): the shortest way; lerp and normalise at a dot of 0.9995.
+// three.js slerpFlat(a, b, s), centred (model/detail/playback_segments.h).
 void appendSlerpSegment(double t0, double t1, const Quat& a, const Quat& b, std::vector<double>& out)
 {
+    double r[10];
+    centredSlerp(a, b, r);
     out.insert(out.end(), {t0, 1 / (t1 - t0)});
-    if (a == b) {  // a hold, but with the segment's times: its group may take s from it
-        appendQuat(a, out);
-        out.insert(out.end(), {0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
-        return;
-    }
-    appendQuat(a, out);
-    Quat q1 = b;
-    double cosine = dot(a, q1);
-    if (cosine < 0) {
-        q1 = -q1;
-        cosine = -cosine;
-    }
-    if (cosine < 0.9995) {
-        // slerp(s) = a cos(s theta) + c sin(s theta), c the unit direction from a towards
-        // q1; centred on s = 1/2 (model/detail/playback_data.h): m = slerp(1/2) and n = its
-        // derivative direction, so slerp(s) = m cos y + n sin y with y = (s - 1/2) theta.
-        const double theta = std::acos(cosine);
-        const Quat c = (q1 + a * -cosine) * (1 / std::sin(theta));
-        const double ch = std::cos(theta / 2), sh = std::sin(theta / 2);
-        const Quat m = a * ch + c * sh;
-        const Quat n = c * ch + a * -sh;
-        out.resize(out.size() - 4);  // a, written above, is replaced by m
-        appendQuat(m, out);
-        appendQuat(n, out);
-        out.insert(out.end(), {theta, 0.0});
-        return;
-    }
-    appendQuat(q1 + -a, out);
-    out.insert(out.end(), {0.0, 1.0});
+    out.insert(out.end(), r, r + 10);
 }
 
 class Builder {

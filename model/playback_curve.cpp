@@ -1,15 +1,20 @@
 // One curve in the runtime's form (model/playback_curve.h). The segment coefficients and
-// the centred slerp are model/playback_build.cpp's; the series for sin and cos is
-// model/playback_sample.cpp's with more terms (below).
+// the centred slerp are the clip builder's (model/detail/playback_segments.h); the series
+// for sin and cos is model/playback_sample.cpp's with more terms (below).
 #include "model/playback_curve.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 
+#include "model/detail/playback_segments.h"
+
 namespace kinema {
 
 namespace {
+
+using detail::centredSlerp;
+using detail::hermiteCoefficients;
 
 // Values per segment record: 1 / (t_k+1 - t_k), then the mode's payload.
 //   Scalar (and STEP quaternions): c0 c1 c2 c3 of the cubic in s.
@@ -24,58 +29,6 @@ std::uint64_t nextBuild()
 }
 
 double component(const Quat& q, int c) { return c == 0 ? q.x : c == 1 ? q.y : c == 2 ? q.z : q.w; }
-
-// glTF 2.0 Appendix C's Hermite expanded in s (the tangents scale by t_d), into r[0..3].
-void hermiteCoefficients(double v0, double outSlope, double v1, double inSlope, double td, double* r)
-{
-    const double m0 = outSlope * td, m1 = inSlope * td;
-    r[0] = v0;
-    r[1] = m0;
-    r[2] = 3 * (v1 - v0) - 2 * m0 - m1;
-    r[3] = 2 * (v0 - v1) + m0 + m1;
-}
-
-void put(const Quat& q, double* r)
-{
-    r[0] = q.x;
-    r[1] = q.y;
-    r[2] = q.z;
-    r[3] = q.w;
-}
-
-// three.js slerpFlat(a, b, s) centred on s = 1/2, as the runtime's builder keeps it:
-// slerp(s) = m cos y + n sin y with y = (s - 1/2) theta, m the slerp at 1/2 and n its
-// unit direction of travel; at a dot of 0.9995 or more, slerpFlat's lerp-and-normalise
-// (m = a, n = b - a, lerp 1). Writes m, n, theta, lerp into r[0..9].
-void centredSlerp(const Quat& a, const Quat& b, double* r)
-{
-    if (a == b) {  // slerpFlat returns a
-        put(a, r);
-        put({0, 0, 0, 0}, r + 4);
-        r[8] = r[9] = 0;
-        return;
-    }
-    Quat q1 = b;
-    double cosine = dot(a, q1);
-    if (cosine < 0) {
-        q1 = -q1;
-        cosine = -cosine;
-    }
-    if (cosine < 0.9995) {
-        const double theta = std::acos(cosine);
-        const Quat c = (q1 + a * -cosine) * (1 / std::sin(theta));
-        const double ch = std::cos(theta / 2), sh = std::sin(theta / 2);
-        put(a * ch + c * sh, r);
-        put(c * ch + a * -sh, r + 4);
-        r[8] = theta;
-        r[9] = 0;
-        return;
-    }
-    put(a, r);
-    put(q1 + -a, r + 4);
-    r[8] = 0;
-    r[9] = 1;
-}
 
 // (sin y, cos y) for |y| <= pi/4 by their Taylor series to y^17 and y^16: the runtime's
 // series (model/playback_sample.cpp sinCos, to y^11 and y^10, errors up to 1.1e-10) with
