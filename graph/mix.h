@@ -7,10 +7,12 @@
 // - result: if W < 1, accu = mix(accu, rest, 1 - W); then additive contributions, which
 //   start from identity and gather add = add + w * v (numbers) or
 //   add = slerpFlat(add, add * v, w) (quaternions), are applied as accu + add or accu * add.
+// slerpFlat here is mixSlerp (graph/mix_slerp.h): three.js's formula and branches with
+// its own acos and sines, within 1e-15 of libm's.
 #include <glm/vec3.hpp>
 
+#include "graph/mix_slerp.h"
 #include "model/quat.h"
-#include "model/rotation.h"
 
 namespace kinema {
 
@@ -90,7 +92,7 @@ inline void accumulate(MixedQuat& m, const Quat& q, double w)
         return;
     }
     m.weight += w;
-    m.accu = slerpFlat(m.accu, q, w / m.weight);
+    m.accu = mixSlerp(m.accu, q, w / m.weight);
 }
 
 inline void accumulateAdditive(MixedVec3& m, const glm::dvec3& v, double w)
@@ -105,7 +107,7 @@ inline void accumulateAdditive(MixedQuat& m, const Quat& q, double w)
 {
     if (w == 0) return;
     if (m.additiveWeight == 0) m.add = Quat{};
-    m.add = slerpFlat(m.add, multiply(m.add, q), w);
+    m.add = mixSlerp(m.add, multiply(m.add, q), w);
     m.additiveWeight += w;
 }
 
@@ -120,8 +122,8 @@ inline glm::dvec3 result(const MixedVec3& m, const glm::dvec3& rest)
 inline Quat result(const MixedQuat& m, const Quat& rest)
 {
     Quat r = m.weight == 0 ? rest : m.accu;
-    if (m.weight > 0 && m.weight < 1) r = slerpFlat(r, rest, 1 - m.weight);
-    if (m.additiveWeight > 0) r = slerpFlat(r, multiply(r, m.add), 1);
+    if (m.weight > 0 && m.weight < 1) r = mixSlerp(r, rest, 1 - m.weight);
+    if (m.additiveWeight > 0) r = mixSlerp(r, multiply(r, m.add), 1);
     return r;
 }
 

@@ -1,7 +1,8 @@
 // kinema::slerpFlat against three.js r187's Quaternion.slerpFlat on Float64Array buffers,
 // over all its paths: different quaternions on the slerp branch, shortest path through a
 // negative dot, the lerp-and-normalise branch (dot >= 0.9995), identical inputs (returned
-// unchanged), and the end points t = 0 and t = 1.
+// unchanged), and the end points t = 0 and t = 1; and the mixer's own slerp (graph/mix_slerp.h)
+// on the same paths.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "graph/mix_slerp.h"
 #include "model/rotation.h"
 #include "tests/conformance/diff_tracker.h"
 #include "tests/conformance/json_io.h"
@@ -76,6 +78,28 @@ std::vector<SlerpCase> slerpCases()
     return cases;
 }
 
+// Compares slerp(a, b, t) with three.js's Quaternion.slerpFlat on every case.
+void expectThreeJs(const char* what, const std::vector<SlerpCase>& cases, Quat (*slerp)(const Quat&, const Quat&, double))
+{
+    json request = {{"slerpFlat", json::array()}};
+    for (const SlerpCase& c : cases)
+        request["slerpFlat"].push_back({{"a", toJson(c.a)}, {"b", toJson(c.b)}, {"t", c.t}});
+    const json answers = runThree("three_math.mjs", request).at("slerpFlat");
+    ASSERT_EQ(answers.size(), cases.size());
+
+    DiffTracker diff(what, kTolerance);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const SlerpCase& c = cases[i];
+        const Quat q = slerp(c.a, c.b, c.t);
+        const double mine[4] = {q.x, q.y, q.z, q.w};
+        for (int k = 0; k < 4; ++k)
+            diff.add(mine[k], answers[i][k].get<double>(), [&] {
+                return "a " + text(c.a) + " b " + text(c.b) + " t " + text(c.t) + " component " + std::to_string(k);
+            });
+    }
+    EXPECT_TRUE(diff.verdict());
+}
+
 TEST(SlerpConformance, SlerpFlatMatchesQuaternionSlerpFlat)
 {
     const std::vector<SlerpCase> cases = slerpCases();
@@ -92,23 +116,31 @@ TEST(SlerpConformance, SlerpFlatMatchesQuaternionSlerpFlat)
     EXPECT_GE(identical, 100);  // plus float32-rounded near-parallel pairs that became equal
     EXPECT_EQ(ends, 300);
 
-    json request = {{"slerpFlat", json::array()}};
-    for (const SlerpCase& c : cases)
-        request["slerpFlat"].push_back({{"a", toJson(c.a)}, {"b", toJson(c.b)}, {"t", c.t}});
-    const json answers = runThree("three_math.mjs", request).at("slerpFlat");
-    ASSERT_EQ(answers.size(), cases.size());
+    expectThreeJs("slerpFlat vs Quaternion.slerpFlat", cases, slerpFlat);
+}
 
-    DiffTracker diff("slerpFlat vs Quaternion.slerpFlat", kTolerance);
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        const SlerpCase& c = cases[i];
-        const Quat q = slerpFlat(c.a, c.b, c.t);
-        const double mine[4] = {q.x, q.y, q.z, q.w};
-        for (int k = 0; k < 4; ++k)
-            diff.add(mine[k], answers[i][k].get<double>(), [&] {
-                return "a " + text(c.a) + " b " + text(c.b) + " t " + text(c.t) + " component " + std::to_string(k);
-            });
+// The mixer's slerp (graph/mix_slerp.h: three.js's branches, its own acos and sines) on
+// the same cases plus a sweep of the slerp branch: quaternion dots from 0 (half a turn)
+// to just below 0.9995, either sign, t over (0, 1) with values near both ends.
+TEST(SlerpConformance, MixSlerpMatchesQuaternionSlerpFlat)
+{
+    std::vector<SlerpCase> cases = slerpCases();
+    Rng rng(0x6b696e656d61'11);
+    std::vector<double> dots = {0.0, 1e-300, 1e-17, 1e-9, 0.9995 - 1e-9, 0.9995 - 1e-6};
+    for (int i = 0; i < 150; ++i) dots.push_back(uniform(rng, 0, 0.9995));
+    for (int i = 0; i < 50; ++i) dots.push_back(std::cos(kPi / 2 * uniform(rng, 0, 1)));
+    const std::vector<double> ts = {1e-15, 1e-9, 1e-4, 0.1, 0.25, 0.5, 0.7, 0.9, 1 - 1e-9, 1 - 1e-15};
+    for (const double c : dots) {
+        if (!(c < kLerpThreshold - 1e-12)) continue;
+        const Quat a = randomUnitQuat(rng);
+        Quat p = randomUnitQuat(rng);
+        p = normalize(p + a * -dot(p, a));
+        const Quat b = a * c + p * std::sqrt((1 - c) * (1 + c));
+        for (const double t : ts) cases.push_back({a, coin(rng) ? -b : b, t});
+        cases.push_back({a, b, uniform(rng, 0, 1)});
     }
-    EXPECT_TRUE(diff.verdict());
+    ASSERT_GE(cases.size(), 3000u);
+    expectThreeJs("mixSlerp vs Quaternion.slerpFlat", cases, mixSlerp);
 }
 
 }  // namespace
