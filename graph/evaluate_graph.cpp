@@ -75,7 +75,8 @@ double integrateRate(double lo, double hi, double base, double w0, double w1, do
 
 double playDuration(const Clip& clip) { return std::max(clip.duration, lastKeyTime(clip)); }
 
-GraphEvaluator::GraphEvaluator(const Document& doc, const BlendGraph& graph) : doc_(doc), graph_(graph)
+GraphEvaluator::GraphEvaluator(const Document& doc, const BlendGraph& graph, GraphEvaluatorOptions options)
+    : doc_(doc), graph_(graph)
 {
     requireValidGraph(graph_, doc_);
     rest_ = restPose(*doc_.scene);
@@ -90,6 +91,7 @@ GraphEvaluator::GraphEvaluator(const Document& doc, const BlendGraph& graph) : d
         for (const MixOp& op : p.ops) on[op.node] = 1;
     for (std::size_t i = 0; i < on.size(); ++i)
         if (on[i]) touched_.push_back(static_cast<std::uint32_t>(i));
+    fused_ = options.fuse && pathsAligned();
 }
 
 std::size_t GraphEvaluator::follow(GraphPath& path, std::size_t node, int port) const
@@ -196,6 +198,11 @@ void GraphEvaluator::buildPaths(std::size_t node, GraphPath context)
             op.track = static_cast<std::uint32_t>(k);
             p.ops.push_back(op);
         }
+        // Grouped by kind, so that mixing runs one loop per kind without a switch; each
+        // op has its own property, so the order between kinds changes no sum.
+        std::stable_sort(p.ops.begin(), p.ops.end(), [](const MixOp& a, const MixOp& b) { return a.kind < b.kind; });
+        for (const MixOp& op : p.ops)
+            for (int k = op.kind; k < 5; ++k) ++p.kindEnd[k];
         paths_.push_back(std::move(p));
     }
 }
@@ -300,6 +307,7 @@ void GraphEvaluator::evaluate(double t, GraphScratch& s, Pose& out) const
         s.playback.clear();
         s.playback.resize(paths_.size());
     }
+    if (fused_) return evaluateFused(t, s, out);
     // Only the nodes some path mixes are read, so only they are reset: a scratch used by
     // another evaluator before may hold stale sums elsewhere, which nothing reads.
     for (const std::uint32_t i : touched_) {
@@ -321,6 +329,65 @@ void GraphEvaluator::evaluate(double t, GraphScratch& s, Pose& out) const
             mix(p, values, w, s);
     }
 
+    copyRest(out);
+    // Rotations two nodes at a time (graph/mix.h's result2); a node nothing mixed keeps
+    // its rest rotation, which is what result gives it.
+    const std::size_t touched = touched_.size();
+    for (std::size_t k = 0; k + 1 < touched; k += 2) {
+        const std::uint32_t i = touched_[k], j = touched_[k + 1];
+        NodePose &a = out.nodes[i], &b = out.nodes[j];
+        result2(s.rotation[i], a.rotation, s.rotation[j], b.rotation, a.rotation, b.rotation);
+    }
+    if (touched % 2 == 1) {
+        const std::uint32_t i = touched_[touched - 1];
+        out.nodes[i].rotation = result(s.rotation[i], out.nodes[i].rotation);
+    }
+    for (const std::uint32_t i : touched_) {
+        NodePose& pose = out.nodes[i];
+        if (s.translation[i].weight > 0 || s.translation[i].additiveWeight > 0) pose.translation = result(s.translation[i], pose.translation);
+        if (s.scale[i].weight > 0 || s.scale[i].additiveWeight > 0) pose.scale = result(s.scale[i], pose.scale);
+        const auto& ws = s.weights[i];
+        if (pose.weights.size() < ws.size()) pose.weights.resize(ws.size(), 0.0);
+        for (std::size_t j = 0; j < ws.size(); ++j) pose.weights[j] = result(ws[j], pose.weights[j]);
+        for (const auto& [path, m] : s.properties[i]) pose.properties.emplace_back(path, result(m, 0.0));
+    }
+}
+
+namespace {
+// The ops of one kind of a path.
+struct OpRange {
+    const MixOp* first;
+    const MixOp* last;
+    const MixOp* begin() const { return first; }
+    const MixOp* end() const { return last; }
+};
+OpRange opsOf(const GraphPath& p, MixOp::Kind k)
+{
+    const MixOp* ops = p.ops.data();
+    return {ops + (k == 0 ? 0 : p.kindEnd[k - 1]), ops + p.kindEnd[k]};
+}
+
+// Rotation ops two at a time (graph/mix.h's pairs), one by one where two in a row are the
+// same node's (a clip with two rotation tracks on a node) and for an odd last one.
+template <class Pair, class One>
+void forRotationPairs(OpRange ops, Pair pair, One one)
+{
+    const MixOp* op = ops.first;
+    for (; ops.last - op >= 2; op += 2) {
+        if (op[0].node == op[1].node) {
+            one(op[0]);
+            one(op[1]);
+        } else {
+            pair(op[0], op[1]);
+        }
+    }
+    if (op != ops.last) one(*op);
+}
+}  // namespace
+
+void GraphEvaluator::copyRest(Pose& out) const
+{
+    const std::size_t n = rest_.nodes.size();
     if (out.nodes.size() != n) out = rest_;
     for (std::size_t i = 0; i < n; ++i) {
         // Untouched nodes are the rest pose: copy their TRS (cheap) and their weights and
@@ -333,54 +400,42 @@ void GraphEvaluator::evaluate(double t, GraphScratch& s, Pose& out) const
         if (pose.weights != rest.weights) pose.weights = rest.weights;
         if (!pose.properties.empty() || !rest.properties.empty()) pose.properties = rest.properties;
     }
-    for (const std::uint32_t i : touched_) {
-        NodePose& pose = out.nodes[i];
-        if (s.translation[i].weight > 0 || s.translation[i].additiveWeight > 0) pose.translation = result(s.translation[i], pose.translation);
-        if (s.scale[i].weight > 0 || s.scale[i].additiveWeight > 0) pose.scale = result(s.scale[i], pose.scale);
-        if (s.rotation[i].weight > 0 || s.rotation[i].additiveWeight > 0) pose.rotation = result(s.rotation[i], pose.rotation);
-        const auto& ws = s.weights[i];
-        if (pose.weights.size() < ws.size()) pose.weights.resize(ws.size(), 0.0);
-        for (std::size_t j = 0; j < ws.size(); ++j) pose.weights[j] = result(ws[j], pose.weights[j]);
-        for (const auto& [path, m] : s.properties[i]) pose.properties.emplace_back(path, result(m, 0.0));
-    }
 }
 
 void GraphEvaluator::mix(const GraphPath& p, const double* values, double w, GraphScratch& s) const
 {
-    for (const MixOp& op : p.ops) {
+    for (const MixOp& op : opsOf(p, MixOp::Translation)) accumulate(s.translation[op.node], vec3At(values + op.offset), w);
+    for (const MixOp& op : opsOf(p, MixOp::Scale)) accumulate(s.scale[op.node], vec3At(values + op.offset), w);
+    forRotationPairs(opsOf(p, MixOp::Rotation), [&](const MixOp& a, const MixOp& b) {
+        accumulate2(s.rotation[a.node], quatAt(values + a.offset), s.rotation[b.node], quatAt(values + b.offset), w);
+    }, [&](const MixOp& a) { accumulate(s.rotation[a.node], quatAt(values + a.offset), w); });
+    for (const MixOp& op : opsOf(p, MixOp::Weights)) {
         const double* x = values + op.offset;
-        switch (op.kind) {
-        case MixOp::Translation: accumulate(s.translation[op.node], vec3At(x), w); break;
-        case MixOp::Scale: accumulate(s.scale[op.node], vec3At(x), w); break;
-        case MixOp::Rotation: accumulate(s.rotation[op.node], quatAt(x), w); break;
-        case MixOp::Weights: {
-            auto& ws = s.weights[op.node];
-            if (ws.size() < op.size) ws.resize(op.size);
-            for (std::size_t j = 0; j < op.size; ++j) accumulate(ws[j], x[j], w);
-            break;
-        }
-        case MixOp::Property: accumulate(propertySlot(s, op, p), x[0], w); break;
-        }
+        auto& ws = s.weights[op.node];
+        if (ws.size() < op.size) ws.resize(op.size);
+        for (std::size_t j = 0; j < op.size; ++j) accumulate(ws[j], x[j], w);
     }
+    for (const MixOp& op : opsOf(p, MixOp::Property)) accumulate(propertySlot(s, op, p), values[op.offset], w);
 }
 
 void GraphEvaluator::mixAdditive(const GraphPath& p, const double* values, double w, GraphScratch& s) const
 {
-    for (const MixOp& op : p.ops) {
+    for (const MixOp& op : opsOf(p, MixOp::Translation))
+        accumulateAdditive(s.translation[op.node], vec3At(values + op.offset) - p.refVec[op.track], w);
+    for (const MixOp& op : opsOf(p, MixOp::Scale))
+        accumulateAdditive(s.scale[op.node], vec3At(values + op.offset) - p.refVec[op.track], w);
+    const auto delta = [&](const MixOp& op) { return multiply(p.refQuatInverse[op.track], quatAt(values + op.offset)); };
+    forRotationPairs(opsOf(p, MixOp::Rotation), [&](const MixOp& a, const MixOp& b) {
+        accumulateAdditive2(s.rotation[a.node], delta(a), s.rotation[b.node], delta(b), w);
+    }, [&](const MixOp& a) { accumulateAdditive(s.rotation[a.node], delta(a), w); });
+    for (const MixOp& op : opsOf(p, MixOp::Weights)) {
         const double* x = values + op.offset;
-        switch (op.kind) {
-        case MixOp::Translation: accumulateAdditive(s.translation[op.node], vec3At(x) - p.refVec[op.track], w); break;
-        case MixOp::Scale: accumulateAdditive(s.scale[op.node], vec3At(x) - p.refVec[op.track], w); break;
-        case MixOp::Rotation: accumulateAdditive(s.rotation[op.node], multiply(p.refQuatInverse[op.track], quatAt(x)), w); break;
-        case MixOp::Weights: {
-            auto& ws = s.weights[op.node];
-            if (ws.size() < op.size) ws.resize(op.size);
-            for (std::size_t j = 0; j < op.size; ++j) accumulateAdditive(ws[j], x[j] - p.refScalars[op.track][j], w);
-            break;
-        }
-        case MixOp::Property: accumulateAdditive(propertySlot(s, op, p), x[0] - p.refScalars[op.track][0], w); break;
-        }
+        auto& ws = s.weights[op.node];
+        if (ws.size() < op.size) ws.resize(op.size);
+        for (std::size_t j = 0; j < op.size; ++j) accumulateAdditive(ws[j], x[j] - p.refScalars[op.track][j], w);
     }
+    for (const MixOp& op : opsOf(p, MixOp::Property))
+        accumulateAdditive(propertySlot(s, op, p), values[op.offset] - p.refScalars[op.track][0], w);
 }
 
 MixedScalar& GraphEvaluator::propertySlot(GraphScratch& s, const MixOp& op, const GraphPath& p)

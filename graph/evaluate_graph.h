@@ -29,12 +29,28 @@
 
 namespace kinema {
 
+struct GraphPath;
+
+// One path's part in a frame of the fused evaluation (graph/evaluate_fused.cpp).
+struct FusedStep {
+    const double* values = nullptr;  // the path's sampled clip
+    const GraphPath* path = nullptr;
+    double w = 0;        // the path's weight
+    double t = 0;        // a normal path's w / W once it is added (its mix factor)
+    bool first = false;  // it starts its sum (accumulate's weight == 0 case)
+};
+
 struct GraphScratch {
     std::vector<PlaybackContext> playback;  // one per path: its clip's cursors
     std::vector<MixedVec3> translation, scale;
     std::vector<MixedQuat> rotation;
     std::vector<std::vector<MixedScalar>> weights;
     std::vector<std::vector<std::pair<std::string, MixedScalar>>> properties;
+    // The fused evaluation's paths of the frame, and its sums by op (translations and
+    // scales, then rotations).
+    std::vector<FusedStep> normal, additive;
+    std::vector<glm::dvec3> vecAccu, vecAdd;
+    std::vector<Quat> quatAccu, quatAdd;
 };
 
 // One value a path mixes each frame, resolved when the graph is built: the track's kind,
@@ -76,17 +92,25 @@ struct GraphPath {
     std::vector<glm::dvec3> refVec;           // per track, additive translation/scale reference
     std::vector<Quat> refQuatInverse;         // per track, conj(normalize(reference rotation))
     std::vector<std::vector<double>> refScalars;  // per track, weights/property reference
-    std::vector<MixOp> ops;
+    std::vector<MixOp> ops;             // by kind (in MixOp::Kind's order), then track
+    std::uint32_t kindEnd[5] = {};      // ops of kind k are [kindEnd[k - 1], kindEnd[k])
 };
 
 // A clip's length as three.js plays it from exported glTF: the later of its duration and
 // its last key (io/gltf_export.h adds a held key at the duration).
 double playDuration(const Clip& clip);
 
+struct GraphEvaluatorOptions {
+    // Evaluate graphs whose paths all mix the same TRS properties in one pass over them
+    // (graph/evaluate_fused.cpp), with the same results to the bit; false: always the
+    // general pass over each path (tests compare the two).
+    bool fuse = true;
+};
+
 class GraphEvaluator {
 public:
     // Throws GraphError (graph/validate_graph.h) if the graph is not valid for `doc`.
-    GraphEvaluator(const Document& doc, const BlendGraph& graph);
+    GraphEvaluator(const Document& doc, const BlendGraph& graph, GraphEvaluatorOptions options = {});
 
     Pose evaluate(double t) const;
     void evaluate(double t, GraphScratch& scratch, Pose& out) const;
@@ -102,6 +126,8 @@ public:
     const Document& document() const { return doc_; }
     // Scene indices of the nodes some path animates, ascending.
     std::vector<int> animatedNodes() const;
+    // Whether evaluate uses the fused pass (see GraphEvaluatorOptions).
+    bool fused() const { return fused_; }
     // Where the graph's content ends: the latest end of a Clip node's first play (start +
     // duration / speed) or of a timed crossfade, in graph time. Loops play on after it.
     double naturalDuration() const;
@@ -111,6 +137,12 @@ private:
     // One path's contribution to the frame, by its ops (normal or additive).
     void mix(const GraphPath& p, const double* values, double w, GraphScratch& s) const;
     void mixAdditive(const GraphPath& p, const double* values, double w, GraphScratch& s) const;
+    // Whether every path has the same ops (kind and node, each property once, TRS only).
+    bool pathsAligned() const;
+    // evaluate's pass over the properties when they are aligned, every path's
+    // contribution to a property at once, the per-frame factors computed once.
+    void evaluateFused(double t, GraphScratch& s, Pose& out) const;
+    void copyRest(Pose& out) const;
     static MixedScalar& propertySlot(GraphScratch& s, const MixOp& op, const GraphPath& p);
     // Each clip's runtime form, built once however many paths play it.
     const PlaybackClip& playbackOf(std::size_t clip);
@@ -122,6 +154,7 @@ private:
     Pose rest_;
     std::vector<GraphPath> paths_;
     std::vector<std::uint32_t> touched_;  // scene nodes some path mixes, ascending
+    bool fused_ = false;
     std::map<std::size_t, PlaybackClip> playback_;
 };
 

@@ -106,8 +106,10 @@ inline void accumulateAdditive(MixedVec3& m, const glm::dvec3& v, double w)
 inline void accumulateAdditive(MixedQuat& m, const Quat& q, double w)
 {
     if (w == 0) return;
-    if (m.additiveWeight == 0) m.add = Quat{};
-    m.add = mixSlerp(m.add, multiply(m.add, q), w);
+    if (m.additiveWeight == 0)
+        m.add = mixSlerpFromIdentity(q, w);  // slerp(I, I * q, w)
+    else
+        m.add = mixSlerp(m.add, multiply(m.add, q), w);
     m.additiveWeight += w;
 }
 
@@ -123,8 +125,50 @@ inline Quat result(const MixedQuat& m, const Quat& rest)
 {
     Quat r = m.weight == 0 ? rest : m.accu;
     if (m.weight > 0 && m.weight < 1) r = mixSlerp(r, rest, 1 - m.weight);
-    if (m.additiveWeight > 0) r = mixSlerp(r, multiply(r, m.add), 1);
+    if (m.additiveWeight > 0) r = mixSlerpToEnd(r, multiply(r, m.add));
     return r;
+}
+
+// Two properties at once (mix_slerp.h's pairs, one SlerpWeights2 for both slerps): the
+// same as accumulate, accumulateAdditive and result on each. m0 and m1 are different
+// properties.
+inline void accumulate2(MixedQuat& m0, const Quat& q0, MixedQuat& m1, const Quat& q1, double w)
+{
+    if (w == 0) return;
+    if (m0.weight == 0 || m1.weight == 0) {
+        accumulate(m0, q0, w);
+        accumulate(m1, q1, w);
+        return;
+    }
+    m0.weight += w;
+    m1.weight += w;
+    mixSlerp2(m0.accu, q0, w / m0.weight, m1.accu, q1, w / m1.weight, m0.accu, m1.accu);
+}
+
+inline void accumulateAdditive2(MixedQuat& m0, const Quat& q0, MixedQuat& m1, const Quat& q1, double w)
+{
+    if (w == 0) return;
+    if (m0.additiveWeight != 0 || m1.additiveWeight != 0) {
+        accumulateAdditive(m0, q0, w);
+        accumulateAdditive(m1, q1, w);
+        return;
+    }
+    mixSlerpFromIdentity2(q0, q1, w, m0.add, m1.add);
+    m0.additiveWeight += w;
+    m1.additiveWeight += w;
+}
+
+inline void result2(const MixedQuat& m0, const Quat& rest0, const MixedQuat& m1, const Quat& rest1, Quat& r0, Quat& r1)
+{
+    if (!(m0.weight > 0 && m0.weight < 1 && m1.weight > 0 && m1.weight < 1)) {
+        r0 = result(m0, rest0);
+        r1 = result(m1, rest1);
+        return;
+    }
+    Quat a, b;
+    mixSlerp2(m0.accu, rest0, 1 - m0.weight, m1.accu, rest1, 1 - m1.weight, a, b);
+    r0 = m0.additiveWeight > 0 ? mixSlerpToEnd(a, multiply(a, m0.add)) : a;
+    r1 = m1.additiveWeight > 0 ? mixSlerpToEnd(b, multiply(b, m1.add)) : b;
 }
 
 }  // namespace kinema

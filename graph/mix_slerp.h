@@ -37,42 +37,82 @@ inline MixDouble2 sqrt2(MixDouble2 v)
 #endif
 }
 
+// Each function below works on two independent values side by side (two nodes' slerps,
+// or one slerp in both lanes), so a pair costs the instructions of one.
+
 // atan(v) for 0 <= v <= tan(pi/8) as v + v^3 R(v^2): R is the degree-10 Chebyshev
 // interpolant of (atan(sqrt z) - sqrt z) / z^(3/2) on z in [0, 1.0001 tan^2(pi/8)],
 // fitted in 50-digit arithmetic (mpmath); relative error below 1e-17 before rounding.
-inline double atanSmall(double v)
+// R's even and odd powers are two independent chains: R(z) = E(z^2) + z O(z^2).
+inline MixDouble2 atanSmall(MixDouble2 v)
 {
-    const double z = v * v;
-    double r = -0.019175404711104935;
-    r = r * z + 0.03923044778479309;
-    r = r * z - 0.050854078345894844;
-    r = r * z + 0.05858140904866328;
-    r = r * z - 0.06664510525508936;
-    r = r * z + 0.07692183125376892;
-    r = r * z - 0.0909090457530649;
-    r = r * z + 0.11111111015187018;
-    r = r * z - 0.14285714284665682;
-    r = r * z + 0.19999999999995516;
-    r = r * z - 0.3333333333333333;
-    return v + v * z * r;
+    const MixDouble2 z = v * v, w = z * z;
+    MixDouble2 e = w * -0.019175404711104935 - 0.050854078345894844;
+    MixDouble2 o = w * 0.03923044778479309 + 0.05858140904866328;
+    e = e * w - 0.06664510525508936;
+    o = o * w + 0.07692183125376892;
+    e = e * w - 0.0909090457530649;
+    o = o * w + 0.11111111015187018;
+    e = e * w - 0.14285714284665682;
+    o = o * w + 0.19999999999995516;
+    e = e * w - 0.3333333333333333;
+    return v + v * z * (e + z * o);
 }
 
-// (sin y, cos y) for |y| <= pi/4 by their Taylor series to y^17 and y^16 (remainders
-// below 1e-19 and 3e-18), both in one Horner pass over y^2.
-inline MixDouble2 sinCosQuarter(double y)
+// sin y and cos y for |y| <= pi/4 by their Taylor series to y^17 and y^16 (remainders
+// below 1e-19 and 3e-18), as two chains over y^2.
+struct SinCos2 {
+    MixDouble2 sin, cos;
+};
+inline SinCos2 sinCosQuarter(MixDouble2 y)
 {
-    const double z = y * y;
-    const MixDouble2 zz = {z, z};
-    MixDouble2 r = {1.0 / 355687428096000, 1.0 / 20922789888000};
-    r = r * zz - MixDouble2{1.0 / 1307674368000, 1.0 / 87178291200};
-    r = r * zz + MixDouble2{1.0 / 6227020800, 1.0 / 479001600};
-    r = r * zz - MixDouble2{1.0 / 39916800, 1.0 / 3628800};
-    r = r * zz + MixDouble2{1.0 / 362880, 1.0 / 40320};
-    r = r * zz - MixDouble2{1.0 / 5040, 1.0 / 720};
-    r = r * zz + MixDouble2{1.0 / 120, 1.0 / 24};
-    r = r * zz - MixDouble2{1.0 / 6, 1.0 / 2};
-    r = r * zz + MixDouble2{1.0, 1.0};
-    return r * MixDouble2{y, 1.0};
+    const MixDouble2 z = y * y;
+    MixDouble2 sn = z * (1.0 / 355687428096000) - 1.0 / 1307674368000;
+    MixDouble2 cs = z * (1.0 / 20922789888000) - 1.0 / 87178291200;
+    sn = sn * z + 1.0 / 6227020800;
+    cs = cs * z + 1.0 / 479001600;
+    sn = sn * z - 1.0 / 39916800;
+    cs = cs * z - 1.0 / 3628800;
+    sn = sn * z + 1.0 / 362880;
+    cs = cs * z + 1.0 / 40320;
+    sn = sn * z - 1.0 / 5040;
+    cs = cs * z - 1.0 / 720;
+    sn = sn * z + 1.0 / 120;
+    cs = cs * z + 1.0 / 24;
+    sn = sn * z - 1.0 / 6;
+    cs = cs * z - 1.0 / 2;
+    return {(sn * z + 1.0) * y, cs * z + 1.0};
+}
+
+// slerpFlat's weights sin((1-t) theta) / sin(theta) and sin(t theta) / sin(theta) for
+// theta = acos(c), 0 <= c < 0.9995 and 0 < t < 1 (the derivation is at the top), in each
+// lane. The reciprocals are taken early, off the polynomials' critical path.
+struct SlerpWeights2 {
+    MixDouble2 s, t;
+};
+inline SlerpWeights2 slerpWeights(MixDouble2 c, MixDouble2 t)
+{
+    const MixDouble2 sh = sqrt2((1 - c) * 0.5), ch = sqrt2((1 + c) * 0.5);  // sin, cos of theta / 2
+    const MixDouble2 g = atanSmall(sh / (1 + ch));                            // theta / 4
+    const MixDouble2 rs = 0.5 / sh, rc = 0.5 / ch;
+    const SinCos2 y = sinCosQuarter((t - 0.5) * (4 * g));
+    const MixDouble2 ks = y.sin * rs, kc = y.cos * rc;  // sin y / 2 sh, cos y / 2 ch
+    return {kc - ks, kc + ks};
+}
+
+struct SlerpWeights {
+    double s, t;
+};
+inline SlerpWeights slerpWeights(double c, double t)
+{
+    const SlerpWeights2 k = slerpWeights(MixDouble2{c, c}, MixDouble2{t, t});
+    return {k.s[0], k.t[0]};
+}
+
+inline Quat normalised(const Quat& q)
+{
+    const double f = 1 / std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    return {q.x * f, q.y * f, q.z * f, q.w * f};
 }
 
 }  // namespace detail
@@ -89,26 +129,82 @@ inline Quat mixSlerp(const Quat& a, const Quat& b, double t)
     if (t == 1 || t == 0) {
         // slerpFlat's ends (model/rotation.cpp): the end itself, normalised on the lerp branch.
         const Quat& end = t == 1 ? q1 : a;
-        if (c < 0.9995) return end;
-        const double f = 1 / std::sqrt(end.x * end.x + end.y * end.y + end.z * end.z + end.w * end.w);
-        return {end.x * f, end.y * f, end.z * f, end.w * f};
+        return c < 0.9995 ? end : detail::normalised(end);
     }
     if (c < 0.9995) {
         if (!(t > 0 && t < 1)) return slerpFlat(a, b, t);
-        using detail::MixDouble2;
-        const MixDouble2 half = detail::sqrt2(MixDouble2{(1 - c) * 0.5, (1 + c) * 0.5});  // sin, cos of theta / 2
-        const double sh = half[0], ch = half[1];
-        const double g = detail::atanSmall(sh / (1 + ch));  // theta / 4
-        const MixDouble2 sc = detail::sinCosQuarter((t - 0.5) * (4 * g));
-        const MixDouble2 k = sc / (half + half);  // sin y / 2 sh, cos y / 2 ch
-        const double s = k[1] - k[0];
-        const double u = k[1] + k[0];
+        const auto [s, u] = detail::slerpWeights(c, t);
         return {a.x * s + q1.x * u, a.y * s + q1.y * u, a.z * s + q1.z * u, a.w * s + q1.w * u};
     }
     const double s = 1 - t;
-    Quat r{a.x * s + q1.x * t, a.y * s + q1.y * t, a.z * s + q1.z * t, a.w * s + q1.w * t};
-    const double f = 1 / std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w);
-    return {r.x * f, r.y * f, r.z * f, r.w * f};
+    return detail::normalised({a.x * s + q1.x * t, a.y * s + q1.y * t, a.z * s + q1.z * t, a.w * s + q1.w * t});
+}
+
+// mixSlerp(a, b, 1), as an additive layer applies its sum: base * add (PropertyMixer
+// _slerpAdditive at t = 1): b on the shortest path, normalised on the lerp branch.
+inline Quat mixSlerpToEnd(const Quat& a, const Quat& b)
+{
+    if (a == b) return a;
+    const double c = dot(a, b);
+    const Quat q1 = c < 0 ? -b : b;
+    return (c < 0 ? -c : c) < 0.9995 ? q1 : detail::normalised(q1);
+}
+
+// mixSlerp(identity, q, t), an additive layer's first contribution slerp(I, I * q, w),
+// with the identity's zero products left out: equal to it but for the sign of a zero.
+inline Quat mixSlerpFromIdentity(const Quat& q, double t)
+{
+    if (q == Quat{} || t == 0) return {};
+    Quat q1 = q;
+    double c = q.w;  // dot(I, q)
+    if (c < 0) {
+        q1 = -q1;
+        c = -c;
+    }
+    if (t == 1) return c < 0.9995 ? q1 : detail::normalised(q1);
+    if (c < 0.9995) {
+        if (!(t > 0 && t < 1)) return slerpFlat(Quat{}, q, t);
+        const auto [s, u] = detail::slerpWeights(c, t);
+        return {q1.x * u, q1.y * u, q1.z * u, s + q1.w * u};
+    }
+    const double s = 1 - t;
+    return detail::normalised({q1.x * t, q1.y * t, q1.z * t, s + q1.w * t});
+}
+
+// Two independent slerps, a0 -> b0 at t0 into r0 and a1 -> b1 at t1 into r1: equal to
+// two mixSlerp calls to the bit (the lanes do the scalar path's operations). When both
+// are on the slerp branch, one SlerpWeights2 serves both.
+inline void mixSlerp2(const Quat& a0, const Quat& b0, double t0, const Quat& a1, const Quat& b1, double t1, Quat& r0,
+                      Quat& r1)
+{
+    const double c0 = dot(a0, b0), c1 = dot(a1, b1);
+    const double d0 = c0 < 0 ? -c0 : c0, d1 = c1 < 0 ? -c1 : c1;
+    if (!(d0 < 0.9995 && d1 < 0.9995 && t0 > 0 && t0 < 1 && t1 > 0 && t1 < 1) || a0 == b0 || a1 == b1) {
+        r0 = mixSlerp(a0, b0, t0);
+        r1 = mixSlerp(a1, b1, t1);
+        return;
+    }
+    const Quat q0 = c0 < 0 ? -b0 : b0, q1 = c1 < 0 ? -b1 : b1;
+    const detail::SlerpWeights2 k = detail::slerpWeights(detail::MixDouble2{d0, d1}, detail::MixDouble2{t0, t1});
+    const double s0 = k.s[0], u0 = k.t[0], s1 = k.s[1], u1 = k.t[1];
+    r0 = {a0.x * s0 + q0.x * u0, a0.y * s0 + q0.y * u0, a0.z * s0 + q0.z * u0, a0.w * s0 + q0.w * u0};
+    r1 = {a1.x * s1 + q1.x * u1, a1.y * s1 + q1.y * u1, a1.z * s1 + q1.z * u1, a1.w * s1 + q1.w * u1};
+}
+
+// Two mixSlerpFromIdentity at the same t, likewise.
+inline void mixSlerpFromIdentity2(const Quat& q0, const Quat& q1, double t, Quat& r0, Quat& r1)
+{
+    const double d0 = q0.w < 0 ? -q0.w : q0.w, d1 = q1.w < 0 ? -q1.w : q1.w;
+    if (!(d0 < 0.9995 && d1 < 0.9995 && t > 0 && t < 1) || q0 == Quat{} || q1 == Quat{}) {
+        r0 = mixSlerpFromIdentity(q0, t);
+        r1 = mixSlerpFromIdentity(q1, t);
+        return;
+    }
+    const Quat p0 = q0.w < 0 ? -q0 : q0, p1 = q1.w < 0 ? -q1 : q1;
+    const detail::SlerpWeights2 k = detail::slerpWeights(detail::MixDouble2{d0, d1}, detail::MixDouble2{t, t});
+    const double s0 = k.s[0], u0 = k.t[0], s1 = k.s[1], u1 = k.t[1];
+    r0 = {p0.x * u0, p0.y * u0, p0.z * u0, s0 + p0.w * u0};
+    r1 = {p1.x * u1, p1.y * u1, p1.z * u1, s1 + p1.w * u1};
 }
 
 }  // namespace kinema

@@ -4,7 +4,8 @@
 // Each document is exported with Kinema's glTF exporter, the graph's three.js recipe
 // (graph/recipe.h) is played on it by three.js's AnimationMixer in Node
 // (graph_recipe.mjs, lib/three_recipe.mjs: the docs/threejs-recipe.md code), and the
-// poses are compared with GraphEvaluator's at 120 times each.
+// poses are compared with GraphEvaluator's at 120 times each, from both its fused and its
+// general pass.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -215,9 +216,14 @@ TEST(GraphRecipeConformance, GeneratedGraphsPlayAsInThreeJs)
     ASSERT_EQ(response.size(), scenarios.size());
     DiffTracker translation("graph recipe: translation", kTolerance), rotation("graph recipe: rotation", kTolerance),
             scale("graph recipe: scale", kTolerance);
-    for (std::size_t n = 0; n < scenarios.size(); ++n) {
+    // Both of GraphEvaluator's passes: the fused one (graph/evaluate_fused.cpp, for
+    // graphs whose paths mix the same properties) and the general one.
+    int fused = 0;
+    for (std::size_t run = 0; run < 2 * scenarios.size(); ++run) {
+        const std::size_t n = run / 2;
         const Scenario& s = scenarios[n];
-        const GraphEvaluator g(s.doc, *s.doc.graphs[0]);
+        const GraphEvaluator g(s.doc, *s.doc.graphs[0], GraphEvaluatorOptions{run % 2 == 0});
+        fused += g.fused();
         for (std::size_t i = 0; i < s.times.size(); ++i) {
             const Pose mine = g.evaluate(s.times[i]);
             const json& three = response[n]["samples"][i]["nodes"];
@@ -225,8 +231,8 @@ TEST(GraphRecipeConformance, GeneratedGraphsPlayAsInThreeJs)
                 const json& tn = three.at(std::to_string(node));
                 const NodePose& p = mine.nodes[node];
                 const auto where = [&](const char* what, int k) {
-                    return "scenario " + std::to_string(n) + " (shape " + std::to_string(n % 8) + ") t=" + text(s.times[i]) +
-                           " node " + std::to_string(node) + " " + what + "[" + std::to_string(k) + "]";
+                    return "scenario " + std::to_string(n) + (run % 2 == 0 ? " fused" : " general") + " (shape " +
+                           std::to_string(n % 8) + ") t=" + text(s.times[i]) + " node " + std::to_string(node) + " " + what + "[" + std::to_string(k) + "]";
                 };
                 for (int k = 0; k < 3; ++k) {
                     translation.add(p.translation[k], tn["translation"][k].get<double>(), [&] { return where("translation", k); });
@@ -241,6 +247,9 @@ TEST(GraphRecipeConformance, GeneratedGraphsPlayAsInThreeJs)
             }
         }
     }
+    // 8 of the 24 graphs take the fused pass (in the others the clips animate different
+    // properties); the test must keep covering it.
+    EXPECT_GE(fused, 4);
     EXPECT_TRUE(translation.verdict());
     EXPECT_TRUE(rotation.verdict());
     EXPECT_TRUE(scale.verdict());

@@ -122,5 +122,30 @@ TEST(MixSlerp, KeepsSlerpFlatsOtherBranchesBitForBit)
     EXPECT_TRUE(sameBits(mixSlerp(near.a, near.b, 0.4), slerpFlat(near.a, near.b, 0.4)));
 }
 
+// The additive layer's two forms: from the identity (its first contribution) and at t = 1
+// (base * add). Compared with mixSlerp itself: equal values (== takes -0 for 0, the one
+// difference the identity's left-out zero products can make) and the same bits at t = 1.
+TEST(MixSlerp, FromIdentityAndToEndAreMixSlerp)
+{
+    const Quat i{};
+    std::size_t count = 0;
+    for (int k = 0; k <= 400; ++k) {
+        // Rotations from the identity by 0 to 360 degrees (quaternion w from 1 to -1)
+        // about a fixed generic axis, so both signs of w and the lerp branch near w = +-1.
+        const double half = std::numbers::pi * k / 400;
+        const double sn = std::sin(half);
+        for (const Quat& q : {Quat{0.48 * sn, -0.6 * sn, 0.64 * sn, std::cos(half)}, Quat{0, 0, sn, std::cos(half)}})
+            for (const double t : {0.0, 1e-12, 0.2, 0.5, 0.77, 1 - 1e-12, 1.0, 1.25}) {
+                const Quat want = mixSlerp(i, q, t), got = mixSlerpFromIdentity(q, t);
+                EXPECT_TRUE(want == got) << "angle " << 2 * half << " t " << t;
+                EXPECT_TRUE(sameBits(mixSlerpToEnd(q, i), mixSlerp(q, i, 1.0)));
+                EXPECT_TRUE(sameBits(mixSlerpToEnd(i, q), mixSlerp(i, q, 1.0)));
+                ++count;
+            }
+    }
+    EXPECT_TRUE(mixSlerpFromIdentity(i, 0.5) == i);
+    EXPECT_EQ(count, 401u * 2 * 8);
+}
+
 }  // namespace
 }  // namespace kinema

@@ -1,0 +1,159 @@
+// GraphEvaluator's fused pass: when every path mixes the same translation, rotation and
+// scale properties (the same scene nodes, each once, in the same order: a graph of clips
+// of one rig without masks, the common case), a property's contributions from all paths
+// are mixed at once, in registers, instead of path by path through GraphScratch's sums.
+// Everything that depends only on the frame is computed once before the pass: which
+// paths play (weight != 0), each normal path's factor w / W, the weight sum W and the
+// additive weight sum. The operations on each value are graph/mix.h's, in the same order,
+// so the results are those of the general pass to the bit (tests/graph/
+// graph_fused_test.cpp compares them).
+#include <set>
+#include <utility>
+
+#include "graph/evaluate_graph.h"
+
+namespace kinema {
+
+namespace {
+
+glm::dvec3 vec3At(const double* v) { return {v[0], v[1], v[2]}; }
+Quat quatAt(const double* v) { return {v[0], v[1], v[2], v[3]}; }
+
+// The sums of one frame: what accumulate leaves in a Mixed's weights.
+struct FrameSums {
+    double weight = 0, additiveWeight = 0;
+};
+
+template <class T>
+Mixed<T> mixed(const T& accu, const T& add, const FrameSums& f)
+{
+    return {accu, f.weight, add, f.additiveWeight};
+}
+
+}  // namespace
+
+bool GraphEvaluator::pathsAligned() const
+{
+    if (paths_.empty()) return false;
+    const std::vector<MixOp>& first = paths_[0].ops;
+    std::set<std::pair<int, std::uint32_t>> seen;
+    for (const MixOp& op : first) {
+        if (op.kind != MixOp::Translation && op.kind != MixOp::Rotation && op.kind != MixOp::Scale) return false;
+        if (!seen.emplace(op.kind, op.node).second) return false;  // a property mixed twice by a path
+    }
+    for (const GraphPath& p : paths_) {
+        if (p.ops.size() != first.size()) return false;
+        for (std::size_t j = 0; j < first.size(); ++j)
+            if (p.ops[j].kind != first[j].kind || p.ops[j].node != first[j].node) return false;
+    }
+    return true;
+}
+
+void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
+{
+    // The frame's paths, and accumulate's weight bookkeeping, done once for all ops.
+    s.normal.clear();
+    s.additive.clear();
+    FrameSums sums;
+    for (std::size_t pi = 0; pi < paths_.size(); ++pi) {
+        const GraphPath& p = paths_[pi];
+        const double w = pathWeight(p, t);
+        if (w == 0) continue;  // the mixer skips actions of weight 0
+        FusedStep st;
+        st.values = samplePlayback(p.playback, pathClipTime(p, t), s.playback[pi]);
+        st.path = &p;
+        st.w = w;
+        if (p.additive) {
+            st.first = sums.additiveWeight == 0;
+            sums.additiveWeight += w;
+            s.additive.push_back(st);
+        } else {
+            st.first = sums.weight == 0;
+            sums.weight = st.first ? w : sums.weight + w;
+            st.t = w / sums.weight;
+            s.normal.push_back(st);
+        }
+    }
+    copyRest(out);
+    // The general pass's test per property, the same for all of them here: without a
+    // contribution a property stays at rest. (Without a normal one, accu stays {} and
+    // result starts from the rest.)
+    if (!(sums.weight > 0 || sums.additiveWeight > 0)) return;
+
+    // One loop per path and kind over all its ops, the path's values, ops and factor in
+    // registers; sums by op index in the scratch.
+    const GraphPath& shape = paths_[0];
+    const std::uint32_t vecs = shape.kindEnd[MixOp::Scale];  // translations, then scales
+    const std::uint32_t rotBegin = vecs, rotEnd = shape.kindEnd[MixOp::Rotation];
+    const std::uint32_t rots = rotEnd - rotBegin;
+    if (s.vecAccu.size() != vecs) {
+        s.vecAccu.assign(vecs, glm::dvec3(0.0));
+        s.vecAdd.assign(vecs, glm::dvec3(0.0));
+    }
+    if (s.quatAccu.size() != rots) {
+        s.quatAccu.assign(rots, Quat{});
+        s.quatAdd.assign(rots, Quat{});
+    }
+    glm::dvec3* __restrict vAccu = s.vecAccu.data();
+    glm::dvec3* __restrict vAdd = s.vecAdd.data();
+    Quat* __restrict qAccu = s.quatAccu.data();
+    Quat* __restrict qAdd = s.quatAdd.data();
+
+    for (const FusedStep& st : s.normal) {
+        const MixOp* ops = st.path->ops.data();
+        const double* x = st.values;
+        const double f = st.t;
+        if (st.first) {
+            for (std::uint32_t j = 0; j < vecs; ++j) vAccu[j] = vec3At(x + ops[j].offset);
+            for (std::uint32_t r = 0; r < rots; ++r) qAccu[r] = quatAt(x + ops[rotBegin + r].offset);
+            continue;
+        }
+        for (std::uint32_t j = 0; j < vecs; ++j) vAccu[j] = detail::lerp(vAccu[j], vec3At(x + ops[j].offset), f);
+        std::uint32_t r = 0;
+        for (; r + 1 < rots; r += 2)
+            mixSlerp2(qAccu[r], quatAt(x + ops[rotBegin + r].offset), f, qAccu[r + 1],
+                      quatAt(x + ops[rotBegin + r + 1].offset), f, qAccu[r], qAccu[r + 1]);
+        if (r < rots) qAccu[r] = mixSlerp(qAccu[r], quatAt(x + ops[rotBegin + r].offset), f);
+    }
+
+    for (const FusedStep& st : s.additive) {
+        const GraphPath& p = *st.path;
+        const MixOp* ops = p.ops.data();
+        const double* x = st.values;
+        const double w = st.w;
+        for (std::uint32_t j = 0; j < vecs; ++j) {
+            const glm::dvec3 d = vec3At(x + ops[j].offset) - p.refVec[ops[j].track];
+            vAdd[j] = (st.first ? glm::dvec3(0.0) : vAdd[j]) + d * w;
+        }
+        const auto delta = [&](std::uint32_t r) {
+            const MixOp& op = ops[rotBegin + r];
+            return multiply(p.refQuatInverse[op.track], quatAt(x + op.offset));
+        };
+        if (st.first) {
+            std::uint32_t r = 0;
+            for (; r + 1 < rots; r += 2) mixSlerpFromIdentity2(delta(r), delta(r + 1), w, qAdd[r], qAdd[r + 1]);
+            if (r < rots) qAdd[r] = mixSlerpFromIdentity(delta(r), w);
+        } else {
+            for (std::uint32_t r = 0; r < rots; ++r) qAdd[r] = mixSlerp(qAdd[r], multiply(qAdd[r], delta(r)), w);
+        }
+    }
+
+    NodePose* pose = out.nodes.data();
+    for (std::uint32_t j = 0; j < vecs; ++j) {
+        NodePose& n = pose[shape.ops[j].node];
+        glm::dvec3& v = shape.ops[j].kind == MixOp::Translation ? n.translation : n.scale;
+        v = result(mixed(vAccu[j], vAdd[j], sums), v);
+    }
+    std::uint32_t r = 0;
+    for (; r + 1 < rots; r += 2) {
+        Quat& r0 = pose[shape.ops[rotBegin + r].node].rotation;
+        Quat& r1 = pose[shape.ops[rotBegin + r + 1].node].rotation;
+        result2(mixed(qAccu[r], qAdd[r], sums), r0, mixed(qAccu[r + 1], qAdd[r + 1], sums), r1, r0, r1);
+    }
+    if (r < rots) {
+        Quat& r0 = pose[shape.ops[rotBegin + r].node].rotation;
+        r0 = result(mixed(qAccu[r], qAdd[r], sums), r0);
+    }
+}
+
+}  // namespace kinema
