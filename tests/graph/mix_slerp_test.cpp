@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstring>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 namespace kinema {
@@ -145,6 +146,31 @@ TEST(MixSlerp, FromIdentityAndToEndAreMixSlerp)
     }
     EXPECT_TRUE(mixSlerpFromIdentity(i, 0.5) == i);
     EXPECT_EQ(count, 401u * 2 * 8);
+}
+
+// The pairs (two nodes' slerps in one pass) against two single calls, to the bit, with
+// every mix of branches between the two: slerp, lerp, ends, equal inputs, t outside (0, 1).
+TEST(MixSlerp, PairsAreTwoSingleCallsBitForBit)
+{
+    const Pair p[] = {pairAtDot(0.2, 1), pairAtDot(0.97, 2), pairAtDot(0.9999, 3), pairAtDot(1e-9, 4)};
+    std::vector<std::pair<Quat, Quat>> ends;
+    for (const Pair& x : p) {
+        ends.push_back({x.a, x.b});
+        ends.push_back({x.a, -x.b});
+    }
+    ends.push_back({p[0].a, p[0].a});
+    ends.push_back({Quat{}, Quat{}});  // from the identity to itself
+    const double ts[] = {0.0, 1e-9, 0.35, 0.5, 1 - 1e-9, 1.0, -0.2, 1.3};
+    for (const auto& [a0, b0] : ends)
+        for (const auto& [a1, b1] : ends)
+            for (const double t0 : ts)
+                for (const double t1 : ts) {
+                    Quat r0, r1;
+                    mixSlerp2(a0, b0, t0, a1, b1, t1, r0, r1);
+                    ASSERT_TRUE(sameBits(r0, mixSlerp(a0, b0, t0)) && sameBits(r1, mixSlerp(a1, b1, t1))) << t0 << " " << t1;
+                    mixSlerpFromIdentity2(b0, b1, t0, r0, r1);
+                    ASSERT_TRUE(sameBits(r0, mixSlerpFromIdentity(b0, t0)) && sameBits(r1, mixSlerpFromIdentity(b1, t0))) << t0;
+                }
 }
 
 }  // namespace
