@@ -37,51 +37,51 @@ inline MixDouble2 sqrt2(MixDouble2 v)
 #endif
 }
 
+// Both lanes of a constant, as one 16-byte operand (a scalar would be loaded and
+// broadcast at each use).
+inline constexpr MixDouble2 k2(double c) { return MixDouble2{c, c}; }
+
 // Each function below works on two independent values side by side (two nodes' slerps,
 // or one slerp in both lanes), so a pair costs the instructions of one.
 
-// atan(v) for 0 <= v <= tan(pi/8) as v + v^3 R(v^2): R is the degree-10 Chebyshev
-// interpolant of (atan(sqrt z) - sqrt z) / z^(3/2) on z in [0, 1.0001 tan^2(pi/8)],
-// fitted in 50-digit arithmetic (mpmath); relative error below 1e-17 before rounding.
-// R's even and odd powers are two independent chains: R(z) = E(z^2) + z O(z^2).
+// The polynomials' coefficients, both lanes alike, highest power first (defined and
+// derived in graph/mix_slerp.cpp). Out of line on purpose: GCC builds an inline uniform
+// vector constant from a scalar load and a broadcast, two instructions per use; these
+// are read as one 16-byte operand.
+extern const MixDouble2 kAtanEven[6], kAtanOdd[5], kSinSeries[9], kCosSeries[9];
+
+// atan(v) for 0 <= v <= tan(pi/8) as v + v^3 R(v^2), R(z) = E(z^2) + z O(z^2): the even
+// and odd powers are two independent chains.
 inline MixDouble2 atanSmall(MixDouble2 v)
 {
     const MixDouble2 z = v * v, w = z * z;
-    MixDouble2 e = w * -0.019175404711104935 - 0.050854078345894844;
-    MixDouble2 o = w * 0.03923044778479309 + 0.05858140904866328;
-    e = e * w - 0.06664510525508936;
-    o = o * w + 0.07692183125376892;
-    e = e * w - 0.0909090457530649;
-    o = o * w + 0.11111111015187018;
-    e = e * w - 0.14285714284665682;
-    o = o * w + 0.19999999999995516;
-    e = e * w - 0.3333333333333333;
+    MixDouble2 e = w * kAtanEven[0] + kAtanEven[1];
+    MixDouble2 o = w * kAtanOdd[0] + kAtanOdd[1];
+    e = e * w + kAtanEven[2];
+    o = o * w + kAtanOdd[2];
+    e = e * w + kAtanEven[3];
+    o = o * w + kAtanOdd[3];
+    e = e * w + kAtanEven[4];
+    o = o * w + kAtanOdd[4];
+    e = e * w + kAtanEven[5];
     return v + v * z * (e + z * o);
 }
 
-// sin y and cos y for |y| <= pi/4 by their Taylor series to y^17 and y^16 (remainders
-// below 1e-19 and 3e-18), as two chains over y^2.
+// sin y and cos y for |y| <= pi/4 by their Taylor series to y^17 and y^16, as two chains
+// over y^2.
 struct SinCos2 {
     MixDouble2 sin, cos;
 };
 inline SinCos2 sinCosQuarter(MixDouble2 y)
 {
     const MixDouble2 z = y * y;
-    MixDouble2 sn = z * (1.0 / 355687428096000) - 1.0 / 1307674368000;
-    MixDouble2 cs = z * (1.0 / 20922789888000) - 1.0 / 87178291200;
-    sn = sn * z + 1.0 / 6227020800;
-    cs = cs * z + 1.0 / 479001600;
-    sn = sn * z - 1.0 / 39916800;
-    cs = cs * z - 1.0 / 3628800;
-    sn = sn * z + 1.0 / 362880;
-    cs = cs * z + 1.0 / 40320;
-    sn = sn * z - 1.0 / 5040;
-    cs = cs * z - 1.0 / 720;
-    sn = sn * z + 1.0 / 120;
-    cs = cs * z + 1.0 / 24;
-    sn = sn * z - 1.0 / 6;
-    cs = cs * z - 1.0 / 2;
-    return {(sn * z + 1.0) * y, cs * z + 1.0};
+    MixDouble2 sn = z * kSinSeries[0] + kSinSeries[1];
+    MixDouble2 cs = z * kCosSeries[0] + kCosSeries[1];
+    for (int k = 2; k < 9; ++k) {  // unrolled by the compiler
+        sn = sn * z + kSinSeries[k];
+        cs = cs * z + kCosSeries[k];
+    }
+    return {sn * y, cs};
 }
 
 // slerpFlat's weights sin((1-t) theta) / sin(theta) and sin(t theta) / sin(theta) for
@@ -92,10 +92,10 @@ struct SlerpWeights2 {
 };
 inline SlerpWeights2 slerpWeights(MixDouble2 c, MixDouble2 t)
 {
-    const MixDouble2 sh = sqrt2((1 - c) * 0.5), ch = sqrt2((1 + c) * 0.5);  // sin, cos of theta / 2
-    const MixDouble2 g = atanSmall(sh / (1 + ch));                            // theta / 4
-    const MixDouble2 rs = 0.5 / sh, rc = 0.5 / ch;
-    const SinCos2 y = sinCosQuarter((t - 0.5) * (4 * g));
+    const MixDouble2 sh = sqrt2((k2(1) - c) * k2(0.5)), ch = sqrt2((k2(1) + c) * k2(0.5));  // sin, cos of theta / 2
+    const MixDouble2 g = atanSmall(sh / (k2(1) + ch));                                      // theta / 4
+    const MixDouble2 rs = k2(0.5) / sh, rc = k2(0.5) / ch;
+    const SinCos2 y = sinCosQuarter((t - k2(0.5)) * (k2(4) * g));
     const MixDouble2 ks = y.sin * rs, kc = y.cos * rc;  // sin y / 2 sh, cos y / 2 ch
     return {kc - ks, kc + ks};
 }
