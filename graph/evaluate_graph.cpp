@@ -295,6 +295,11 @@ Pose GraphEvaluator::evaluate(double t) const
 
 void GraphEvaluator::evaluate(double t, GraphScratch& s, Pose& out) const
 {
+    if (s.playback.size() != paths_.size()) {
+        s.playback.clear();
+        s.playback.resize(paths_.size());
+    }
+    if (fused_) return evaluateFused(t, s, out);  // without the per-node sums below
     const std::size_t n = rest_.nodes.size();
     if (s.translation.size() != n) {
         s.translation.assign(n, {});
@@ -303,11 +308,6 @@ void GraphEvaluator::evaluate(double t, GraphScratch& s, Pose& out) const
         s.weights.assign(n, {});
         s.properties.assign(n, {});
     }
-    if (s.playback.size() != paths_.size()) {
-        s.playback.clear();
-        s.playback.resize(paths_.size());
-    }
-    if (fused_) return evaluateFused(t, s, out);
     // Only the nodes some path mixes are read, so only they are reset: a scratch used by
     // another evaluator before may hold stale sums elsewhere, which nothing reads.
     for (const std::uint32_t i : touched_) {
