@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -19,6 +20,7 @@
 #include "io/detail/gltf_uri.h"
 #include "io/detail/json_limits.h"
 #include "io/detail/matrix_decompose.h"
+#include "io/detail/prefault.h"
 #include "model/rotation.h"
 #include "model/tangents.h"
 
@@ -26,7 +28,7 @@ namespace kinema {
 
 namespace {
 
-using gltf::AccessorData;
+using gltf::AccessorView;
 
 std::string lower(std::string s)
 {
@@ -131,11 +133,13 @@ public:
         }
         const bool glb = gltf::looksLikeGlb(bytes);
         std::string_view jsonText = bytes;
+        std::string_view bin;  // the GLB's BIN chunk, inside `bytes`
         bool hasBin = false;
         if (glb) {
             try {
                 const gltf::GlbChunks chunks = gltf::parseGlb(bytes);
                 jsonText = chunks.json;
+                bin = chunks.bin;
                 hasBin = !chunks.bin.empty();
             } catch (const gltf::GlbError& e) {
                 fail(e.what());
@@ -167,7 +171,21 @@ public:
         source.folder = folderOf(path_);
         source.buffers.reserve(model_.buffers.size());
         for (auto& buffer : model_.buffers) {
-            source.buffers.emplace_back(reinterpret_cast<const char*>(buffer.data.data()), buffer.data.size());
+            if (glb && buffer.uri.empty() && !bin.empty() && buffer.data.size() <= bin.size() &&
+                buffer.data.size() >= bytes.size() / 2) {
+                // tinygltf's ParseBuffer copied this buffer from the start of the BIN chunk
+                // (its first byteLength bytes): keep the file's own bytes, moved to the
+                // front, rather than make a third copy of them (at 187 MB a fresh copy costs
+                // more in page faults than the move). Only when the buffer is most of the
+                // file: the string keeps the file's capacity.
+                const std::size_t offset = static_cast<std::size_t>(bin.data() - bytes.data());
+                std::memmove(bytes.data(), bytes.data() + offset, buffer.data.size());
+                bytes.resize(buffer.data.size());
+                source.buffers.push_back(std::move(bytes));
+                bin = {};  // only one buffer takes them
+            } else {
+                source.buffers.emplace_back(reinterpret_cast<const char*>(buffer.data.data()), buffer.data.size());
+            }
             std::vector<unsigned char>().swap(buffer.data);  // the document has what it needs: free it now
         }
         doc_.source = std::move(source);
@@ -330,10 +348,10 @@ private:
     }
 
     // --- animations ---
-    AccessorData accessor(int index, const std::string& who, const char* role)
+    AccessorView accessor(int index, const std::string& who, const char* role)
     {
         try {
-            return gltf::readAccessor(model_, index, options_.limits.maxUnbackedElements);
+            return gltf::viewAccessor(model_, index, options_.limits.maxUnbackedElements);
         } catch (const gltf::AccessorError& e) {
             fail(who + ": " + role + " " + e.what());
         }
@@ -412,22 +430,23 @@ private:
         else
             fail(sw + ".interpolation: \"" + s.interpolation + "\" is not LINEAR, STEP or CUBICSPLINE");
 
-        const AccessorData input = accessor(s.input, sw, "input");
+        const AccessorView input = accessor(s.input, sw, "input");
         const std::string iw = sw + ": input accessor " + std::to_string(s.input);
         if (input.components != 1 || input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || input.normalized)
             fail(iw + ": key times must be FLOAT SCALAR, not " + std::string(gltf::componentTypeName(input.componentType)) + " " +
                  gltf::typeName(model_.accessors[static_cast<std::size_t>(s.input)].type));
-        const std::vector<double>& times = input.values;
-        for (std::size_t k = 1; k < times.size(); ++k)
-            if (!(times[k] > times[k - 1])) fail(iw + ": times not increasing at index " + std::to_string(k));
-        if (times.front() < 0)
-            warn(iw + ": times start before 0 (" + std::to_string(times.front()) + " s; glTF forbids it); kept, as three.js plays them");
+        const std::size_t keyCount = input.count;
+        auto time = [&input](std::size_t k) { return input.at(k, 0); };
+        for (std::size_t k = 1; k < keyCount; ++k)
+            if (!(time(k) > time(k - 1))) fail(iw + ": times not increasing at index " + std::to_string(k));
+        if (time(0) < 0)
+            warn(iw + ": times start before 0 (" + std::to_string(time(0)) + " s; glTF forbids it); kept, as three.js plays them");
         const auto& inAcc = model_.accessors[static_cast<std::size_t>(s.input)];
         if (inAcc.minValues.empty() || inAcc.maxValues.empty()) warn(iw + ": has no min/max (glTF requires them)");
-        if (interpolation == Interpolation::Cubic && times.size() < 2)
+        if (interpolation == Interpolation::Cubic && keyCount < 2)
             warn(sw + ": CUBICSPLINE with one key (glTF needs at least 2); it plays as a constant");
 
-        const AccessorData output = accessor(s.output, sw, "output");
+        const AccessorView output = accessor(s.output, sw, "output");
         const std::string ow = sw + ": output accessor " + std::to_string(s.output);
         const int wantComponents = kind == TrackKind::QuatRotation ? 4 : kind == TrackKind::Weights ? 1 : 3;
         const bool floatOrNormalized = output.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
@@ -454,9 +473,9 @@ private:
             }
         }
         const std::size_t parts = interpolation == Interpolation::Cubic ? 3 : 1;
-        const std::size_t expected = times.size() * parts * perKey;
+        const std::size_t expected = keyCount * parts * perKey;
         if (output.count != expected)
-            fail(ow + ": has " + std::to_string(output.count) + " elements; " + std::to_string(times.size()) + " keys" +
+            fail(ow + ": has " + std::to_string(output.count) + " elements; " + std::to_string(keyCount) + " keys" +
                  (parts == 3 ? " of CUBICSPLINE (in-tangent, value, out-tangent)" : "") +
                  (perKey > 1 ? " of " + std::to_string(perKey) + " morph targets" : "") + " need " + std::to_string(expected));
 
@@ -464,17 +483,17 @@ private:
         // element(k, part, target): glTF stores CUBICSPLINE as in-tangents, values,
         // out-tangents per key, each with one entry per morph target.
         auto at = [&](std::size_t k, std::size_t part, std::size_t target, std::size_t comp) {
-            const std::size_t element = (k * parts + part) * perKey + target;
-            return output.values[element * static_cast<std::size_t>(output.components) + comp];
+            return output.at((k * parts + part) * perKey + target, comp);
         };
         const std::size_t valuePart = parts == 3 ? 1 : 0;
         if (kind == TrackKind::QuatRotation) {
             QuatCurve curve;
             curve.interpolation = interpolation;
-            curve.keys.reserve(times.size());
-            for (std::size_t k = 0; k < times.size(); ++k) {
+            curve.keys.reserve(keyCount);
+            detail::prefaultForWriting(curve.keys.data(), keyCount * sizeof(QuatKey));
+            for (std::size_t k = 0; k < keyCount; ++k) {
                 QuatKey key;
-                key.time = times[k];
+                key.time = time(k);
                 auto quat = [&](std::size_t part) { return Quat{at(k, part, 0, 0), at(k, part, 0, 1), at(k, part, 0, 2), at(k, part, 0, 3)}; };
                 key.value = quat(valuePart);
                 if (parts == 3) {
@@ -497,10 +516,11 @@ private:
             const std::size_t target = kind == TrackKind::Weights ? ci : 0;
             const std::size_t comp = kind == TrackKind::Weights ? 0 : ci;
             Curve curve;
-            curve.keys.reserve(times.size());
-            for (std::size_t k = 0; k < times.size(); ++k) {
+            curve.keys.reserve(keyCount);
+            detail::prefaultForWriting(curve.keys.data(), keyCount * sizeof(Key));
+            for (std::size_t k = 0; k < keyCount; ++k) {
                 Key key;
-                key.time = times[k];
+                key.time = time(k);
                 key.value = at(k, valuePart, target, comp);
                 key.interpolation = interpolation;
                 if (parts == 3) {

@@ -2,15 +2,14 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 
 namespace kinema::gltf {
 
-namespace {
-
-std::size_t componentSize(int componentType)
+std::size_t componentBytes(int componentType)
 {
     switch (componentType) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
@@ -23,6 +22,8 @@ std::size_t componentSize(int componentType)
     }
 }
 
+namespace {
+
 template <class T>
 T load(const unsigned char* p)
 {
@@ -31,7 +32,9 @@ T load(const unsigned char* p)
     return v;
 }
 
-double decode(const unsigned char* p, int componentType, bool normalized)
+}  // namespace
+
+double decodeComponent(const unsigned char* p, int componentType, bool normalized)
 {
     // three.js: getNormalizedComponentScale, then stored in a Float32Array.
     auto scaled = [&](double raw, double scale) {
@@ -47,6 +50,8 @@ double decode(const unsigned char* p, int componentType, bool normalized)
     default: return 0;
     }
 }
+
+namespace {
 
 // The bytes [offset, offset + length) of buffer view `view`, checked against its buffer.
 struct Span {
@@ -68,6 +73,44 @@ Span viewSpan(const tinygltf::Model& model, int view, const std::string& who)
                             std::to_string(static_cast<std::uint64_t>(bv.byteOffset) + bv.byteLength) + " lie outside buffer " +
                             std::to_string(bv.buffer) + " (" + std::to_string(data.size()) + " bytes)");
     return {data.data() + bv.byteOffset, bv.byteLength};
+}
+
+// The first element of `count` (of `components` float32 each, `stride` bytes apart) that
+// holds an infinity or a NaN (exponent bits all set), or `count` if none does. Elements
+// are checked a block at a time with no early exit, so the compiler can vectorise the
+// common case, a block with none.
+std::size_t firstNonFinite(const unsigned char* bytes, std::size_t count, std::size_t stride, std::size_t components)
+{
+    constexpr std::uint32_t kExponent = 0x7f800000u;
+    auto bad = [&](std::size_t e, std::size_t c) {
+        std::uint32_t bits;
+        std::memcpy(&bits, bytes + e * stride + c * 4, sizeof bits);
+        return (bits & kExponent) == kExponent;
+    };
+    constexpr std::size_t kBlock = 1024;
+    for (std::size_t begin = 0; begin < count; begin += kBlock) {
+        const std::size_t end = std::min(count, begin + kBlock);
+        bool any = false;
+        if (stride == components * 4) {  // tightly packed: one run of floats
+            const unsigned char* run = bytes + begin * stride;
+            const std::size_t n = (end - begin) * components;
+            std::uint32_t found = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                std::uint32_t bits;
+                std::memcpy(&bits, run + i * 4, sizeof bits);
+                found |= static_cast<std::uint32_t>((bits & kExponent) == kExponent);
+            }
+            any = found != 0;
+        } else {
+            for (std::size_t e = begin; e < end && !any; ++e)
+                for (std::size_t c = 0; c < components; ++c) any = any || bad(e, c);
+        }
+        if (!any) continue;
+        for (std::size_t e = begin; e < end; ++e)
+            for (std::size_t c = 0; c < components; ++c)
+                if (bad(e, c)) return e;
+    }
+    return count;
 }
 
 }  // namespace
@@ -113,17 +156,17 @@ const char* componentTypeName(int componentType)
     }
 }
 
-AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements)
+AccessorView viewAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements)
 {
     const std::string who = "accessor " + std::to_string(index);
     if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size())
         throw AccessorError(who + ": does not exist (the file has " + std::to_string(model.accessors.size()) + ")");
     const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
-    AccessorData out;
+    AccessorView out;
     out.components = componentCount(a.type);
     out.componentType = a.componentType;
     out.normalized = a.normalized;
-    const std::size_t csize = componentSize(a.componentType);
+    const std::size_t csize = componentBytes(a.componentType);
     if (out.components == 0) throw AccessorError(who + ": type is not a glTF accessor type");
     if (csize == 0) throw AccessorError(who + ": componentType " + std::to_string(a.componentType) + " is not a glTF accessor component type");
     if (a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
@@ -156,13 +199,22 @@ AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t m
                             (a.sparse.isSparse ? std::string(", sparse") : std::string()) + ") is more than the " +
                             std::to_string(maxUnbackedElements) + " elements Kinema reads without data behind them");
     }
+    if (a.bufferView >= 0 && !a.sparse.isSparse) {  // in place
+        out.bytes = span.data + a.byteOffset;
+        out.stride = stride;
+        if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+            const std::size_t element = firstNonFinite(out.bytes, out.count, stride, static_cast<std::size_t>(out.components));
+            if (element < out.count) throw AccessorError(who + ": element " + std::to_string(element) + " is not a finite number");
+        }
+        return out;  // decoded integers are always finite
+    }
     out.values.assign(out.count * static_cast<std::size_t>(out.components), 0.0);
     if (a.bufferView >= 0) {
         for (std::size_t e = 0; e < out.count; ++e) {
             const unsigned char* p = span.data + a.byteOffset + e * stride;
             for (int c = 0; c < out.components; ++c)
                 out.values[e * static_cast<std::size_t>(out.components) + static_cast<std::size_t>(c)] =
-                    decode(p + static_cast<std::size_t>(c) * csize, a.componentType, a.normalized);
+                    decodeComponent(p + static_cast<std::size_t>(c) * csize, a.componentType, a.normalized);
         }
     }
 
@@ -173,7 +225,7 @@ AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t m
                                 std::to_string(out.count));
         const std::size_t n = static_cast<std::size_t>(a.sparse.count);
         const int itype = a.sparse.indices.componentType;
-        const std::size_t isize = componentSize(itype);
+        const std::size_t isize = componentBytes(itype);
         if (itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
             throw AccessorError(sw + ".indices: componentType must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
@@ -188,7 +240,7 @@ AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t m
         std::uint64_t previous = 0;
         for (std::size_t i = 0; i < n; ++i) {
             const std::uint64_t at = static_cast<std::uint64_t>(
-                decode(is.data + static_cast<std::size_t>(a.sparse.indices.byteOffset) + i * isize, itype, false));
+                decodeComponent(is.data + static_cast<std::size_t>(a.sparse.indices.byteOffset) + i * isize, itype, false));
             if (at >= out.count)
                 throw AccessorError(sw + ".indices: index " + std::to_string(at) + " at " + std::to_string(i) +
                                     " is not below the accessor's count " + std::to_string(out.count));
@@ -198,7 +250,7 @@ AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t m
             const unsigned char* p = vs.data + static_cast<std::size_t>(a.sparse.values.byteOffset) + i * elementSize;
             for (int c = 0; c < out.components; ++c)
                 out.values[static_cast<std::size_t>(at) * static_cast<std::size_t>(out.components) + static_cast<std::size_t>(c)] =
-                    decode(p + static_cast<std::size_t>(c) * csize, a.componentType, a.normalized);
+                    decodeComponent(p + static_cast<std::size_t>(c) * csize, a.componentType, a.normalized);
         }
     }
 
@@ -206,6 +258,25 @@ AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t m
         if (!std::isfinite(out.values[i]))
             throw AccessorError(who + ": element " + std::to_string(i / static_cast<std::size_t>(out.components)) +
                                 " is not a finite number");
+    return out;
+}
+
+AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements)
+{
+    AccessorView view = viewAccessor(model, index, maxUnbackedElements);
+    AccessorData out;
+    out.count = view.count;
+    out.components = view.components;
+    out.componentType = view.componentType;
+    out.normalized = view.normalized;
+    if (!view.bytes) {
+        out.values = std::move(view.values);
+        return out;
+    }
+    const auto comps = static_cast<std::size_t>(view.components);
+    out.values.reserve(view.count * comps);
+    for (std::size_t e = 0; e < view.count; ++e)
+        for (std::size_t c = 0; c < comps; ++c) out.values.push_back(view.at(e, c));
     return out;
 }
 

@@ -3,6 +3,8 @@
 // their ranges, so every offset, stride, count and sparse index is checked here before a
 // byte is read.
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,6 +28,44 @@ struct AccessorData {
     std::vector<double> values;  // count * components
 };
 
+// An accessor checked as readAccessor checks it, and read in place: a dense accessor (a
+// bufferView, no sparse substitution) is read straight from its buffer's bytes, element
+// by element, with nothing allocated; a sparse accessor or one without a bufferView is
+// read into `values` first. at() gives what readAccessor's values[] gives. The view
+// points into the model's buffer: it is valid while the model's buffers are.
+struct AccessorView {
+    std::size_t count = 0;
+    int components = 0;
+    int componentType = 0;
+    bool normalized = false;
+    const unsigned char* bytes = nullptr;  // element 0 in the buffer; null: `values` holds them
+    std::size_t stride = 0;                // bytes from one element to the next
+    std::vector<double> values;            // count * components, when `bytes` is null
+
+    double at(std::size_t element, std::size_t component) const;
+    bool floatsInPlace() const { return bytes != nullptr && componentType == kFloat; }
+
+    static constexpr int kFloat = 5126;  // glTF's FLOAT (TINYGLTF_COMPONENT_TYPE_FLOAT)
+};
+
+// Bytes of one component: 1, 2 or 4; 0 for what is not a glTF 2.0 component type.
+std::size_t componentBytes(int componentType);
+
+// One component as three.js gives it (see readAccessor); `p` points at its bytes.
+double decodeComponent(const unsigned char* p, int componentType, bool normalized);
+
+inline double AccessorView::at(std::size_t element, std::size_t component) const
+{
+    if (!bytes) return values[element * static_cast<std::size_t>(components) + component];
+    const unsigned char* p = bytes + element * stride;
+    if (componentType == kFloat) {  // the common case: no switch
+        float f;
+        std::memcpy(&f, p + component * sizeof f, sizeof f);
+        return f;
+    }
+    return decodeComponent(p + component * componentBytes(componentType), componentType, normalized);
+}
+
 int componentCount(int tinygltfType);  // 0 for an unknown type
 const char* typeName(int tinygltfType);
 const char* componentTypeName(int componentType);
@@ -39,5 +79,10 @@ const char* componentTypeName(int componentType);
 // anything is allocated; an accessor without one (zeros, or sparse over zeros) may have
 // at most `maxUnbackedElements` elements.
 AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements = std::size_t(1) << 24);
+
+// The same checks, in the same order and with the same messages, as readAccessor; the
+// data stays where it is when the accessor is dense (see AccessorView). Dense FLOAT data
+// is scanned once for non-finite values.
+AccessorView viewAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements = std::size_t(1) << 24);
 
 }  // namespace kinema::gltf

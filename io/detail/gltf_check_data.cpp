@@ -23,9 +23,9 @@ std::vector<std::string> checkData(const json& gltf, const tinygltf::Model& mode
         }
     for (std::size_t i = 0; i < model.accessors.size(); ++i) {
         const std::string w = "accessors[" + std::to_string(i) + "]";
-        AccessorData data;
+        AccessorView data;
         try {
-            data = readAccessor(model, static_cast<int>(i), maxUnbackedElements);
+            data = viewAccessor(model, static_cast<int>(i), maxUnbackedElements);
         } catch (const AccessorError& e) {
             const std::string what = e.what();
             const auto colon = what.find(": ");
@@ -50,7 +50,7 @@ std::vector<std::string> checkData(const json& gltf, const tinygltf::Model& mode
             for (std::size_t c = 0; c < comps; ++c) {
                 double actual = bound == 0 ? INFINITY : -INFINITY;
                 for (std::size_t e = 0; e < data.count; ++e) {
-                    double v = data.values[e * comps + c];
+                    double v = data.at(e, c);
                     if (a.normalized) v = std::round(v * scale);
                     actual = bound == 0 ? std::min(actual, v) : std::max(actual, v);
                 }
