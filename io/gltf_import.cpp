@@ -7,22 +7,24 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sys/stat.h>
+#include <thread>
 
 #include "io/atomic_file.h"
 #include "io/detail/glb.h"
 #include "io/detail/gltf_accessor.h"
 #include "io/detail/gltf_check.h"
+#include "io/detail/gltf_keys.h"
 #include "io/detail/gltf_uri.h"
 #include "io/detail/json_limits.h"
 #include "io/detail/matrix_decompose.h"
-#include "io/detail/prefault.h"
 #include "model/rotation.h"
-#include "model/tangents.h"
+#include "model/worker_pool.h"
 
 namespace kinema {
 
@@ -118,6 +120,17 @@ std::string oneLine(std::string s)
     std::replace(s.begin(), s.end(), '\n', ';');
     return s;
 }
+
+// A channel that passed every check: its track, still without keys, and where the keys
+// come from (gltf_keys.h).
+struct PlannedTrack {
+    Track track;
+    AccessorView input, output;
+    Interpolation interpolation = Interpolation::Linear;
+    std::size_t perKey = 1;
+
+    gltf::SamplerData sampler() const { return {&input, &output, interpolation, perKey}; }
+};
 
 class Importer {
 public:
@@ -360,6 +373,9 @@ private:
     void buildClips()
     {
         std::set<std::string> names;
+        std::vector<Clip> clips;
+        std::vector<PlannedTrack> planned;  // every clip's tracks, clip after clip
+        std::vector<std::size_t> trackCounts;
         for (std::size_t a = 0; a < model_.animations.size(); ++a) {
             const tinygltf::Animation& anim = model_.animations[a];
             Clip clip;
@@ -373,16 +389,27 @@ private:
             }
             names.insert(clip.name);
             std::set<std::pair<int, std::string>> targets;
+            const std::size_t before = planned.size();
             for (std::size_t c = 0; c < anim.channels.size(); ++c) {
-                auto track = buildTrack(a, c, targets);
-                if (track) clip.tracks.emplace_back(std::move(*track));
+                auto track = planTrack(a, c, targets);
+                if (track) planned.push_back(std::move(*track));
             }
+            trackCounts.push_back(planned.size() - before);
+            clips.push_back(std::move(clip));
+        }
+        buildKeys(planned);
+        std::size_t next = 0;
+        for (std::size_t a = 0; a < clips.size(); ++a) {
+            Clip& clip = clips[a];
+            for (std::size_t t = 0; t < trackCounts[a]; ++t) clip.tracks.emplace_back(std::move(planned[next++].track));
             clip.duration = lastKeyTime(clip);
             doc_.clips.emplace_back(std::move(clip));
         }
     }
 
-    std::optional<Track> buildTrack(std::size_t a, std::size_t c, std::set<std::pair<int, std::string>>& targets)
+    // Every check of channel c of animation a, in the file's order, and its track without
+    // keys; nullopt when the channel is skipped (with a warning).
+    std::optional<PlannedTrack> planTrack(std::size_t a, std::size_t c, std::set<std::pair<int, std::string>>& targets)
     {
         const tinygltf::Animation& anim = model_.animations[a];
         const tinygltf::AnimationChannel& ch = anim.channels[c];
@@ -430,7 +457,7 @@ private:
         else
             fail(sw + ".interpolation: \"" + s.interpolation + "\" is not LINEAR, STEP or CUBICSPLINE");
 
-        const AccessorView input = accessor(s.input, sw, "input");
+        AccessorView input = accessor(s.input, sw, "input");
         const std::string iw = sw + ": input accessor " + std::to_string(s.input);
         if (input.components != 1 || input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || input.normalized)
             fail(iw + ": key times must be FLOAT SCALAR, not " + std::string(gltf::componentTypeName(input.componentType)) + " " +
@@ -446,7 +473,7 @@ private:
         if (interpolation == Interpolation::Cubic && keyCount < 2)
             warn(sw + ": CUBICSPLINE with one key (glTF needs at least 2); it plays as a constant");
 
-        const AccessorView output = accessor(s.output, sw, "output");
+        AccessorView output = accessor(s.output, sw, "output");
         const std::string ow = sw + ": output accessor " + std::to_string(s.output);
         const int wantComponents = kind == TrackKind::QuatRotation ? 4 : kind == TrackKind::Weights ? 1 : 3;
         const bool floatOrNormalized = output.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
@@ -479,65 +506,58 @@ private:
                  (parts == 3 ? " of CUBICSPLINE (in-tangent, value, out-tangent)" : "") +
                  (perKey > 1 ? " of " + std::to_string(perKey) + " morph targets" : "") + " need " + std::to_string(expected));
 
-        Track track = makeTrack(static_cast<NodeId>(ch.target_node + 1), kind, perKey);
-        // element(k, part, target): glTF stores CUBICSPLINE as in-tangents, values,
-        // out-tangents per key, each with one entry per morph target.
-        auto at = [&](std::size_t k, std::size_t part, std::size_t target, std::size_t comp) {
-            return output.at((k * parts + part) * perKey + target, comp);
-        };
-        const std::size_t valuePart = parts == 3 ? 1 : 0;
+        PlannedTrack planned{makeTrack(static_cast<NodeId>(ch.target_node + 1), kind, perKey), std::move(input), std::move(output), interpolation, perKey};
         if (kind == TrackKind::QuatRotation) {
-            QuatCurve curve;
-            curve.interpolation = interpolation;
-            curve.keys.reserve(keyCount);
-            detail::prefaultForWriting(curve.keys.data(), keyCount * sizeof(QuatKey));
+            const gltf::SamplerData sampler = planned.sampler();
             for (std::size_t k = 0; k < keyCount; ++k) {
-                QuatKey key;
-                key.time = time(k);
-                auto quat = [&](std::size_t part) { return Quat{at(k, part, 0, 0), at(k, part, 0, 1), at(k, part, 0, 2), at(k, part, 0, 3)}; };
-                key.value = quat(valuePart);
-                if (parts == 3) {
-                    key.inTangent = quat(0);
-                    key.outTangent = quat(2);
-                }
-                if (norm(key.value) == 0) fail(ow + ": key " + std::to_string(k) + " is a zero quaternion, which is no rotation");
-                if (std::abs(norm(key.value) - 1) > 5e-3 && !nonUnitWarned_.count(s.output)) {
+                const std::size_t part = sampler.valuePart();
+                const Quat value{sampler.at(k, part, 0, 0), sampler.at(k, part, 0, 1), sampler.at(k, part, 0, 2), sampler.at(k, part, 0, 3)};
+                if (norm(value) == 0) fail(ow + ": key " + std::to_string(k) + " is a zero quaternion, which is no rotation");
+                if (std::abs(norm(value) - 1) > 5e-3 && !nonUnitWarned_.count(s.output)) {
                     nonUnitWarned_.insert(s.output);
-                    warn(ow + ": key " + std::to_string(k) + " is not a unit quaternion (length " + std::to_string(norm(key.value)) +
+                    warn(ow + ": key " + std::to_string(k) + " is not a unit quaternion (length " + std::to_string(norm(value)) +
                          "); kept as it is, as three.js plays it");
                 }
-                curve.keys.push_back(key);
             }
-            track.rotation = std::move(curve);
-            return track;
         }
-        const std::size_t curves = kind == TrackKind::Weights ? perKey : 3;
-        for (std::size_t ci = 0; ci < curves; ++ci) {
-            const std::size_t target = kind == TrackKind::Weights ? ci : 0;
-            const std::size_t comp = kind == TrackKind::Weights ? 0 : ci;
-            Curve curve;
-            curve.keys.reserve(keyCount);
-            detail::prefaultForWriting(curve.keys.data(), keyCount * sizeof(Key));
-            for (std::size_t k = 0; k < keyCount; ++k) {
-                Key key;
-                key.time = time(k);
-                key.value = at(k, valuePart, target, comp);
-                key.interpolation = interpolation;
-                if (parts == 3) {
-                    key.inSlope = at(k, 0, target, comp);
-                    key.outSlope = at(k, 2, target, comp);
-                    key.tangentMode = key.inSlope == key.outSlope ? TangentMode::Free : TangentMode::Broken;
-                } else {
-                    // Slopes do not shape LINEAR or STEP segments; these modes give the
-                    // matching straight or flat handles if the user later makes them cubic.
-                    key.tangentMode = interpolation == Interpolation::Linear ? TangentMode::Linear : TangentMode::Flat;
-                }
-                curve.keys.push_back(key);
+        return planned;
+    }
+
+    // Builds the keys of every planned track; on several threads when there are many
+    // (options.parallelKeys): nothing here can fail but an allocation, and each track is
+    // its own. For the 10.8 M keys of the bench fixture most of the time is the first
+    // write of 1.2 GB of keys, which two cores share.
+    void buildKeys(std::vector<PlannedTrack>& planned) const
+    {
+        auto build = [&planned](std::size_t i) {
+            PlannedTrack& p = planned[i];
+            const gltf::SamplerData sampler = p.sampler();
+            if (p.track.kind == TrackKind::QuatRotation) {
+                p.track.rotation = gltf::quatCurve(sampler);
+                return;
             }
-            updateTangents(curve);
-            track.curves[ci] = std::move(curve);
+            const bool weights = p.track.kind == TrackKind::Weights;
+            for (std::size_t ci = 0; ci < p.track.curves.size(); ++ci)
+                p.track.curves[ci] = gltf::scalarCurve(sampler, weights ? ci : 0, weights ? 0 : ci);
+        };
+        std::size_t keys = 0;
+        for (const PlannedTrack& p : planned) keys += p.input.count;
+        const unsigned threads = keys <= options_.parallelKeys ? 1 : std::clamp(std::thread::hardware_concurrency(), 2u, 4u);
+        if (threads == 1 || planned.size() < 2) {
+            for (std::size_t i = 0; i < planned.size(); ++i) build(i);
+            return;
         }
-        return track;
+        std::vector<std::exception_ptr> errors(planned.size());
+        WorkerPool pool(threads);
+        pool.run(planned.size(), [&](std::size_t i) {
+            try {
+                build(i);
+            } catch (...) {
+                errors[i] = std::current_exception();
+            }
+        });
+        for (const std::exception_ptr& e : errors)
+            if (e) std::rethrow_exception(e);
     }
 
     std::string path_;

@@ -35,6 +35,10 @@ struct GltfImportOptions {
     // File size (the .gltf/.glb and each external buffer), JSON depth and value count,
     // elements of accessors without a bufferView (docs/IMPORT.md, "Limits").
     InputLimits limits = defaultInputLimits();
+    // Files with more keys than this (every sampler's key count, added up) have their
+    // tracks' keys built on up to 4 threads (docs/PERFORMANCE.md "Import, third pass");
+    // the document is the same either way.
+    std::size_t parallelKeys = 1'000'000;
 };
 
 struct GltfImport {

@@ -261,23 +261,4 @@ AccessorView viewAccessor(const tinygltf::Model& model, int index, std::size_t m
     return out;
 }
 
-AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements)
-{
-    AccessorView view = viewAccessor(model, index, maxUnbackedElements);
-    AccessorData out;
-    out.count = view.count;
-    out.components = view.components;
-    out.componentType = view.componentType;
-    out.normalized = view.normalized;
-    if (!view.bytes) {
-        out.values = std::move(view.values);
-        return out;
-    }
-    const auto comps = static_cast<std::size_t>(view.components);
-    out.values.reserve(view.count * comps);
-    for (std::size_t e = 0; e < view.count; ++e)
-        for (std::size_t c = 0; c < comps; ++c) out.values.push_back(view.at(e, c));
-    return out;
-}
-
 }  // namespace kinema::gltf

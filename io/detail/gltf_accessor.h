@@ -20,38 +20,45 @@ struct AccessorError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-struct AccessorData {
+// A checked accessor (viewAccessor), read in place: a dense accessor (a bufferView, no
+// sparse substitution) is read straight from its buffer's bytes, element by element, with
+// nothing allocated; a sparse accessor or one without a bufferView is read into `values`
+// first. The view points into the model's buffer: it is valid while the model's buffers
+// are.
+struct AccessorView {
     std::size_t count = 0;       // elements
     int components = 0;          // per element (1 for SCALAR, 3 for VEC3, ...)
     int componentType = 0;       // the glTF component type
-    bool normalized = false;
-    std::vector<double> values;  // count * components
-};
-
-// An accessor checked as readAccessor checks it, and read in place: a dense accessor (a
-// bufferView, no sparse substitution) is read straight from its buffer's bytes, element
-// by element, with nothing allocated; a sparse accessor or one without a bufferView is
-// read into `values` first. at() gives what readAccessor's values[] gives. The view
-// points into the model's buffer: it is valid while the model's buffers are.
-struct AccessorView {
-    std::size_t count = 0;
-    int components = 0;
-    int componentType = 0;
     bool normalized = false;
     const unsigned char* bytes = nullptr;  // element 0 in the buffer; null: `values` holds them
     std::size_t stride = 0;                // bytes from one element to the next
     std::vector<double> values;            // count * components, when `bytes` is null
 
+    // Component `component` of element `element`, decoded (see viewAccessor).
     double at(std::size_t element, std::size_t component) const;
     bool floatsInPlace() const { return bytes != nullptr && componentType == kFloat; }
 
     static constexpr int kFloat = 5126;  // glTF's FLOAT (TINYGLTF_COMPONENT_TYPE_FLOAT)
 };
 
+int componentCount(int tinygltfType);  // 0 for an unknown type
+const char* typeName(int tinygltfType);
+const char* componentTypeName(int componentType);
 // Bytes of one component: 1, 2 or 4; 0 for what is not a glTF 2.0 component type.
 std::size_t componentBytes(int componentType);
 
-// One component as three.js gives it (see readAccessor); `p` points at its bytes.
+// Checks accessor `index` and gives its elements, honouring byteStride and sparse
+// substitution; an accessor without a bufferView reads as zeros. Values are what
+// three.js's GLTFLoader gives an animation: float32 as stored; normalised integers times
+// 1/127, 1/255, 1/32767 or 1/65535 (getNormalizedComponentScale, no clamp at -1) and
+// rounded to float32 as its Float32Array does; other integers as they are. Non-finite
+// floats are refused (dense FLOAT data is scanned once for them). The count is checked
+// against the bytes of the bufferView before anything is read or allocated; an accessor
+// without one (zeros, or sparse over zeros) may have at most `maxUnbackedElements`
+// elements.
+AccessorView viewAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements = std::size_t(1) << 24);
+
+// One component as viewAccessor decodes it; `p` points at its bytes.
 double decodeComponent(const unsigned char* p, int componentType, bool normalized);
 
 inline double AccessorView::at(std::size_t element, std::size_t component) const
@@ -65,24 +72,5 @@ inline double AccessorView::at(std::size_t element, std::size_t component) const
     }
     return decodeComponent(p + component * componentBytes(componentType), componentType, normalized);
 }
-
-int componentCount(int tinygltfType);  // 0 for an unknown type
-const char* typeName(int tinygltfType);
-const char* componentTypeName(int componentType);
-
-// Reads accessor `index` element by element, honouring byteStride and sparse
-// substitution; an accessor without a bufferView reads as zeros. Values are what
-// three.js's GLTFLoader gives an animation: float32 as stored; normalised integers times
-// 1/127, 1/255, 1/32767 or 1/65535 (getNormalizedComponentScale, no clamp at -1) and
-// rounded to float32 as its Float32Array does; other integers as they are. Non-finite
-// floats are refused. The count is checked against the bytes of the bufferView before
-// anything is allocated; an accessor without one (zeros, or sparse over zeros) may have
-// at most `maxUnbackedElements` elements.
-AccessorData readAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements = std::size_t(1) << 24);
-
-// The same checks, in the same order and with the same messages, as readAccessor; the
-// data stays where it is when the accessor is dense (see AccessorView). Dense FLOAT data
-// is scanned once for non-finite values.
-AccessorView viewAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements = std::size_t(1) << 24);
 
 }  // namespace kinema::gltf

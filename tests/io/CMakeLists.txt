@@ -53,3 +53,7 @@ kinema_test(subdivide_test SOURCES subdivide_test.cpp LIBS kinema_io)
 kinema_test(subdivision_mark_test SOURCES subdivision_mark_test.cpp LIBS kinema_io nlohmann_json::nlohmann_json)
 # The structural rules of glTF (io/detail/gltf_check.h), each against the spec's schema.
 kinema_test(gltf_check_test SOURCES gltf_check_test.cpp LIBS kinema_io nlohmann_json::nlohmann_json)
+# Accessors read in place (io/detail/gltf_accessor.h), against hand-written bytes; and the
+# import's threaded key building against its one-thread build on every asset.
+kinema_test(gltf_accessor_test SOURCES gltf_accessor_test.cpp LIBS kinema_io TinyGLTF::TinyGLTF)
+kinema_test(gltf_import_threads_test WHOLE SOURCES gltf_import_threads_test.cpp LIBS kinema_io)
