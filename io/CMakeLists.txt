@@ -2,7 +2,7 @@
 find_package(TinyGLTF CONFIG REQUIRED)
 add_library(kinema_io STATIC
   atomic_file.cpp kinema_file.cpp kinema_read.cpp kinema_graph_file.cpp kinema_write.cpp gltf_import.cpp gltf_export.cpp export_report.cpp document_file.cpp
-  detail/base64.cpp detail/glb.cpp detail/gltf_check.cpp detail/gltf_checker.cpp detail/gltf_check_rules.cpp detail/gltf_check_data.cpp detail/gltf_accessor.cpp detail/prefault.cpp detail/gltf_keys.cpp detail/gltf_uri.cpp detail/gltf_rewrite.cpp
+  detail/base64.cpp detail/glb.cpp detail/gltf_check.cpp detail/gltf_checker.cpp detail/gltf_check_rules.cpp detail/gltf_check_data.cpp detail/gltf_accessor.cpp detail/prefault.cpp detail/gltf_keys.cpp detail/gltf_bin_aside.cpp detail/gltf_uri.cpp detail/gltf_rewrite.cpp
   detail/node_names.cpp detail/sampler_build.cpp)
 target_include_directories(kinema_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinema_io PUBLIC kinema_graph kinema_model

@@ -18,6 +18,7 @@
 #include "io/atomic_file.h"
 #include "io/detail/glb.h"
 #include "io/detail/gltf_accessor.h"
+#include "io/detail/gltf_bin_aside.h"
 #include "io/detail/gltf_check.h"
 #include "io/detail/gltf_keys.h"
 #include "io/detail/gltf_uri.h"
@@ -175,32 +176,29 @@ public:
         for (const std::string& p : gltf::checkStructure(j, glb, hasBin)) warn(p);
         checkUris(j);
         if (glb) checkEmbeddedBuffers(j);
-        loadWithTinygltf(bytes, glb);
-        for (const std::string& p : gltf::checkData(j, model_, options_.limits.maxUnbackedElements)) warn(p);
+        std::optional<gltf::BinAside> aside;
+        if (glb && bin.size() >= options_.binInPlaceBytes) aside = gltf::glbWithBinAside(j, bin);
+        loadWithTinygltf(aside ? aside->glb : bytes, glb);
+        // Where each buffer's bytes are: tinygltf's copy, or the BIN chunk in `bytes`.
+        buffers_ = gltf::bufferBytes(model_);
+        std::vector<bool> binPrefix(buffers_.size(), false);  // holds the BIN chunk's first bytes
+        for (std::size_t i = 0; i < buffers_.size(); ++i) {
+            if (aside && i < aside->lengths.size() && aside->lengths[i] > 0) {
+                buffers_[i] = {reinterpret_cast<const unsigned char*>(bin.data()), aside->lengths[i]};
+                binPrefix[i] = true;
+            } else if (!aside && glb && model_.buffers[i].uri.empty() && buffers_[i].size <= bin.size()) {
+                binPrefix[i] = true;  // tinygltf's ParseBuffer copied the chunk's first byteLength bytes
+            }
+        }
+        for (const std::string& p : gltf::checkData(j, model_, buffers_, options_.limits.maxUnbackedElements)) warn(p);
         buildScene();
         buildClips();
         SourceAsset source;
         source.gltfJson = j.dump();  // canonical, so a .kinema round trip compares equal
         source.folder = folderOf(path_);
-        source.buffers.reserve(model_.buffers.size());
-        for (auto& buffer : model_.buffers) {
-            if (glb && buffer.uri.empty() && !bin.empty() && buffer.data.size() <= bin.size() &&
-                buffer.data.size() >= bytes.size() / 2) {
-                // tinygltf's ParseBuffer copied this buffer from the start of the BIN chunk
-                // (its first byteLength bytes): keep the file's own bytes, moved to the
-                // front, rather than make a third copy of them (at 187 MB a fresh copy costs
-                // more in page faults than the move). Only when the buffer is most of the
-                // file: the string keeps the file's capacity.
-                const std::size_t offset = static_cast<std::size_t>(bin.data() - bytes.data());
-                std::memmove(bytes.data(), bytes.data() + offset, buffer.data.size());
-                bytes.resize(buffer.data.size());
-                source.buffers.push_back(std::move(bytes));
-                bin = {};  // only one buffer takes them
-            } else {
-                source.buffers.emplace_back(reinterpret_cast<const char*>(buffer.data.data()), buffer.data.size());
-            }
-            std::vector<unsigned char>().swap(buffer.data);  // the document has what it needs: free it now
-        }
+        source.buffers = gltf::sourceBuffers(bytes, bin, buffers_, binPrefix);
+        buffers_.clear();
+        for (auto& buffer : model_.buffers) std::vector<unsigned char>().swap(buffer.data);  // the document has what it needs
         doc_.source = std::move(source);
         GltfImport result;
         result.doc = std::move(doc_);
@@ -364,7 +362,7 @@ private:
     AccessorView accessor(int index, const std::string& who, const char* role)
     {
         try {
-            return gltf::viewAccessor(model_, index, options_.limits.maxUnbackedElements);
+            return gltf::viewAccessor(model_, buffers_, index, options_.limits.maxUnbackedElements);
         } catch (const gltf::AccessorError& e) {
             fail(who + ": " + role + " " + e.what());
         }
@@ -564,6 +562,7 @@ private:
     GltfImportOptions options_;
     FileAccess access_;
     tinygltf::Model model_;
+    std::vector<gltf::BufferBytes> buffers_;  // each buffer's bytes, while the clips are built
     Document doc_;
     std::vector<std::string> warnings_;
     std::set<int> nonUnitWarned_;

@@ -39,6 +39,11 @@ struct GltfImportOptions {
     // tracks' keys built on up to 4 threads (docs/PERFORMANCE.md "Import, third pass");
     // the document is the same either way.
     std::size_t parallelKeys = 1'000'000;
+    // A .glb whose BIN chunk has at least this many bytes (by default any) is read where
+    // the file's bytes are, and tinygltf is given the file without them
+    // (io/detail/gltf_bin_aside.h); the document and the messages are the same either way.
+    // Every GLB takes that path, the fuzzers' too; a larger value is for tests of the other.
+    std::size_t binInPlaceBytes = 0;
 };
 
 struct GltfImport {

@@ -59,20 +59,20 @@ struct Span {
     std::size_t size = 0;
 };
 
-Span viewSpan(const tinygltf::Model& model, int view, const std::string& who)
+Span viewSpan(const tinygltf::Model& model, const std::vector<BufferBytes>& buffers, int view, const std::string& who)
 {
     if (view < 0 || static_cast<std::size_t>(view) >= model.bufferViews.size())
         throw AccessorError(who + ": bufferView " + std::to_string(view) + " does not exist");
     const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(view)];
     const std::string bw = who + ": bufferView " + std::to_string(view);
-    if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= model.buffers.size())
+    if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= buffers.size())
         throw AccessorError(bw + ": buffer " + std::to_string(bv.buffer) + " does not exist");
-    const auto& data = model.buffers[static_cast<std::size_t>(bv.buffer)].data;
-    if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
+    const BufferBytes& data = buffers[static_cast<std::size_t>(bv.buffer)];
+    if (bv.byteOffset > data.size || bv.byteLength > data.size - bv.byteOffset)
         throw AccessorError(bw + ": bytes " + std::to_string(bv.byteOffset) + " to " +
                             std::to_string(static_cast<std::uint64_t>(bv.byteOffset) + bv.byteLength) + " lie outside buffer " +
-                            std::to_string(bv.buffer) + " (" + std::to_string(data.size()) + " bytes)");
-    return {data.data() + bv.byteOffset, bv.byteLength};
+                            std::to_string(bv.buffer) + " (" + std::to_string(data.size) + " bytes)");
+    return {data.data + bv.byteOffset, bv.byteLength};
 }
 
 // The first element of `count` (of `components` float32 each, `stride` bytes apart) that
@@ -156,7 +156,15 @@ const char* componentTypeName(int componentType)
     }
 }
 
-AccessorView viewAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements)
+std::vector<BufferBytes> bufferBytes(const tinygltf::Model& model)
+{
+    std::vector<BufferBytes> out;
+    out.reserve(model.buffers.size());
+    for (const auto& buffer : model.buffers) out.push_back({buffer.data.data(), buffer.data.size()});
+    return out;
+}
+
+AccessorView viewAccessor(const tinygltf::Model& model, const std::vector<BufferBytes>& buffers, int index, std::size_t maxUnbackedElements)
 {
     const std::string who = "accessor " + std::to_string(index);
     if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size())
@@ -183,7 +191,7 @@ AccessorView viewAccessor(const tinygltf::Model& model, int index, std::size_t m
     Span span;
     std::size_t stride = elementSize;
     if (a.bufferView >= 0) {
-        span = viewSpan(model, a.bufferView, who);
+        span = viewSpan(model, buffers, a.bufferView, who);
         const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
         stride = bv.byteStride == 0 ? elementSize : bv.byteStride;
         if (stride < elementSize)
@@ -229,8 +237,8 @@ AccessorView viewAccessor(const tinygltf::Model& model, int index, std::size_t m
         if (itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
             throw AccessorError(sw + ".indices: componentType must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
-        const Span is = viewSpan(model, a.sparse.indices.bufferView, sw + ".indices");
-        const Span vs = viewSpan(model, a.sparse.values.bufferView, sw + ".values");
+        const Span is = viewSpan(model, buffers, a.sparse.indices.bufferView, sw + ".indices");
+        const Span vs = viewSpan(model, buffers, a.sparse.values.bufferView, sw + ".values");
         if (a.sparse.indices.byteOffset < 0 || static_cast<std::uint64_t>(a.sparse.indices.byteOffset) + n * isize > is.size)
             throw AccessorError(sw + ".indices: " + std::to_string(n) + " indices do not fit in bufferView " +
                                 std::to_string(a.sparse.indices.bufferView));

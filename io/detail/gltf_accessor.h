@@ -56,7 +56,21 @@ std::size_t componentBytes(int componentType);
 // against the bytes of the bufferView before anything is read or allocated; an accessor
 // without one (zeros, or sparse over zeros) may have at most `maxUnbackedElements`
 // elements.
-AccessorView viewAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements = std::size_t(1) << 24);
+//
+// The bytes come from `buffers`, one entry per buffer of the model: bufferBytes(model)
+// unless the caller holds a buffer's bytes elsewhere (the import reads a GLB's BIN chunk
+// where the file's bytes are).
+struct BufferBytes {
+    const unsigned char* data = nullptr;
+    std::size_t size = 0;
+};
+std::vector<BufferBytes> bufferBytes(const tinygltf::Model& model);  // each buffer's data as tinygltf loaded it
+AccessorView viewAccessor(const tinygltf::Model& model, const std::vector<BufferBytes>& buffers, int index,
+                          std::size_t maxUnbackedElements = std::size_t(1) << 24);
+inline AccessorView viewAccessor(const tinygltf::Model& model, int index, std::size_t maxUnbackedElements = std::size_t(1) << 24)
+{
+    return viewAccessor(model, bufferBytes(model), index, maxUnbackedElements);
+}
 
 // One component as viewAccessor decodes it; `p` points at its bytes.
 double decodeComponent(const unsigned char* p, int componentType, bool normalized);

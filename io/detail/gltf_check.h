@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "io/detail/gltf_accessor.h"
+
 namespace tinygltf {
 class Model;
 }
@@ -19,6 +21,8 @@ namespace kinema::gltf {
 std::vector<std::string> checkStructure(const nlohmann::json& gltf, bool glb, bool glbHasBin);
 
 // Rules that need the loaded buffers: buffer lengths, accessor ranges, min/max and values.
-std::vector<std::string> checkData(const nlohmann::json& gltf, const tinygltf::Model& model, std::size_t maxUnbackedElements = std::size_t(1) << 24);
+// `buffers`: each buffer's bytes (gltf_accessor.h bufferBytes, or where the import holds them).
+std::vector<std::string> checkData(const nlohmann::json& gltf, const tinygltf::Model& model, const std::vector<BufferBytes>& buffers,
+                                   std::size_t maxUnbackedElements = std::size_t(1) << 24);
 
 }  // namespace kinema::gltf

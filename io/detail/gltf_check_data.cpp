@@ -10,22 +10,23 @@ namespace kinema::gltf {
 
 using nlohmann::json;
 
-std::vector<std::string> checkData(const json& gltf, const tinygltf::Model& model, std::size_t maxUnbackedElements)
+std::vector<std::string> checkData(const json& gltf, const tinygltf::Model& model, const std::vector<BufferBytes>& buffers,
+                                   std::size_t maxUnbackedElements)
 {
     std::vector<std::string> out;
     for (std::size_t i = 0; i < model.buffers.size(); ++i)
         if (gltf.contains("buffers") && i < gltf["buffers"].size() && gltf["buffers"][i].is_object() &&
             gltf["buffers"][i].contains("byteLength") && gltf["buffers"][i]["byteLength"].is_number()) {
             const double declared = gltf["buffers"][i]["byteLength"].get<double>();
-            if (static_cast<double>(model.buffers[i].data.size()) < declared)
+            if (static_cast<double>(buffers[i].size) < declared)
                 out.push_back("buffers[" + std::to_string(i) + "]: byteLength " + gltf["buffers"][i]["byteLength"].dump() + " but its data has " +
-                              std::to_string(model.buffers[i].data.size()) + " bytes");
+                              std::to_string(buffers[i].size) + " bytes");
         }
     for (std::size_t i = 0; i < model.accessors.size(); ++i) {
         const std::string w = "accessors[" + std::to_string(i) + "]";
         AccessorView data;
         try {
-            data = viewAccessor(model, static_cast<int>(i), maxUnbackedElements);
+            data = viewAccessor(model, buffers, static_cast<int>(i), maxUnbackedElements);
         } catch (const AccessorError& e) {
             const std::string what = e.what();
             const auto colon = what.find(": ");

@@ -54,6 +54,6 @@ kinema_test(subdivision_mark_test SOURCES subdivision_mark_test.cpp LIBS kinema_
 # The structural rules of glTF (io/detail/gltf_check.h), each against the spec's schema.
 kinema_test(gltf_check_test SOURCES gltf_check_test.cpp LIBS kinema_io nlohmann_json::nlohmann_json)
 # Accessors read in place (io/detail/gltf_accessor.h), against hand-written bytes; and the
-# import's threaded key building against its one-thread build on every asset.
+# import's large-file paths (threads, BIN in place) against its plain path on every asset.
 kinema_test(gltf_accessor_test SOURCES gltf_accessor_test.cpp LIBS kinema_io TinyGLTF::TinyGLTF)
-kinema_test(gltf_import_threads_test WHOLE SOURCES gltf_import_threads_test.cpp LIBS kinema_io)
+kinema_test(gltf_import_paths_test WHOLE SOURCES gltf_import_paths_test.cpp LIBS kinema_io)

@@ -1,8 +1,11 @@
-// The import builds the keys of large files on several threads (GltfImportOptions::
-// parallelKeys). Whatever the threads, the document and the messages must be those of the
-// one-thread build, which the conformance tests hold to three.js: every glTF file of
-// ../shared/assets is imported both ways and compared (parallelKeys 0 makes even a
-// 2-key file take the threaded path; the default leaves small files on one thread).
+// The import's two paths for large files (GltfImportOptions): keys built on several
+// threads (parallelKeys), and a GLB's BIN chunk read where the file's bytes are instead of
+// tinygltf's copy (binInPlaceBytes, io/detail/gltf_bin_aside.h). Whatever the path, the
+// document, the warnings and the refusals must be those of the plain path (one thread,
+// tinygltf's copy), which the conformance tests hold to three.js: every glTF file of
+// ../shared/assets is imported both ways and compared. Thresholds of 0 make even a 2-key
+// file take the threaded path, which the default keeps for files of a million keys (the
+// BIN in place is the default for every GLB).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -22,10 +25,11 @@ struct Outcome {
     std::string refusal;
 };
 
-Outcome importWith(const std::string& path, std::size_t parallelKeys)
+Outcome importWith(const std::string& path, std::size_t threshold)
 {
     GltfImportOptions options;
-    options.parallelKeys = parallelKeys;
+    options.parallelKeys = threshold;
+    options.binInPlaceBytes = threshold;
     Outcome out;
     try {
         out.imported = importGltf(path, options);
@@ -35,14 +39,15 @@ Outcome importWith(const std::string& path, std::size_t parallelKeys)
     return out;
 }
 
-TEST(GltfImportThreads, SameDocumentAsOneThread)
+TEST(GltfImportPaths, LargeFilePathsGiveThePlainPathsDocument)
 {
-    std::size_t files = 0, withTracks = 0;
+    std::size_t files = 0, withTracks = 0, glbs = 0;
     for (const auto& entry : fs::recursive_directory_iterator(KINEMA_SHARED_DIR "/assets")) {
         if (!entry.is_regular_file() || !isGltfPath(entry.path().string())) continue;
         const std::string path = entry.path().string();
         const Outcome one = importWith(path, std::numeric_limits<std::size_t>::max());
         const Outcome many = importWith(path, 0);
+        if (path.ends_with(".glb") && one.refusal.empty()) ++glbs;
         ++files;
         EXPECT_EQ(one.refusal, many.refusal) << path;
         EXPECT_EQ(one.imported.warnings, many.imported.warnings) << path;
@@ -58,6 +63,7 @@ TEST(GltfImportThreads, SameDocumentAsOneThread)
     // would fail here.
     EXPECT_GT(files, 200u);
     EXPECT_GT(withTracks, 20u);
+    EXPECT_GT(glbs, 10u);
 }
 
 }  // namespace
