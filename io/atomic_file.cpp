@@ -10,8 +10,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/detail/prefault.h"
-
 namespace kinema {
 
 namespace {
@@ -116,12 +114,7 @@ std::string readFile(const std::string& path)
     const std::streamoff size = in.tellg();
     if (size < 0) throw IoError(path + ": cannot read");
     in.seekg(0);
-    // Faulted in before it is written, in 2 MiB pages where it can be: a 187 MB file took
-    // 45,000 page faults otherwise (io/detail/prefault.h).
-    std::string text;
-    text.reserve(static_cast<std::size_t>(size));
-    detail::prefaultForWriting(text.data(), static_cast<std::size_t>(size));
-    text.resize(static_cast<std::size_t>(size));
+    std::string text(static_cast<std::size_t>(size), '\0');
     if (size > 0 && !in.read(text.data(), size)) throw IoError(path + ": cannot read");
     return text;
 }
