@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sys/stat.h>
 #include <thread>
@@ -126,11 +127,11 @@ std::string oneLine(std::string s)
 // come from (gltf_keys.h).
 struct PlannedTrack {
     Track track;
-    AccessorView input, output;
+    std::shared_ptr<const AccessorView> input, output;  // shared by the channels that share an accessor
     Interpolation interpolation = Interpolation::Linear;
     std::size_t perKey = 1;
 
-    gltf::SamplerData sampler() const { return {&input, &output, interpolation, perKey}; }
+    gltf::SamplerData sampler() const { return {input.get(), output.get(), interpolation, perKey}; }
 };
 
 class Importer {
@@ -197,6 +198,7 @@ public:
         source.gltfJson = j.dump();  // canonical, so a .kinema round trip compares equal
         source.folder = folderOf(path_);
         source.buffers = gltf::sourceBuffers(bytes, bin, buffers_, binPrefix);
+        views_.clear();
         buffers_.clear();
         for (auto& buffer : model_.buffers) std::vector<unsigned char>().swap(buffer.data);  // the document has what it needs
         doc_.source = std::move(source);
@@ -359,10 +361,15 @@ private:
     }
 
     // --- animations ---
-    AccessorView accessor(int index, const std::string& who, const char* role)
+    // Each accessor is read once, however many samplers use it: a sparse one is decoded
+    // into a list, which all the planned tracks hold until their keys are built.
+    std::shared_ptr<const AccessorView> accessor(int index, const std::string& who, const char* role)
     {
+        if (auto known = views_.find(index); known != views_.end()) return known->second;
         try {
-            return gltf::viewAccessor(model_, buffers_, index, options_.limits.maxUnbackedElements);
+            auto view = std::make_shared<const AccessorView>(gltf::viewAccessor(model_, buffers_, index, options_.limits.maxUnbackedElements));
+            views_.emplace(index, view);
+            return view;
         } catch (const gltf::AccessorError& e) {
             fail(who + ": " + role + " " + e.what());
         }
@@ -455,7 +462,8 @@ private:
         else
             fail(sw + ".interpolation: \"" + s.interpolation + "\" is not LINEAR, STEP or CUBICSPLINE");
 
-        AccessorView input = accessor(s.input, sw, "input");
+        const std::shared_ptr<const AccessorView> inputView = accessor(s.input, sw, "input");
+        const AccessorView& input = *inputView;
         const std::string iw = sw + ": input accessor " + std::to_string(s.input);
         if (input.components != 1 || input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || input.normalized)
             fail(iw + ": key times must be FLOAT SCALAR, not " + std::string(gltf::componentTypeName(input.componentType)) + " " +
@@ -471,7 +479,8 @@ private:
         if (interpolation == Interpolation::Cubic && keyCount < 2)
             warn(sw + ": CUBICSPLINE with one key (glTF needs at least 2); it plays as a constant");
 
-        AccessorView output = accessor(s.output, sw, "output");
+        const std::shared_ptr<const AccessorView> outputView = accessor(s.output, sw, "output");
+        const AccessorView& output = *outputView;
         const std::string ow = sw + ": output accessor " + std::to_string(s.output);
         const int wantComponents = kind == TrackKind::QuatRotation ? 4 : kind == TrackKind::Weights ? 1 : 3;
         const bool floatOrNormalized = output.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
@@ -504,7 +513,7 @@ private:
                  (parts == 3 ? " of CUBICSPLINE (in-tangent, value, out-tangent)" : "") +
                  (perKey > 1 ? " of " + std::to_string(perKey) + " morph targets" : "") + " need " + std::to_string(expected));
 
-        PlannedTrack planned{makeTrack(static_cast<NodeId>(ch.target_node + 1), kind, perKey), std::move(input), std::move(output), interpolation, perKey};
+        PlannedTrack planned{makeTrack(static_cast<NodeId>(ch.target_node + 1), kind, perKey), inputView, outputView, interpolation, perKey};
         if (kind == TrackKind::QuatRotation) {
             const gltf::SamplerData sampler = planned.sampler();
             for (std::size_t k = 0; k < keyCount; ++k) {
@@ -539,7 +548,7 @@ private:
                 p.track.curves[ci] = gltf::scalarCurve(sampler, weights ? ci : 0, weights ? 0 : ci);
         };
         std::size_t keys = 0;
-        for (const PlannedTrack& p : planned) keys += p.input.count;
+        for (const PlannedTrack& p : planned) keys += p.input->count;
         const unsigned threads = keys <= options_.parallelKeys ? 1 : std::clamp(std::thread::hardware_concurrency(), 2u, 4u);
         if (threads == 1 || planned.size() < 2) {
             for (std::size_t i = 0; i < planned.size(); ++i) build(i);
@@ -563,6 +572,7 @@ private:
     FileAccess access_;
     tinygltf::Model model_;
     std::vector<gltf::BufferBytes> buffers_;  // each buffer's bytes, while the clips are built
+    std::map<int, std::shared_ptr<const AccessorView>> views_;  // the accessors read so far
     Document doc_;
     std::vector<std::string> warnings_;
     std::set<int> nonUnitWarned_;
