@@ -6,27 +6,33 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sys/stat.h>
+#include <thread>
 
 #include "io/atomic_file.h"
 #include "io/detail/glb.h"
 #include "io/detail/gltf_accessor.h"
+#include "io/detail/gltf_bin_aside.h"
 #include "io/detail/gltf_check.h"
+#include "io/detail/gltf_keys.h"
 #include "io/detail/gltf_uri.h"
 #include "io/detail/json_limits.h"
 #include "io/detail/matrix_decompose.h"
 #include "model/rotation.h"
-#include "model/tangents.h"
+#include "model/worker_pool.h"
 
 namespace kinema {
 
 namespace {
 
-using gltf::AccessorData;
+using gltf::AccessorView;
 
 std::string lower(std::string s)
 {
@@ -117,6 +123,17 @@ std::string oneLine(std::string s)
     return s;
 }
 
+// A channel that passed every check: its track, still without keys, and where the keys
+// come from (gltf_keys.h).
+struct PlannedTrack {
+    Track track;
+    std::shared_ptr<const AccessorView> input, output;  // shared by the channels that share an accessor
+    Interpolation interpolation = Interpolation::Linear;
+    std::size_t perKey = 1;
+
+    gltf::SamplerData sampler() const { return {input.get(), output.get(), interpolation, perKey}; }
+};
+
 class Importer {
 public:
     Importer(std::string path, const GltfImportOptions& options) : path_(std::move(path)), options_(options) {}
@@ -131,11 +148,13 @@ public:
         }
         const bool glb = gltf::looksLikeGlb(bytes);
         std::string_view jsonText = bytes;
+        std::string_view bin;  // the GLB's BIN chunk, inside `bytes`
         bool hasBin = false;
         if (glb) {
             try {
                 const gltf::GlbChunks chunks = gltf::parseGlb(bytes);
                 jsonText = chunks.json;
+                bin = chunks.bin;
                 hasBin = !chunks.bin.empty();
             } catch (const gltf::GlbError& e) {
                 fail(e.what());
@@ -158,18 +177,30 @@ public:
         for (const std::string& p : gltf::checkStructure(j, glb, hasBin)) warn(p);
         checkUris(j);
         if (glb) checkEmbeddedBuffers(j);
-        loadWithTinygltf(bytes, glb);
-        for (const std::string& p : gltf::checkData(j, model_, options_.limits.maxUnbackedElements)) warn(p);
+        std::optional<gltf::BinAside> aside;
+        if (glb && bin.size() >= options_.binInPlaceBytes) aside = gltf::glbWithBinAside(j, bin);
+        loadWithTinygltf(aside ? aside->glb : bytes, glb);
+        // Where each buffer's bytes are: tinygltf's copy, or the BIN chunk in `bytes`.
+        buffers_ = gltf::bufferBytes(model_);
+        std::vector<bool> binPrefix(buffers_.size(), false);  // holds the BIN chunk's first bytes
+        for (std::size_t i = 0; i < buffers_.size(); ++i) {
+            if (aside && i < aside->lengths.size() && aside->lengths[i] > 0) {
+                buffers_[i] = {reinterpret_cast<const unsigned char*>(bin.data()), aside->lengths[i]};
+                binPrefix[i] = true;
+            } else if (!aside && glb && model_.buffers[i].uri.empty() && buffers_[i].size <= bin.size()) {
+                binPrefix[i] = true;  // tinygltf's ParseBuffer copied the chunk's first byteLength bytes
+            }
+        }
+        for (const std::string& p : gltf::checkData(j, model_, buffers_, options_.limits.maxUnbackedElements)) warn(p);
         buildScene();
         buildClips();
         SourceAsset source;
         source.gltfJson = j.dump();  // canonical, so a .kinema round trip compares equal
         source.folder = folderOf(path_);
-        source.buffers.reserve(model_.buffers.size());
-        for (auto& buffer : model_.buffers) {
-            source.buffers.emplace_back(reinterpret_cast<const char*>(buffer.data.data()), buffer.data.size());
-            std::vector<unsigned char>().swap(buffer.data);  // the document has what it needs: free it now
-        }
+        source.buffers = gltf::sourceBuffers(bytes, bin, buffers_, binPrefix);
+        views_.clear();
+        buffers_.clear();
+        for (auto& buffer : model_.buffers) std::vector<unsigned char>().swap(buffer.data);  // the document has what it needs
         doc_.source = std::move(source);
         GltfImport result;
         result.doc = std::move(doc_);
@@ -330,10 +361,15 @@ private:
     }
 
     // --- animations ---
-    AccessorData accessor(int index, const std::string& who, const char* role)
+    // Each accessor is read once, however many samplers use it: a sparse one is decoded
+    // into a list, which all the planned tracks hold until their keys are built.
+    std::shared_ptr<const AccessorView> accessor(int index, const std::string& who, const char* role)
     {
+        if (auto known = views_.find(index); known != views_.end()) return known->second;
         try {
-            return gltf::readAccessor(model_, index, options_.limits.maxUnbackedElements);
+            auto view = std::make_shared<const AccessorView>(gltf::viewAccessor(model_, buffers_, index, options_.limits.maxUnbackedElements));
+            views_.emplace(index, view);
+            return view;
         } catch (const gltf::AccessorError& e) {
             fail(who + ": " + role + " " + e.what());
         }
@@ -342,6 +378,9 @@ private:
     void buildClips()
     {
         std::set<std::string> names;
+        std::vector<Clip> clips;
+        std::vector<PlannedTrack> planned;  // every clip's tracks, clip after clip
+        std::vector<std::size_t> trackCounts;
         for (std::size_t a = 0; a < model_.animations.size(); ++a) {
             const tinygltf::Animation& anim = model_.animations[a];
             Clip clip;
@@ -355,16 +394,27 @@ private:
             }
             names.insert(clip.name);
             std::set<std::pair<int, std::string>> targets;
+            const std::size_t before = planned.size();
             for (std::size_t c = 0; c < anim.channels.size(); ++c) {
-                auto track = buildTrack(a, c, targets);
-                if (track) clip.tracks.emplace_back(std::move(*track));
+                auto track = planTrack(a, c, targets);
+                if (track) planned.push_back(std::move(*track));
             }
+            trackCounts.push_back(planned.size() - before);
+            clips.push_back(std::move(clip));
+        }
+        buildKeys(planned);
+        std::size_t next = 0;
+        for (std::size_t a = 0; a < clips.size(); ++a) {
+            Clip& clip = clips[a];
+            for (std::size_t t = 0; t < trackCounts[a]; ++t) clip.tracks.emplace_back(std::move(planned[next++].track));
             clip.duration = lastKeyTime(clip);
             doc_.clips.emplace_back(std::move(clip));
         }
     }
 
-    std::optional<Track> buildTrack(std::size_t a, std::size_t c, std::set<std::pair<int, std::string>>& targets)
+    // Every check of channel c of animation a, in the file's order, and its track without
+    // keys; nullopt when the channel is skipped (with a warning).
+    std::optional<PlannedTrack> planTrack(std::size_t a, std::size_t c, std::set<std::pair<int, std::string>>& targets)
     {
         const tinygltf::Animation& anim = model_.animations[a];
         const tinygltf::AnimationChannel& ch = anim.channels[c];
@@ -412,22 +462,25 @@ private:
         else
             fail(sw + ".interpolation: \"" + s.interpolation + "\" is not LINEAR, STEP or CUBICSPLINE");
 
-        const AccessorData input = accessor(s.input, sw, "input");
+        const std::shared_ptr<const AccessorView> inputView = accessor(s.input, sw, "input");
+        const AccessorView& input = *inputView;
         const std::string iw = sw + ": input accessor " + std::to_string(s.input);
         if (input.components != 1 || input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || input.normalized)
             fail(iw + ": key times must be FLOAT SCALAR, not " + std::string(gltf::componentTypeName(input.componentType)) + " " +
                  gltf::typeName(model_.accessors[static_cast<std::size_t>(s.input)].type));
-        const std::vector<double>& times = input.values;
-        for (std::size_t k = 1; k < times.size(); ++k)
-            if (!(times[k] > times[k - 1])) fail(iw + ": times not increasing at index " + std::to_string(k));
-        if (times.front() < 0)
-            warn(iw + ": times start before 0 (" + std::to_string(times.front()) + " s; glTF forbids it); kept, as three.js plays them");
+        const std::size_t keyCount = input.count;
+        auto time = [&input](std::size_t k) { return input.at(k, 0); };
+        for (std::size_t k = 1; k < keyCount; ++k)
+            if (!(time(k) > time(k - 1))) fail(iw + ": times not increasing at index " + std::to_string(k));
+        if (time(0) < 0)
+            warn(iw + ": times start before 0 (" + std::to_string(time(0)) + " s; glTF forbids it); kept, as three.js plays them");
         const auto& inAcc = model_.accessors[static_cast<std::size_t>(s.input)];
         if (inAcc.minValues.empty() || inAcc.maxValues.empty()) warn(iw + ": has no min/max (glTF requires them)");
-        if (interpolation == Interpolation::Cubic && times.size() < 2)
+        if (interpolation == Interpolation::Cubic && keyCount < 2)
             warn(sw + ": CUBICSPLINE with one key (glTF needs at least 2); it plays as a constant");
 
-        const AccessorData output = accessor(s.output, sw, "output");
+        const std::shared_ptr<const AccessorView> outputView = accessor(s.output, sw, "output");
+        const AccessorView& output = *outputView;
         const std::string ow = sw + ": output accessor " + std::to_string(s.output);
         const int wantComponents = kind == TrackKind::QuatRotation ? 4 : kind == TrackKind::Weights ? 1 : 3;
         const bool floatOrNormalized = output.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
@@ -454,76 +507,72 @@ private:
             }
         }
         const std::size_t parts = interpolation == Interpolation::Cubic ? 3 : 1;
-        const std::size_t expected = times.size() * parts * perKey;
+        const std::size_t expected = keyCount * parts * perKey;
         if (output.count != expected)
-            fail(ow + ": has " + std::to_string(output.count) + " elements; " + std::to_string(times.size()) + " keys" +
+            fail(ow + ": has " + std::to_string(output.count) + " elements; " + std::to_string(keyCount) + " keys" +
                  (parts == 3 ? " of CUBICSPLINE (in-tangent, value, out-tangent)" : "") +
                  (perKey > 1 ? " of " + std::to_string(perKey) + " morph targets" : "") + " need " + std::to_string(expected));
 
-        Track track = makeTrack(static_cast<NodeId>(ch.target_node + 1), kind, perKey);
-        // element(k, part, target): glTF stores CUBICSPLINE as in-tangents, values,
-        // out-tangents per key, each with one entry per morph target.
-        auto at = [&](std::size_t k, std::size_t part, std::size_t target, std::size_t comp) {
-            const std::size_t element = (k * parts + part) * perKey + target;
-            return output.values[element * static_cast<std::size_t>(output.components) + comp];
-        };
-        const std::size_t valuePart = parts == 3 ? 1 : 0;
+        PlannedTrack planned{makeTrack(static_cast<NodeId>(ch.target_node + 1), kind, perKey), inputView, outputView, interpolation, perKey};
         if (kind == TrackKind::QuatRotation) {
-            QuatCurve curve;
-            curve.interpolation = interpolation;
-            curve.keys.reserve(times.size());
-            for (std::size_t k = 0; k < times.size(); ++k) {
-                QuatKey key;
-                key.time = times[k];
-                auto quat = [&](std::size_t part) { return Quat{at(k, part, 0, 0), at(k, part, 0, 1), at(k, part, 0, 2), at(k, part, 0, 3)}; };
-                key.value = quat(valuePart);
-                if (parts == 3) {
-                    key.inTangent = quat(0);
-                    key.outTangent = quat(2);
-                }
-                if (norm(key.value) == 0) fail(ow + ": key " + std::to_string(k) + " is a zero quaternion, which is no rotation");
-                if (std::abs(norm(key.value) - 1) > 5e-3 && !nonUnitWarned_.count(s.output)) {
+            const gltf::SamplerData sampler = planned.sampler();
+            for (std::size_t k = 0; k < keyCount; ++k) {
+                const std::size_t part = sampler.valuePart();
+                const Quat value{sampler.at(k, part, 0, 0), sampler.at(k, part, 0, 1), sampler.at(k, part, 0, 2), sampler.at(k, part, 0, 3)};
+                if (norm(value) == 0) fail(ow + ": key " + std::to_string(k) + " is a zero quaternion, which is no rotation");
+                if (std::abs(norm(value) - 1) > 5e-3 && !nonUnitWarned_.count(s.output)) {
                     nonUnitWarned_.insert(s.output);
-                    warn(ow + ": key " + std::to_string(k) + " is not a unit quaternion (length " + std::to_string(norm(key.value)) +
+                    warn(ow + ": key " + std::to_string(k) + " is not a unit quaternion (length " + std::to_string(norm(value)) +
                          "); kept as it is, as three.js plays it");
                 }
-                curve.keys.push_back(key);
             }
-            track.rotation = std::move(curve);
-            return track;
         }
-        const std::size_t curves = kind == TrackKind::Weights ? perKey : 3;
-        for (std::size_t ci = 0; ci < curves; ++ci) {
-            const std::size_t target = kind == TrackKind::Weights ? ci : 0;
-            const std::size_t comp = kind == TrackKind::Weights ? 0 : ci;
-            Curve curve;
-            curve.keys.reserve(times.size());
-            for (std::size_t k = 0; k < times.size(); ++k) {
-                Key key;
-                key.time = times[k];
-                key.value = at(k, valuePart, target, comp);
-                key.interpolation = interpolation;
-                if (parts == 3) {
-                    key.inSlope = at(k, 0, target, comp);
-                    key.outSlope = at(k, 2, target, comp);
-                    key.tangentMode = key.inSlope == key.outSlope ? TangentMode::Free : TangentMode::Broken;
-                } else {
-                    // Slopes do not shape LINEAR or STEP segments; these modes give the
-                    // matching straight or flat handles if the user later makes them cubic.
-                    key.tangentMode = interpolation == Interpolation::Linear ? TangentMode::Linear : TangentMode::Flat;
-                }
-                curve.keys.push_back(key);
+        return planned;
+    }
+
+    // Builds the keys of every planned track; on several threads when there are many
+    // (options.parallelKeys): nothing here can fail but an allocation, and each track is
+    // its own. For the 10.8 M keys of the bench fixture most of the time is the first
+    // write of 1.2 GB of keys, which two cores share.
+    void buildKeys(std::vector<PlannedTrack>& planned) const
+    {
+        auto build = [&planned](std::size_t i) {
+            PlannedTrack& p = planned[i];
+            const gltf::SamplerData sampler = p.sampler();
+            if (p.track.kind == TrackKind::QuatRotation) {
+                p.track.rotation = gltf::quatCurve(sampler);
+                return;
             }
-            updateTangents(curve);
-            track.curves[ci] = std::move(curve);
+            const bool weights = p.track.kind == TrackKind::Weights;
+            for (std::size_t ci = 0; ci < p.track.curves.size(); ++ci)
+                p.track.curves[ci] = gltf::scalarCurve(sampler, weights ? ci : 0, weights ? 0 : ci);
+        };
+        std::size_t keys = 0;
+        for (const PlannedTrack& p : planned) keys += p.input->count;
+        const unsigned threads = keys <= options_.parallelKeys ? 1 : std::clamp(std::thread::hardware_concurrency(), 2u, 4u);
+        if (threads == 1 || planned.size() < 2) {
+            for (std::size_t i = 0; i < planned.size(); ++i) build(i);
+            return;
         }
-        return track;
+        std::vector<std::exception_ptr> errors(planned.size());
+        WorkerPool pool(threads);
+        pool.run(planned.size(), [&](std::size_t i) {
+            try {
+                build(i);
+            } catch (...) {
+                errors[i] = std::current_exception();
+            }
+        });
+        for (const std::exception_ptr& e : errors)
+            if (e) std::rethrow_exception(e);
     }
 
     std::string path_;
     GltfImportOptions options_;
     FileAccess access_;
     tinygltf::Model model_;
+    std::vector<gltf::BufferBytes> buffers_;  // each buffer's bytes, while the clips are built
+    std::map<int, std::shared_ptr<const AccessorView>> views_;  // the accessors read so far
     Document doc_;
     std::vector<std::string> warnings_;
     std::set<int> nonUnitWarned_;
