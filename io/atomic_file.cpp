@@ -2,32 +2,19 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
-#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 
+#include "io/detail/prefault.h"
+
 namespace kinema {
 
 namespace {
-// A large file's buffer is fresh memory, faulted in 4 KiB at a time as it fills: 27,000
-// faults for a 111 MB .kinema, about a third of a second of system time on this VM. Where
-// the kernel offers transparent huge pages on request ("madvise"), ask for them on the
-// buffer's whole 2 MiB pages; elsewhere the call fails or does nothing, harmlessly.
-void adviseHugePages(void* data, std::size_t size)
-{
-    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-    if (size < 4 * kHuge) return;
-    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-    const auto end = (reinterpret_cast<std::uintptr_t>(data) + size) & ~(kHuge - 1);
-    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-}
-
 std::string systemError(const std::string& path, const char* doing)
 {
     return path + ": " + doing + ": " + std::strerror(errno);
@@ -131,7 +118,9 @@ std::string readFile(const std::string& path)
     in.seekg(0);
     std::string text;
     text.reserve(static_cast<std::size_t>(size));
-    adviseHugePages(text.data(), static_cast<std::size_t>(size));
+    // Faulted in before it is filled, in 2 MiB pages where it can be: a 111 MB .kinema took
+    // 27,000 page faults otherwise, a third of its load's system time on this VM.
+    detail::prefaultForWriting(text.data(), static_cast<std::size_t>(size));
     text.resize(static_cast<std::size_t>(size));
     if (size > 0 && !in.read(text.data(), size)) throw IoError(path + ": cannot read");
     return text;

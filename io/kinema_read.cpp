@@ -15,6 +15,7 @@
 #include "io/detail/kinema_names.h"
 #include "io/detail/kinema_reader.h"
 #include "io/detail/kinema_sax.h"
+#include "io/detail/prefault.h"
 #include "model/tangents.h"
 #include "model/validate.h"
 
@@ -119,8 +120,9 @@ Curve readCurveColumns(const Reader& r, const json& j, const std::string& path, 
                              kTangentModes);
     Curve curve;
     // reserve and push_back, not resize: each key is written once (a resize zeroes the
-    // memory first, a tenth of loading a large document).
+    // memory first, a tenth of loading a large document). n is the columns' real length.
     curve.keys.reserve(n);
+    detail::prefaultForWriting(curve.keys.data(), n * sizeof(Key));
     for (std::size_t k = 0; k < n; ++k) {
         Key key;
         key.time = time[k];
@@ -155,6 +157,7 @@ QuatCurve readQuatColumns(const Reader& r, const json& j, const std::string& pat
     const auto quatAt = [](const Column& c, std::size_t k) { return Quat{c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3]}; };
     curve.keys.clear();
     curve.keys.reserve(n);
+    detail::prefaultForWriting(curve.keys.data(), n * sizeof(QuatKey));
     for (std::size_t k = 0; k < n; ++k) {
         QuatKey key;
         key.time = time[k];
