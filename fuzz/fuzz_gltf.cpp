@@ -17,7 +17,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 {
     const std::string path = kinema::fuzz::writeInput(data, size, FUZZ_EXTENSION);
     try {
-        kinema::GltfImport imported = kinema::importGltf(path);
+        // Every other input builds its keys on the threads a file past a million keys
+        // would use (io/detail/gltf_keys.h), which no input this small reaches otherwise.
+        kinema::GltfImportOptions options;
+        if (size % 2 == 0) options.parallelKeys = 0;
+        kinema::GltfImport imported = kinema::importGltf(path, options);
         (void)kinema::diagnose(imported.doc);
         const std::string text = kinema::toKinemaJson(imported.doc);
         (void)kinema::parseKinema(text, "round-trip.kinema");
