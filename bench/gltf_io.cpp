@@ -8,7 +8,8 @@
 // - BM_GltfWriteAtomically: writeFileAtomically of the same number of bytes to the same
 //   folder, which is the write part of an export.
 // Bytes are the .glb's size; keys are glTF keys (bench/gltf_fixture.h). Wall time
-// (UseRealTime), since waiting for the disk is part of an export. One operation per
+// (UseRealTime), since waiting for the disk is part of an export, and the process's CPU
+// time. One operation per
 // repetition: each takes seconds.
 //
 // The fixture file is written once per process into a temporary folder, removed at exit.
@@ -119,9 +120,11 @@ void BM_GltfWriteAtomically(benchmark::State& state)
     fs::remove(path);
 }
 
-BENCHMARK(BM_GltfImport)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_GltfExport)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_GltfWriteAtomically)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+// CPU time is the process's (every thread): the import builds large files' keys on
+// several threads (io/detail/gltf_keys.h), which the calling thread's time leaves out.
+BENCHMARK(BM_GltfImport)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(1);
+BENCHMARK(BM_GltfExport)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(1);
+BENCHMARK(BM_GltfWriteAtomically)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace kinema::bench

@@ -27,10 +27,10 @@ for (const file of kinemaFiles) {
         if (b.keys !== undefined) r.keys.push(b.keys * b.real_time / 1e3);  // keys/s back to keys
     }
 }
+// By the benchmark's name; its run name adds the settings (iterations:1/process_time/real_time).
 const kinema = (name) => {
-    const r = runs.get(name);
-    if (!r) throw new Error(`no ${name} in the kinema-bench output`);
-    return r;
+    for (const [runName, r] of runs) if (runName === name || runName.startsWith(`${name}/`)) return r;
+    throw new Error(`no ${name} in the kinema-bench output`);
 };
 
 const rows = [];
@@ -49,9 +49,9 @@ function row(label, r, keys, vs = []) {
 }
 const keys = three.keys;
 const parse = { ...three.parse, bytes: three.bytes }, readParse = { ...three.read_parse, bytes: three.bytes };
-const imp = kinema('BM_GltfImport/iterations:1/real_time');
-const exp = kinema('BM_GltfExport/iterations:1/real_time');
-const write = kinema('BM_GltfWriteAtomically/iterations:1/real_time');
+const imp = kinema('BM_GltfImport');
+const exp = kinema('BM_GltfExport');
+const write = kinema('BM_GltfWriteAtomically');
 for (const r of [imp, exp])
     if (r.keys.some((k) => Math.abs(k - keys) > 0.5 + 1e-6 * keys))
         throw new Error(`kinema-bench counted ${r.keys[0]} keys, three.js ${keys}`);
