@@ -75,13 +75,14 @@ void PlaybackCurve::assign(const Curve& curve, double fallback)
         const Key& a = key[k];
         const Key& b = key[k + 1];
         const double td = b.time - a.time;
-        const double m0 = a.outSlope * td, m1 = b.inSlope * td;
+        double h[4];
+        hermiteCoefficients(a.value, a.outSlope, b.value, b.inSlope, td, h);
         const bool cubic = a.interpolation == Interpolation::Cubic, linear = a.interpolation == Interpolation::Linear;
         r[0] = 1 / td;
         r[1] = a.value;
-        r[2] = cubic ? m0 : linear ? b.value - a.value : 0.0;
-        r[3] = cubic ? 3 * (b.value - a.value) - 2 * m0 - m1 : 0.0;
-        r[4] = cubic ? 2 * (a.value - b.value) + m0 + m1 : 0.0;
+        r[2] = cubic ? h[1] : linear ? b.value - a.value : 0.0;
+        r[3] = cubic ? h[2] : 0.0;
+        r[4] = cubic ? h[3] : 0.0;
     }
 }
 
