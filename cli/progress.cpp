@@ -87,9 +87,13 @@ void ProgressBar::run()
     std::unique_lock lock(mutex_);
     if (wake_.wait_for(lock, delay(), [this] { return stop_; })) return;
     while (!stop_) {
-        lock.unlock();
-        draw(elapsed());
-        lock.lock();
+        // A bar with no step named yet says nothing: it waits for the command's first step
+        // (with KINEMA_PROGRESS_DELAY_MS=0 the thread can wake before main() names one).
+        if (!what_.empty()) {
+            lock.unlock();
+            draw(elapsed());
+            lock.lock();
+        }
         wake_.wait_for(lock, kRedraw, [this] { return stop_; });
     }
 }
@@ -105,7 +109,12 @@ void ProgressBar::finish()
     if (thread_.joinable()) thread_.join();
     // Work that outlasted the delay shows its bar at least once, even if it ended between
     // two redraws.
-    if (enabled_ && !drawn_ && elapsed() >= std::chrono::duration<double>(delay()).count()) draw(elapsed());
+    bool named = false;
+    {
+        const std::lock_guard lock(mutex_);
+        named = !what_.empty();
+    }
+    if (enabled_ && named && !drawn_ && elapsed() >= std::chrono::duration<double>(delay()).count()) draw(elapsed());
     if (drawn_) {
         std::fputs("\r\033[K", out_);
         std::fflush(out_);

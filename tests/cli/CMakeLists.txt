@@ -17,3 +17,5 @@ add_dependencies(preview_server_test kinema-cli)
 # The progress bar in a pseudo-terminal and in a pipe (cli/progress.h).
 kinema_test(progress_cli_test SOURCES progress_cli_test.cpp LIBS kinema_io)
 add_dependencies(progress_cli_test kinema-cli)
+# ProgressBar drawing into a file, its redraw thread started at once (cli/progress.h).
+kinema_test(progress_test SOURCES progress_test.cpp ${PROJECT_SOURCE_DIR}/cli/progress.cpp)
