@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "graph/evaluate_graph.h"
+#include "graph/mix_batch.h"
 
 namespace kinema {
 
@@ -93,11 +94,13 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     if (s.quatAccu.size() != rots) {
         s.quatAccu.assign(rots, Quat{});
         s.quatAdd.assign(rots, Quat{});
+        s.quatIn.assign(rots, Quat{});
     }
     glm::dvec3* __restrict vAccu = s.vecAccu.data();
     glm::dvec3* __restrict vAdd = s.vecAdd.data();
     Quat* __restrict qAccu = s.quatAccu.data();
     Quat* __restrict qAdd = s.quatAdd.data();
+    Quat* __restrict qIn = s.quatIn.data();  // one path's rotations, gathered
 
     for (const FusedStep& st : s.normal) {
         const MixOp* ops = st.path->ops.data();
@@ -109,11 +112,8 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
             continue;
         }
         for (std::uint32_t j = 0; j < vecs; ++j) vAccu[j] = detail::lerp(vAccu[j], vec3At(x + ops[j].offset), f);
-        std::uint32_t r = 0;
-        for (; r + 1 < rots; r += 2)
-            mixSlerp2(qAccu[r], quatAt(x + ops[rotBegin + r].offset), f, qAccu[r + 1],
-                      quatAt(x + ops[rotBegin + r + 1].offset), f, qAccu[r], qAccu[r + 1]);
-        if (r < rots) qAccu[r] = mixSlerp(qAccu[r], quatAt(x + ops[rotBegin + r].offset), f);
+        for (std::uint32_t r = 0; r < rots; ++r) qIn[r] = quatAt(x + ops[rotBegin + r].offset);
+        mixSlerpBatch(qAccu, qIn, f, rots, s.slerps);
     }
 
     for (const FusedStep& st : s.additive) {
@@ -130,9 +130,8 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
             return multiply(p.refQuatInverse[op.track], quatAt(x + op.offset));
         };
         if (st.first) {
-            std::uint32_t r = 0;
-            for (; r + 1 < rots; r += 2) mixSlerpFromIdentity2(delta(r), delta(r + 1), w, qAdd[r], qAdd[r + 1]);
-            if (r < rots) qAdd[r] = mixSlerpFromIdentity(delta(r), w);
+            for (std::uint32_t r = 0; r < rots; ++r) qAdd[r] = delta(r);
+            mixSlerpFromIdentityBatch(qAdd, w, rots, s.slerps);
         } else {
             for (std::uint32_t r = 0; r < rots; ++r) qAdd[r] = mixSlerp(qAdd[r], multiply(qAdd[r], delta(r)), w);
         }
@@ -144,15 +143,17 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
         glm::dvec3& v = shape.ops[j].kind == MixOp::Translation ? n.translation : n.scale;
         v = result(mixed(vAccu[j], vAdd[j], sums), v);
     }
-    std::uint32_t r = 0;
-    for (; r + 1 < rots; r += 2) {
-        Quat& r0 = pose[shape.ops[rotBegin + r].node].rotation;
-        Quat& r1 = pose[shape.ops[rotBegin + r + 1].node].rotation;
-        result2(mixed(qAccu[r], qAdd[r], sums), r0, mixed(qAccu[r + 1], qAdd[r + 1], sums), r1, r0, r1);
+    // result for rotations, its steps one pass each: the rest-pose fill (the pose holds
+    // the rest), then the additive layers' sum.
+    if (sums.weight > 0 && sums.weight < 1) {
+        for (std::uint32_t r = 0; r < rots; ++r) qIn[r] = pose[shape.ops[rotBegin + r].node].rotation;
+        mixSlerpBatch(qAccu, qIn, 1 - sums.weight, rots, s.slerps);
     }
-    if (r < rots) {
-        Quat& r0 = pose[shape.ops[rotBegin + r].node].rotation;
-        r0 = result(mixed(qAccu[r], qAdd[r], sums), r0);
+    for (std::uint32_t r = 0; r < rots; ++r) {
+        Quat& rotation = pose[shape.ops[rotBegin + r].node].rotation;
+        Quat v = sums.weight == 0 ? rotation : qAccu[r];
+        if (sums.additiveWeight > 0) v = mixSlerpToEnd(v, multiply(v, qAdd[r]));
+        rotation = v;
     }
 }
 

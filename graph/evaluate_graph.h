@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "graph/mix.h"
+#include "graph/mix_batch.h"
 #include "model/blend_graph.h"
 #include "model/document.h"
 #include "model/evaluate.h"
@@ -50,7 +51,8 @@ struct GraphScratch {
     // scales, then rotations).
     std::vector<FusedStep> normal, additive;
     std::vector<glm::dvec3> vecAccu, vecAdd;
-    std::vector<Quat> quatAccu, quatAdd;
+    std::vector<Quat> quatAccu, quatAdd, quatIn;
+    SlerpBatch slerps;
 };
 
 // One value a path mixes each frame, resolved when the graph is built: the track's kind,

@@ -50,54 +50,93 @@ inline constexpr MixDouble2 k2(double c) { return MixDouble2{c, c}; }
 // are read as one 16-byte operand.
 extern const MixDouble2 kAtanEven[6], kAtanOdd[5], kSinSeries[9], kCosSeries[9];
 
+// A constant in every lane of V: for two lanes the 16-byte constant itself, for wider
+// vectors (graph/mix_batch.cpp) its value broadcast.
+template <class V>
+[[gnu::always_inline]] inline V lanes(const MixDouble2& k)
+{
+    if constexpr (sizeof(V) == sizeof(MixDouble2)) return k;
+    else return V{} + k[0];
+}
+
+// The kernels below are written once for any vector of doubles V (two lanes here, four
+// in graph/mix_batch.cpp's AVX loop), with the same operations in the same order in each
+// lane, so every width gives the same bits. Always inlined: a wider V is only ever used
+// inside a function compiled for it.
+
 // atan(v) for 0 <= v <= tan(pi/8) as v + v^3 R(v^2), R(z) = E(z^2) + z O(z^2): the even
 // and odd powers are two independent chains.
-inline MixDouble2 atanSmall(MixDouble2 v)
+template <class V>
+[[gnu::always_inline]] inline V atanSmall(V v)
 {
-    const MixDouble2 z = v * v, w = z * z;
-    MixDouble2 e = w * kAtanEven[0] + kAtanEven[1];
-    MixDouble2 o = w * kAtanOdd[0] + kAtanOdd[1];
-    e = e * w + kAtanEven[2];
-    o = o * w + kAtanOdd[2];
-    e = e * w + kAtanEven[3];
-    o = o * w + kAtanOdd[3];
-    e = e * w + kAtanEven[4];
-    o = o * w + kAtanOdd[4];
-    e = e * w + kAtanEven[5];
+    const V z = v * v, w = z * z;
+    V e = w * lanes<V>(kAtanEven[0]) + lanes<V>(kAtanEven[1]);
+    V o = w * lanes<V>(kAtanOdd[0]) + lanes<V>(kAtanOdd[1]);
+    e = e * w + lanes<V>(kAtanEven[2]);
+    o = o * w + lanes<V>(kAtanOdd[2]);
+    e = e * w + lanes<V>(kAtanEven[3]);
+    o = o * w + lanes<V>(kAtanOdd[3]);
+    e = e * w + lanes<V>(kAtanEven[4]);
+    o = o * w + lanes<V>(kAtanOdd[4]);
+    e = e * w + lanes<V>(kAtanEven[5]);
     return v + v * z * (e + z * o);
 }
 
 // sin y and cos y for |y| <= pi/4 by their Taylor series to y^17 and y^16, as two chains
 // over y^2.
-struct SinCos2 {
-    MixDouble2 sin, cos;
+template <class V>
+struct SinCosOf {
+    V sin, cos;
 };
-inline SinCos2 sinCosQuarter(MixDouble2 y)
+template <class V>
+[[gnu::always_inline]] inline SinCosOf<V> sinCosQuarter(V y)
 {
-    const MixDouble2 z = y * y;
-    MixDouble2 sn = z * kSinSeries[0] + kSinSeries[1];
-    MixDouble2 cs = z * kCosSeries[0] + kCosSeries[1];
+    const V z = y * y;
+    V sn = z * lanes<V>(kSinSeries[0]) + lanes<V>(kSinSeries[1]);
+    V cs = z * lanes<V>(kCosSeries[0]) + lanes<V>(kCosSeries[1]);
     for (int k = 2; k < 9; ++k) {  // unrolled by the compiler
-        sn = sn * z + kSinSeries[k];
-        cs = cs * z + kCosSeries[k];
+        sn = sn * z + lanes<V>(kSinSeries[k]);
+        cs = cs * z + lanes<V>(kCosSeries[k]);
     }
     return {sn * y, cs};
 }
 
 // slerpFlat's weights sin((1-t) theta) / sin(theta) and sin(t theta) / sin(theta) for
 // theta = acos(c), 0 <= c < 0.9995 and 0 < t < 1 (the derivation is at the top), in each
-// lane. The reciprocals are taken early, off the polynomials' critical path.
-struct SlerpWeights2 {
-    MixDouble2 s, t;
+// lane, from sh = sin(theta/2) = sqrt((1 - c)/2) and ch = cos(theta/2) = sqrt((1 + c)/2),
+// which the caller takes with its own width's square root. The reciprocals are taken
+// early, off the polynomials' critical path.
+template <class V>
+struct WeightsOf {
+    V s, t;
 };
+template <class V>
+[[gnu::always_inline]] inline WeightsOf<V> slerpWeightsOfHalves(V sh, V ch, V t)
+{
+    const V one = lanes<V>(k2(1)), half = lanes<V>(k2(0.5));
+    const V g = atanSmall(sh / (one + ch));  // theta / 4
+    const V rs = half / sh, rc = half / ch;
+    const SinCosOf<V> y = sinCosQuarter((t - half) * (lanes<V>(k2(4)) * g));
+    const V ks = y.sin * rs, kc = y.cos * rc;  // sin y / 2 sh, cos y / 2 ch
+    return {kc - ks, kc + ks};
+}
+
+// The squares of the half angle's sine and cosine in each lane: (1 -+ c) * 0.5.
+template <class V>
+[[gnu::always_inline]] inline V halfAngleSineSquared(V c)
+{
+    return (lanes<V>(k2(1)) - c) * lanes<V>(k2(0.5));
+}
+template <class V>
+[[gnu::always_inline]] inline V halfAngleCosineSquared(V c)
+{
+    return (lanes<V>(k2(1)) + c) * lanes<V>(k2(0.5));
+}
+
+using SlerpWeights2 = WeightsOf<MixDouble2>;
 inline SlerpWeights2 slerpWeights(MixDouble2 c, MixDouble2 t)
 {
-    const MixDouble2 sh = sqrt2((k2(1) - c) * k2(0.5)), ch = sqrt2((k2(1) + c) * k2(0.5));  // sin, cos of theta / 2
-    const MixDouble2 g = atanSmall(sh / (k2(1) + ch));                                      // theta / 4
-    const MixDouble2 rs = k2(0.5) / sh, rc = k2(0.5) / ch;
-    const SinCos2 y = sinCosQuarter((t - k2(0.5)) * (k2(4) * g));
-    const MixDouble2 ks = y.sin * rs, kc = y.cos * rc;  // sin y / 2 sh, cos y / 2 ch
-    return {kc - ks, kc + ks};
+    return slerpWeightsOfHalves(sqrt2(halfAngleSineSquared(c)), sqrt2(halfAngleCosineSquared(c)), t);
 }
 
 struct SlerpWeights {
