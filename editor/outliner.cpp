@@ -83,9 +83,13 @@ Outliner::Outliner(DocumentModel& model, QWidget* parent) : QWidget(parent), mod
     tree_->setDragDropMode(QAbstractItemView::DragOnly);
     tree_->setColumnCount(2);
     tree_->setHeaderLabels({tr("Name"), tr("Has")});
-    tree_->header()->setStretchLastSection(false);
-    tree_->header()->setSectionResizeMode(kName, QHeaderView::Stretch);
-    tree_->header()->setSectionResizeMode(kMarks, QHeaderView::ResizeToContents);
+    // A rig's hierarchy runs ten or twenty levels deep: the names keep their full width
+    // (the tree scrolls sideways, as Blender's outliner does) instead of being squeezed to
+    // nothing by the indentation, and the Has column takes what is left.
+    tree_->setIndentation(14);
+    tree_->header()->setStretchLastSection(true);
+    tree_->header()->setSectionResizeMode(kName, QHeaderView::ResizeToContents);
+    tree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     tree_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     tree_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     tree_->setContextMenuPolicy(Qt::CustomContextMenu);
