@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QContextMenuEvent>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
@@ -30,7 +31,14 @@ namespace {
 
 Document demo() { return test::demoDocument(); }
 
-QPoint centre(QTreeWidget* tree, QTreeWidgetItem* item) { return tree->visualItemRect(item).center(); }
+// The middle of the item's name, where a user clicks (the row also spans the Has column).
+QPoint centre(QTreeWidget* tree, QTreeWidgetItem* item)
+{
+    const QRect row = tree->visualItemRect(item);
+    const QHeaderView* header = tree->header();
+    const int nameEnd = header->sectionViewportPosition(Outliner::kName) + header->sectionSize(Outliner::kName);
+    return {(row.left() + nameEnd) / 2, row.center().y()};
+}
 
 void click(QTreeWidget* tree, QTreeWidgetItem* item, Qt::KeyboardModifiers mods = Qt::NoModifier)
 {
