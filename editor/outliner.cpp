@@ -85,10 +85,12 @@ Outliner::Outliner(DocumentModel& model, QWidget* parent) : QWidget(parent), mod
     tree_->setHeaderLabels({tr("Name"), tr("Has")});
     // A rig's hierarchy runs ten or twenty levels deep: the names keep their full width
     // (the tree scrolls sideways, as Blender's outliner does) instead of being squeezed to
-    // nothing by the indentation, and the Has column takes what is left.
+    // nothing by the indentation. Both columns fit their contents: a stretched last column
+    // would keep its default 100 px and make the tree scroll where nothing is hidden.
     tree_->setIndentation(14);
-    tree_->header()->setStretchLastSection(true);
+    tree_->header()->setStretchLastSection(false);
     tree_->header()->setSectionResizeMode(kName, QHeaderView::ResizeToContents);
+    tree_->header()->setSectionResizeMode(kMarks, QHeaderView::ResizeToContents);
     tree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     tree_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     tree_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);

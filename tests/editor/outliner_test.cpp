@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
+#include <QScrollBar>
 #include <QTimer>
 #include <QTreeWidget>
 #include <QtTest>
@@ -95,6 +96,39 @@ private slots:
     {
         delete outliner;
         delete model;
+    }
+
+    void aDeepRigKeepsEveryNameWhole()
+    {
+        // rigged_figure.glb (Khronos sample): joints nine levels deep. In a narrow dock
+        // each name's cell is still as wide as its text, and the tree scrolls sideways.
+        DocumentModel rig;
+        rig.reset(importGltf(std::string(KINEMA_SHARED_DIR) + "/assets/khronos-samples/rigged_figure.glb").doc);
+        Outliner narrow(rig);
+        narrow.resize(200, 700);
+        narrow.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&narrow));
+        QTreeWidget* tree = narrow.tree();
+        const QFontMetrics metrics(tree->font());
+        const QHeaderView* header = tree->header();
+        const int nameEnd = header->sectionViewportPosition(Outliner::kName) + header->sectionSize(Outliner::kName);
+        int checked = 0;
+        for (const Node& n : rig.document().scene->nodes) {
+            QTreeWidgetItem* item = narrow.itemFor(Outliner::NodeItem, n.id);
+            QVERIFY(item);
+            const int cell = nameEnd - tree->visualItemRect(item).left();
+            QVERIFY2(cell >= metrics.horizontalAdvance(item->text(Outliner::kName)),
+                     qPrintable(item->text(Outliner::kName) + QStringLiteral(" gets %1 px").arg(cell)));
+            ++checked;
+        }
+        QCOMPARE(checked, 22);
+        QVERIFY(tree->horizontalScrollBar()->maximum() > 0);
+
+        // The demo (six levels) in a dock as wide as the main window gives it needs no
+        // sideways scrolling.
+        outliner->resize(210, 900);
+        QCoreApplication::processEvents();
+        QCOMPARE(outliner->tree()->horizontalScrollBar()->maximum(), 0);
     }
 
     void sceneTreeFollowsTheDemosParents()
