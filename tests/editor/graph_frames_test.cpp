@@ -64,12 +64,8 @@ private slots:
     {
         model = new DocumentModel;
         model->reset(makeDocument());
-        model->setCurrentGraph(model->document().graphs[0]->id);
+        view = showGraphView(*model, {1100, 600});
         original = model->document();
-        view = new GraphView(*model);
-        view->resize(1100, 600);
-        view->show();
-        QVERIFY(QTest::qWaitForWindowExposed(view));
     }
     void cleanup()
     {

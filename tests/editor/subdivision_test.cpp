@@ -16,6 +16,7 @@
 #include "io/document_file.h"
 #include "io/subdivision_mark.h"
 #include "model/evaluate.h"
+#include "reference_world.h"
 
 using namespace kinema;
 using namespace kinema::editor;
@@ -24,19 +25,8 @@ namespace {
 
 const char* kRig = KINEMA_SHARED_DIR "/assets/khronos-samples/rigged_figure.glb";
 
-glm::dmat4 local(const NodePose& p)
-{
-    const glm::dquat q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);  // glm: (w, x, y, z)
-    return glm::translate(glm::dmat4(1.0), p.translation) * glm::mat4_cast(q) * glm::scale(glm::dmat4(1.0), p.scale);
-}
-
-glm::dmat4 world(const Scene& scene, const Pose& pose, int index)
-{
-    glm::dmat4 m(1.0);
-    for (int i = index; i >= 0; i = scene.indexOf(scene.nodes[static_cast<std::size_t>(i)].parent))
-        m = local(pose.nodes[static_cast<std::size_t>(i)]) * m;
-    return m;
-}
+using kinema::reference::local;
+using kinema::reference::world;
 
 }  // namespace
 
