@@ -65,12 +65,8 @@ Document makeDocument()
 
 }  // namespace
 
-class GraphControlsTest : public QObject {
+class GraphControlsTest : public QObject, GraphViewSlots {
     Q_OBJECT
-
-    DocumentModel* model = nullptr;
-    GraphView* view = nullptr;
-    Document original;
 
     QPoint at(QPointF scenePos) const { return view->mapFromScene(scenePos); }
     void drag(QWidget* w, QPoint from, QPoint to)
@@ -82,18 +78,8 @@ class GraphControlsTest : public QObject {
     QPoint control(GraphNodeId node, int c) const { return at(view->controlPos(node, c)); }
 
 private slots:
-    void init()
-    {
-        model = new DocumentModel;
-        model->reset(makeDocument());
-        view = showGraphView(*model, {1100, 600});
-        original = model->document();
-    }
-    void cleanup()
-    {
-        delete view;
-        delete model;
-    }
+    void init() { open(makeDocument()); }
+    void cleanup() { close(); }
 
     void theLoopChipCyclesRepeatPingPongOnceOneStepEach()
     {

@@ -42,12 +42,8 @@ Document makeDocument()
 
 }  // namespace
 
-class GraphFramesTest : public QObject {
+class GraphFramesTest : public QObject, GraphViewSlots {
     Q_OBJECT
-
-    DocumentModel* model = nullptr;
-    GraphView* view = nullptr;
-    Document original;
 
     QPoint at(QPointF scenePos) const { return view->mapFromScene(scenePos); }
     double zoom() const { return view->transform().m11(); }
@@ -60,18 +56,8 @@ class GraphFramesTest : public QObject {
     CommentFrame frame(const Document& doc, std::size_t i = 0) const { return doc.graphs[0]->frames.at(i); }
 
 private slots:
-    void init()
-    {
-        model = new DocumentModel;
-        model->reset(makeDocument());
-        view = showGraphView(*model, {1100, 600});
-        original = model->document();
-    }
-    void cleanup()
-    {
-        delete view;
-        delete model;
-    }
+    void init() { open(makeDocument()); }
+    void cleanup() { close(); }
 
     void draggingAFrameMovesTheNodesInsideItAsOneStep()
     {

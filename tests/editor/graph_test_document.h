@@ -55,4 +55,27 @@ inline GraphView* showGraphView(DocumentModel& model, QSize size)
     return view;
 }
 
+// What a graph editor test's slots share: a model of `doc` and a view of its first graph,
+// made in init() and deleted in cleanup(), and the document as it was before the slot.
+struct GraphViewSlots {
+    DocumentModel* model = nullptr;
+    GraphView* view = nullptr;
+    Document original;
+
+    void open(const Document& doc, QSize size = {1100, 600})
+    {
+        model = new DocumentModel;
+        model->reset(doc);
+        view = showGraphView(*model, size);
+        original = model->document();
+    }
+    void close()
+    {
+        delete view;
+        delete model;
+        view = nullptr;
+        model = nullptr;
+    }
+};
+
 }  // namespace kinema::editor::test

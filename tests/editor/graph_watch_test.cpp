@@ -74,12 +74,8 @@ Document makeDocument()
 
 }  // namespace
 
-class GraphWatchTest : public QObject {
+class GraphWatchTest : public QObject, GraphViewSlots {
     Q_OBJECT
-
-    DocumentModel* model = nullptr;
-    GraphView* view = nullptr;
-    Document original;
 
     QPoint at(QPointF scenePos) const { return view->mapFromScene(scenePos); }
     // What the viewport would show at t.
@@ -91,18 +87,8 @@ class GraphWatchTest : public QObject {
     }
 
 private slots:
-    void init()
-    {
-        model = new DocumentModel;
-        model->reset(makeDocument());
-        view = showGraphView(*model, {1100, 600});
-        original = model->document();
-    }
-    void cleanup()
-    {
-        delete view;
-        delete model;
-    }
+    void init() { open(makeDocument()); }
+    void cleanup() { close(); }
 
     void clickingTheEyeShowsThatNodesOutputInTheViewport()
     {
