@@ -20,16 +20,10 @@ namespace {
 glm::dvec3 vec3At(const double* v) { return {v[0], v[1], v[2]}; }
 Quat quatAt(const double* v) { return {v[0], v[1], v[2], v[3]}; }
 
-// The sums of one frame: what accumulate leaves in a Mixed's weights.
+// The sums of one frame: what accumulate leaves in a Mixed's weights (graph/mix.h).
 struct FrameSums {
     double weight = 0, additiveWeight = 0;
 };
-
-template <class T>
-Mixed<T> mixed(const T& accu, const T& add, const FrameSums& f)
-{
-    return {accu, f.weight, add, f.additiveWeight};
-}
 
 }  // namespace
 
@@ -138,10 +132,18 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     }
 
     NodePose* pose = out.nodes.data();
+    // result for translations and scales (graph/mix.h), its tests made once for the frame;
+    // the pose holds the rest.
+    const bool noNormal = sums.weight == 0, fill = sums.weight > 0 && sums.weight < 1;
+    const bool additive = sums.additiveWeight > 0;
+    const double restShare = 1 - sums.weight;
     for (std::uint32_t j = 0; j < vecs; ++j) {
         NodePose& n = pose[shape.ops[j].node];
         glm::dvec3& v = shape.ops[j].kind == MixOp::Translation ? n.translation : n.scale;
-        v = result(mixed(vAccu[j], vAdd[j], sums), v);
+        glm::dvec3 r = noNormal ? v : vAccu[j];
+        if (fill) r = detail::lerp(r, v, restShare);
+        if (additive) r = r + vAdd[j];
+        v = r;
     }
     // result for rotations, its steps one pass each: the rest-pose fill (the pose holds
     // the rest), then the additive layers' sum.
