@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -98,6 +99,21 @@ BvhImport importBvhText(const std::string& text, const std::string& name, const 
     // Key times rounded to float32, as BVHLoader's Float32Array (and every file format Kinema
     // writes) hold them, so that Kinema and three.js put the keys at the same instants.
     for (std::size_t f = 0; f < frames; ++f) frameTimes[f] = static_cast<double>(static_cast<float>(static_cast<double>(f) * file.frameTime));
+    // A Frame Time those float32 times cannot hold is refused, not played wrongly (fuzz_bvh
+    // found "Frame Time: 1e130": frame 1 at an infinite time, which no file can store).
+    for (std::size_t f = 1; f < frames; ++f) {
+        char message[200];
+        if (!std::isfinite(frameTimes[f])) {
+            std::snprintf(message, sizeof message, ": Frame Time %g puts frame %zu at %g s, past the longest key time (float32, %g s)",
+                          file.frameTime, f, static_cast<double>(f) * file.frameTime, static_cast<double>(std::numeric_limits<float>::max()));
+            throw ImportError(name + message);
+        }
+        if (!(frameTimes[f] > frameTimes[f - 1])) {
+            std::snprintf(message, sizeof message, ": Frame Time %g is too small: frames %zu and %zu fall on the same key time (float32)",
+                          file.frameTime, f - 1, f);
+            throw ImportError(name + message);
+        }
+    }
     const double duration = frameTimes.empty() ? 0 : frameTimes.back();
     std::vector<double> times = frameTimes;
     if (options.fps) {

@@ -144,6 +144,22 @@ TEST(BvhImportBadInput, ResamplingAHugeDurationIsRefused)
     EXPECT_EQ(r.doc.clips.at(0)->tracks.at(0)->curves.at(0)->keys.size(), 241u);
 }
 
+// Key times are float32 (BVHLoader's Float32Array): a Frame Time whose frames no float32
+// time can hold is refused with the frame it fails at. fuzz_bvh found "Frame Time: 1e130":
+// frame 1 at float32(1e130) = infinity, which the .kinema writer could only write as null
+// (fuzz/regressions/bvh/frame-time-past-float32.bvh). 1e-50 rounds every frame to 0.
+TEST(BvhImportBadInput, AFrameTimeFloat32CannotHoldIsRefused)
+{
+    const std::string text = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n}\n"
+                             "MOTION\nFrames: 2\nFrame Time: 1e130\n0 0 0\n1 2 3\n";
+    EXPECT_EQ(refusal(text), "bad.bvh: Frame Time 1e+130 puts frame 1 at 1e+130 s, past the longest key time (float32, 3.40282e+38 s)");
+    EXPECT_EQ(refusal(replaced(text, "Frame Time: 1e130", "Frame Time: 1e-50")),
+              "bad.bvh: Frame Time 1e-50 is too small: frames 0 and 1 fall on the same key time (float32)");
+    // The largest float32 is 3.40282347e38: a last frame at 3e38 s is still a time.
+    const auto r = importBvhText(replaced(text, "Frame Time: 1e130", "Frame Time: 3e38"), "far.bvh");
+    EXPECT_EQ(r.doc.clips.at(0)->duration, static_cast<double>(3e38f));
+}
+
 // A joint name with a byte that is not UTF-8 (fuzz_bvh found it: the document could not be
 // saved, nlohmann::json threw "incomplete UTF-8 string" out of the fuzzer): read as three.js
 // reads it, the byte as U+FFFD, with a warning; the document saves and loads.
