@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "editor/curve_painter.h"
 
@@ -65,10 +67,26 @@ void paintMarks(QPainter& p, QRect area, const DopeScene& s)
             const auto it = selected.try_emplace(m.time, true).first;
             if (!s.selection->count(m)) it->second = false;
         }
+        // Marks less than half a diamond apart would cover each other's fill with their
+        // dark outlines: a mocap row (a key a frame, a tenth of a pixel apart at the clip's
+        // zoom) would look empty. Such a run, all selected or none, is one bar of its
+        // colour with a diamond at each end.
+        std::vector<std::pair<double, bool>> shown;  // x, selected; ascending in x
         for (const auto& [t, on] : selected) {
             const double x = s.view.x(t);
-            if (x < kDopeLabelWidth - r || x > area.width() + r) continue;
-            diamond(p, {x, y}, r, on ? kSelected : node ? kNodeMark : kTrackMark);
+            if (x >= kDopeLabelWidth - r && x <= area.width() + r) shown.emplace_back(x, on);
+        }
+        for (std::size_t a = 0; a < shown.size();) {
+            std::size_t b = a;
+            while (b + 1 < shown.size() && shown[b + 1].second == shown[a].second && shown[b + 1].first - shown[b].first < r) ++b;
+            const QColor fill = shown[a].second ? kSelected : node ? kNodeMark : kTrackMark;
+            if (b > a) {
+                p.setBrush(fill);
+                p.drawRect(QRectF(shown[a].first, y - r * 0.6, shown[b].first - shown[a].first, r * 1.2));
+                diamond(p, {shown[b].first, y}, r, fill);
+            }
+            diamond(p, {shown[a].first, y}, r, fill);
+            a = b + 1;
         }
     }
 }
