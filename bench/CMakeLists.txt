@@ -31,7 +31,7 @@ target_link_libraries(kinema-gltf-fixture PRIVATE kinema_bench_fixtures kinema_w
 # Its own executable: it needs Qt and a QGuiApplication before the benchmarks run, which
 # kinema-bench's benchmark_main cannot give.
 if(TARGET kinema_editor)
-  add_executable(kinema-editor-bench curve_editor_bench.cpp graph_editor_bench.cpp)
+  add_executable(kinema-editor-bench curve_editor_bench.cpp graph_editor_bench.cpp viewport_pose_bench.cpp)
   target_link_libraries(kinema-editor-bench PRIVATE kinema_bench_fixtures kinema_editor
     benchmark::benchmark kinema_warnings)
   # The viewport's frame; needs a GL (xvfb-run, QT_QPA_PLATFORM=xcb): docs/PERFORMANCE.md.
