@@ -47,7 +47,10 @@ bool sameShape(const Track& a, const Track& b)
 
 // Track `track` over the runtime's values in `node`: the property it animates goes back to
 // the rest value (what applyClip starts from; no other track animates it: sharedTargets),
-// then model/evaluate.h's applyTrack writes it. So an overlaid track's value is
+// then model/evaluate.h's applyTrack writes it. (A keyless curve's component already holds
+// the rest value, the runtime's rule, so the reset changes something only through an Euler
+// track's rest angles, eulerFromQuat of the runtime's rotation; it makes the value
+// applyClip's by construction rather than by that round trip.) So an overlaid track's value is
 // model/evaluate's exactly, and the runtime's, which a full rebuild would give, within
 // 1e-9 (model/playback.h; tests/editor/viewport_pose_test.cpp checks both).
 void overlayTrack(const Track& track, const Node& rest, double t, NodePose& node)

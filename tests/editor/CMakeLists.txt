@@ -17,7 +17,7 @@ endfunction()
 foreach(unit main_window view_transform channels curve_geometry curve_edits curve_view curve_editor problems_panel application
     transport timeline_content timeline history_panel dope_rows dope_edits dope_sheet end_to_end outliner keying properties_panel
     graph_layout graph_view reduce_dialog graph_overlay graph_editor_bake mask_editor graph_frames graph_controls graph_watch
-    graph_output_preview graph_paint curve_forms)
+    graph_output_preview graph_paint curve_forms viewport_pose)
   kinema_editor_test(${unit}_test)
 endforeach()
 
