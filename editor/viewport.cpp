@@ -13,6 +13,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <memory>
+#include <optional>
 
 #include "editor/document_model.h"
 #include "editor/shown_pose.h"
@@ -42,6 +45,9 @@ Viewport::Viewport(DocumentModel& model, QWidget* parent)
         frameAll();
     });
     connect(&model_, &DocumentModel::documentChanged, this, &Viewport::documentChanged);
+    settleTimer_.setSingleShot(true);
+    settleTimer_.setInterval(kSettleMs);
+    connect(&settleTimer_, &QTimer::timeout, this, &Viewport::settlePose);
     connect(&model_, &DocumentModel::currentClipChanged, this, &Viewport::documentChanged);
     connect(&model_, &DocumentModel::currentGraphChanged, this, &Viewport::documentChanged);
     connect(&model_, &DocumentModel::watchedGraphNodeChanged, this, &Viewport::documentChanged);
@@ -56,6 +62,7 @@ Viewport::Viewport(DocumentModel& model, QWidget* parent)
 
 Viewport::~Viewport()
 {
+    if (settleThread_) settleThread_->wait();  // it reads only its own copies; wait before deleting it
     if (!glReady_) return;
     makeCurrent();
     gpu_.release(*this);
@@ -128,9 +135,42 @@ void Viewport::documentChanged()
     findingsValid_ = false;
     const Document& doc = model_.document();
     setShownContent(poses_, model_);  // the current graph (or its watched node), else the clip
+    if (poses_.overlaidTracks() > 0) settleTimer_.start();
     if (!(doc.source == assetSource_) || doc.scene->nodes.size() != assetScene_->nodes.size()) refreshAsset();
     frameValid_ = false;
     update();
+}
+
+// The clip's runtime form rebuilt once edits stop, so the overlay never lives long
+// (docs/VIEWPORT.md "Following edits"). Off the GUI thread: on a large clip the build takes
+// seconds (docs/PERFORMANCE.md), and the overlay shows the same pose meanwhile. The worker
+// gets copies of immutable values only; an edit made while it builds makes adopt() refuse
+// the result, and the timer, restarted by that edit, tries again.
+void Viewport::settlePose()
+{
+    if (settleThread_) {
+        settleTimer_.start();
+        return;
+    }
+    const std::optional<PoseSource::Rebuild> wanted = poses_.rebuildWanted();
+    if (!wanted) return;
+    auto built = std::make_shared<std::optional<PlaybackClip>>();
+    QThread* thread = QThread::create([what = *wanted, built] {
+        try {
+            *built = PoseSource::buildPlayback(what);
+        } catch (const std::exception&) {  // out of memory: keep the overlay, which shows the same pose
+        }
+    });
+    thread->setParent(this);
+    settleThread_ = thread;
+    connect(thread, &QThread::finished, this, [this, thread, what = *wanted, built] {
+        thread->deleteLater();
+        if (*built && poses_.adopt(what, std::move(**built))) {
+            frameValid_ = false;
+            update();
+        }
+    });
+    thread->start(QThread::LowPriority);
 }
 
 void Viewport::refreshAsset()

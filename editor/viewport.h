@@ -15,6 +15,9 @@
 // every frame, diagnose's findings on the node's tracks marked in red); a gizmo drag is one undo step (editor/pose_edits.h).
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
+#include <QPointer>
+#include <QThread>
+#include <QTimer>
 
 #include <memory>
 #include <optional>
@@ -75,6 +78,10 @@ public:
     std::vector<std::vector<glm::vec3>> skinnedPositions(NodeId node);
     // Draws one frame now and waits for the GL to finish it (the benchmark's frame).
     void renderFrame();
+    // Tracks the pose overlays on the clip's runtime form (editor/viewport_pose.h); 0 once
+    // the form is rebuilt, kSettleMs after edits stop, off the GUI thread.
+    std::size_t overlaidPoseTracks() const { return poses_.overlaidTracks(); }
+    static constexpr int kSettleMs = 300;
 
     // Gizmos. The drag writes a key at the playhead into the current clip when `autoKey`
     // is checked (making the track when there is none), else the node's rest transform.
@@ -103,6 +110,7 @@ protected:
 private:
     enum class Drag { None, Click, Orbit, Pan, Zoom, Gizmo };
     void documentChanged();
+    void settlePose();
     void refreshAsset();
     const FrameData& frame();
     glm::dmat4 viewProjection() const;
@@ -121,6 +129,8 @@ private:
     OrbitCamera camera_;
     Navigation navigation_ = Navigation::Blender;
     PoseSource poses_;
+    QTimer settleTimer_;             // restarted by every edit the pose overlays
+    QPointer<QThread> settleThread_;  // building the clip's runtime form (a child: waited for)
     std::shared_ptr<const RenderAsset> asset_;
     Cow<SourceAsset> assetSource_;
     Cow<Scene> assetScene_;

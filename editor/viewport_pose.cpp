@@ -82,10 +82,10 @@ void PoseSource::setContent(const Document& doc, int clip, int graph, GraphNodeI
     graph_ = graph;
     watch_ = watch;
     valid_ = true;
-    build();
+    rebuild();
 }
 
-void PoseSource::build()
+void PoseSource::rebuild()
 {
     graphEval_.reset();
     problem_.clear();
@@ -146,8 +146,26 @@ bool PoseSource::follow(const Document& doc)
 
 bool PoseSource::settle()
 {
-    if (overlay_.empty()) return false;
-    build();
+    const std::optional<Rebuild> wanted = rebuildWanted();
+    return wanted && adopt(*wanted, buildPlayback(*wanted));
+}
+
+std::optional<PoseSource::Rebuild> PoseSource::rebuildWanted() const
+{
+    if (overlay_.empty()) return std::nullopt;
+    return Rebuild{doc_.scene, doc_.clips[static_cast<std::size_t>(clip_)]};
+}
+
+bool PoseSource::adopt(const Rebuild& from, PlaybackClip built)
+{
+    if (!shownClip() || !doc_.scene.sharesWith(from.scene) || !doc_.clips[static_cast<std::size_t>(clip_)].sharesWith(from.clip))
+        return false;
+    playback_ = std::move(built);
+    context_ = {};
+    builtScene_ = from.scene;
+    builtClip_ = from.clip;
+    sharedTarget_ = sharedTargets(*builtClip_, playback_);
+    overlay_.clear();
     return true;
 }
 

@@ -14,11 +14,13 @@
 // the form is kept and at() evaluates those tracks through model/evaluate.h's applyTrack
 // over the runtime's values: the overlay. Past kMaxOverlayTracks changed tracks, or when
 // the scene, the clip's track list or duration, or a changed track's node, kind, property,
-// Euler order or number of curves changes, the form is rebuilt in full. settle() rebuilds
-// when an overlay is in use; the viewport calls it once edits stop. A graph is rebuilt in
+// Euler order, number of curves or whether it has keys changes, the form is rebuilt in
+// full. settle() rebuilds when an overlay is in use; the viewport does it off the GUI
+// thread once edits stop (rebuildWanted / buildPlayback / adopt). A graph is rebuilt in
 // full on every change.
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,12 +50,24 @@ public:
     // Rebuilds the clip's runtime form from the current document when tracks are overlaid
     // (does nothing otherwise). Returns whether it rebuilt.
     bool settle();
+    // settle() in three steps, so the viewport can build off the GUI thread: what to build
+    // (immutable shared values, safe to read on any thread; nullopt when nothing is
+    // overlaid), building it (a pure function of them), and taking the result. adopt()
+    // takes it only while the shown scene and clip are still the ones it was built from
+    // (the same Cow); after a later edit it returns false and the overlay stays.
+    struct Rebuild {
+        Cow<Scene> scene;
+        Cow<Clip> clip;
+    };
+    std::optional<Rebuild> rebuildWanted() const;
+    static PlaybackClip buildPlayback(const Rebuild& what) { return PlaybackClip(*what.scene, *what.clip); }
+    bool adopt(const Rebuild& from, PlaybackClip built);
     // How many tracks of the shown clip at() evaluates through model/evaluate.h over the
     // runtime's values (0 right after a full build). For tests and benchmarks.
     std::size_t overlaidTracks() const { return overlay_.size(); }
 
 private:
-    void build();
+    void rebuild();
     bool follow(const Document& doc);
     bool shownClip() const { return graph_ < 0 && clip_ >= 0 && static_cast<std::size_t>(clip_) < doc_.clips.size(); }
 

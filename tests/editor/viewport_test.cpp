@@ -26,6 +26,7 @@
 #include "editor/viewport_lines.h"
 #include "io/document_file.h"
 #include "graph/evaluate_graph.h"
+#include "model/edits.h"
 #include "model/evaluate.h"
 
 using namespace kinema;
@@ -499,6 +500,50 @@ private slots:
         QCOMPARE(model->history().size(), entries + 1);
         QCOMPARE(model->document().clips[clip]->tracks.size(), before.clips[clip]->tracks.size());
         QVERIFY(model->document().scene->nodes[head].translation != before.scene->nodes[head].translation);
+    }
+
+    // An edit of one key of the upper arm's Euler track: the viewport follows it by overlaying
+    // the track
+    // (the head's motion path is model/evaluate's of the edited clip, and differs from the
+    // one before), then, kSettleMs after the edit, rebuilds the clip's runtime form off the GUI
+    // thread and shows the same pose from it.
+    void editFollowedThenSettled()
+    {
+        open(test::demoDocument());
+        const Document before = model->document();
+        const std::size_t clip = static_cast<std::size_t>(before.clipIndex("nod"));
+        model->setCurrentClip(before.clips[clip]->id);
+        const int head = 3;
+        const NodeId id = before.scene->nodes[head].id;
+        model->setSelectedNodes({id});
+        const Clip& c = *before.clips[clip];
+        std::size_t track = c.tracks.size();
+        for (std::size_t i = 0; i < c.tracks.size(); ++i)
+            if (c.tracks[i]->node == before.scene->nodes[2].id && !c.tracks[i]->curves.empty()) track = i;
+        QVERIFY(track < c.tracks.size());
+        const CurveRef ref{clip, track, 0};
+        const auto frames = static_cast<std::size_t>(std::floor(c.duration * c.fps + 1e-9)) + 1;
+        const auto pathError = [&](const Document& doc) {
+            const auto& paths = view->motionPaths();
+            double worst = 0;
+            for (std::size_t k = 0; k < frames; ++k) {
+                const double t = static_cast<double>(k) / c.fps;
+                const glm::dvec3 want(world(*doc.scene, sampleClip(*doc.scene, *doc.clips[clip], t), head)[3]);
+                worst = std::max(worst, glm::length(want - paths[0].points[k]));
+            }
+            return worst;
+        };
+        QVERIFY(pathError(before) < 1e-9);
+        model->push(moveKeys(before, ref, {curveAt(before, ref).keys.size() / 2}, 0, 0.3).doc, "Move key");
+        const Document edited = model->document();
+        QCOMPARE(view->overlaidPoseTracks(), std::size_t(1));
+        QVERIFY(pathError(edited) < 1e-9);
+        QVERIFY2(pathError(before) > 1e-3, "the edit does not move the head's path");
+        QTRY_COMPARE_WITH_TIMEOUT(view->overlaidPoseTracks(), std::size_t(0), 10000);
+        model->setTime(0.25);
+        model->setSelectedNodes({});  // the paths are drawn again from the rebuilt form
+        model->setSelectedNodes({id});
+        QVERIFY(pathError(edited) < 1e-9);
     }
 };
 
