@@ -371,6 +371,53 @@ private slots:
         checkPoses(shown, both, 0);
     }
 
+    // settle() in steps, as the viewport runs it off the GUI thread: a build of what was
+    // wanted is refused after a later edit (the overlay stays, still right) and taken when
+    // nothing changed since.
+    void rebuildAdoptedOnlyIfCurrent()
+    {
+        const Document start = handMade();
+        PoseSource shown;
+        shown.setContent(start, 0, -1);
+        QVERIFY(!shown.rebuildWanted());
+        const Document once = moveKey(start, 0, 1, 0.4);
+        shown.setContent(once, 0, -1);
+        const auto wanted = shown.rebuildWanted();
+        QVERIFY(wanted);
+        const Document twice = moveKey(once, 2, 0, 0.2);
+        shown.setContent(twice, 0, -1);
+        QCOMPARE(shown.overlaidTracks(), std::size_t{2});
+        QVERIFY(!shown.adopt(*wanted, PoseSource::buildPlayback(*wanted)));
+        QCOMPARE(shown.overlaidTracks(), std::size_t{2});
+        checkPoses(shown, twice, 0);
+        const auto current = shown.rebuildWanted();
+        QVERIFY(current);
+        QVERIFY(shown.adopt(*current, PoseSource::buildPlayback(*current)));
+        QCOMPARE(shown.overlaidTracks(), std::size_t{0});
+        checkPoses(shown, twice, 0);
+        // Followed again from the adopted form.
+        const Document thrice = moveKey(twice, 3, 0, -0.3);
+        shown.setContent(thrice, 0, -1);
+        QCOMPARE(shown.overlaidTracks(), std::size_t{1});
+        checkChanged(twice, thrice, 0);
+        checkPoses(shown, thrice, 0);
+    }
+
+    // A removed clip: the same index now names another clip, which is built.
+    void removedClipRebuilds()
+    {
+        const Document start = handMade();
+        PoseSource shown;
+        shown.setContent(start, 0, -1);
+        shown.setContent(moveKey(start, 0, 0, 0.3), 0, -1);
+        QCOMPARE(shown.overlaidTracks(), std::size_t{1});
+        const Document removed = removeClip(start, 0);
+        shown.setContent(removed, 0, -1);
+        QCOMPARE(shown.overlaidTracks(), std::size_t{0});
+        QCOMPARE(shown.end(), 1.0);
+        checkPoses(shown, removed, 0);
+    }
+
     // The bound: up to kMaxOverlayTracks changed tracks are overlaid, one more rebuilds.
     void overlayBound()
     {
