@@ -23,6 +23,11 @@ shot guide-dope-sheet resources/demo.kinema --clip look_around --raise dopeSheet
 shot viewport-demo resources/demo.kinema --clip nod --time 0.5 --select-node head
 shot viewport-rig ../shared/assets/khronos-samples/rigged_figure.glb --time 0.6 --select-node arm_joint_R_1
 for name in viewport-demo viewport-rig; do convert $shots/$name.png -crop 1500x330+0+35 +repage $shots/$name.png; done
+# The dope sheet on a mocap-sized take (docs/DOPE-SHEET.md): bench/make_large_gltf.py's 21 MB
+# file, 18,000 keys a curve, its dense rows drawn as bars. Loading it takes longer.
+mkdir -p "$out/big"; python3 bench/make_large_gltf.py "$out/big/big.gltf" >/dev/null
+xvfb-run -a -s "-screen 0 1600x1000x24" bash -c "$bin --no-recovery $out/big/big.gltf & sleep 14; import -window root $shots/dope-sheet-dense.png; kill \$!"
+convert $shots/dope-sheet-dense.png -crop 1500x140+0+670 +repage $shots/dope-sheet-dense.png
 # The curve editor's preview of lamp_performance's output, its crossfade "nod to look"
 # watched, at 1.4 s (docs/CURVE-EDITOR.md, docs/BLEND-GRAPHS.md).
 shot curve-editor-graph-output resources/demo.kinema --graph lamp_performance --watch-node 3 --time 1.4
