@@ -3,13 +3,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 #include "io/detail/base64.h"
 #include "io/detail/kinema_names.h"
 #include "io/detail/kinema_reader.h"
+#include "model/validate.h"
 
 namespace kinema {
 
@@ -26,6 +29,9 @@ json writeVec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 // The .kinema text is written directly, key by key: building the whole document as an
 // nlohmann::json tree first (one std::map per key) took 6.9 GB for an imported 21 MB
 // glTF of 1.6 M keys. Small parts (nodes, graphs) still go through nlohmann.
+// Thrown by TextWriter for a number JSON cannot hold; toKinemaJson finds and names it.
+struct NotFinite {};
+
 class TextWriter {
 public:
     std::string text;
@@ -35,8 +41,9 @@ public:
         text += s;
         return *this;
     }
-    // A double as nlohmann writes it: shortest round trip, ".0" on integral values, null
-    // for what JSON cannot hold.
+    // A double as nlohmann writes it: shortest round trip, ".0" on integral values. What
+    // JSON cannot hold (an infinity, a NaN) is refused: nlohmann would write null, which
+    // the reader refuses, so the saved document could not be opened again.
     // Set while a track whose every number is a float32 value is written ("float32": true):
     // numbers then take float's shortest form, about half as many digits.
     bool float32 = false;
@@ -44,7 +51,7 @@ public:
     TextWriter& number(double v)
     {
         if (float32) return number32(v);
-        if (!std::isfinite(v)) return raw("null");
+        if (!std::isfinite(v)) throw NotFinite{};  // toKinemaJson says where
         char buffer[32];
         const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
         const std::string_view digits(buffer, static_cast<std::size_t>(result.ptr - buffer));
@@ -225,7 +232,45 @@ void writeTrackColumns(TextWriter& w, const Track& t)
 
 }  // namespace
 
+namespace {
+
+std::string writeKinema(const Document& doc);
+
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Quat& q) { return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w); }
+
+[[noreturn]] void refuseNotFinite(const std::string& where, const std::string& what)
+{
+    throw std::invalid_argument(where + ": " + what + "; a .kinema file cannot hold it, so the document is not written");
+}
+
+}  // namespace
+
 std::string toKinemaJson(const Document& doc)
+{
+    // The scene's numbers go through nlohmann, which would write null: checked here.
+    for (std::size_t i = 0; i < doc.scene->nodes.size(); ++i) {
+        const Node& n = doc.scene->nodes[i];
+        const bool weights = std::all_of(n.weights.begin(), n.weights.end(), [](double x) { return std::isfinite(x); });
+        if (!finite(n.translation) || !finite(n.rotation) || !finite(n.scale) || !weights)
+            refuseNotFinite("node " + std::to_string(i) + " \"" + n.name + "\"", "its rest pose is not finite");
+    }
+    try {
+        return writeKinema(doc);
+    } catch (const NotFinite&) {
+        // Where: validate() names every key and value that is not finite.
+        for (const Problem& p : validate(doc))
+            if (p.what.find("finite") != std::string::npos) refuseNotFinite(p.where, p.what);
+        for (const auto& clip : doc.clips)
+            if (!std::isfinite(clip->duration) || !std::isfinite(clip->fps))
+                refuseNotFinite("clip \"" + clip->name + "\"", "its duration or fps is not a finite number");
+        refuseNotFinite("the document", "a number is not finite");
+    }
+}
+
+namespace {
+
+std::string writeKinema(const Document& doc)
 {
     TextWriter w;
     w.raw("{\"format\": \"kinema\", \"version\": ").integer(static_cast<std::uint64_t>(kKinemaFormatVersion));
@@ -266,5 +311,7 @@ std::string toKinemaJson(const Document& doc)
     w.raw("}\n");
     return std::move(w.text);
 }
+
+}  // namespace
 
 }  // namespace kinema

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cstring>
+#include <limits>
+#include <stdexcept>
 #include <iterator>
 
 #include "io/kinema_file.h"
@@ -153,6 +155,35 @@ TEST(KinemaFile, NotANumber)
     const std::string from = "\"duration\":2";
     text.replace(text.find(from), from.size(), "\"duration\":1e999");
     EXPECT_EQ(errorOf(text), "bad.kinema: not valid JSON: number overflow parsing '1e999'");
+}
+
+// The other side of NotANumber: a document holding an infinity or a NaN is not written at
+// all (the writer used to write null, which the reader refuses: a save that could not be
+// opened again, as fuzz_bvh's "Frame Time: 1e130" did). The refusal names the key, and a
+// save leaves the file that was there.
+TEST(KinemaFile, ANumberJsonCannotHoldIsNotWrittenAndTheOldFileStays)
+{
+    const Document good = parseKinema(validJson().dump(), "valid");
+    const std::string path = ::testing::TempDir() + "/not-finite.kinema";
+    saveKinema(good, path);
+    const auto refusal = [&](const Document& doc) -> std::string {
+        try {
+            saveKinema(doc, path);
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        return "(written)";
+    };
+    // The edits refuse such values (setKey: "key value is not a finite number"); a repair or
+    // an importer that missed one is what this guards against.
+    Document inf = good;
+    inf.clips[1].edit().tracks[0].edit().curves[0].edit().keys[1].value = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(refusal(inf), "clip \"b\", track 0 (translation of \"arm\"), curve x, key 1: value is not a finite number; "
+                            "a .kinema file cannot hold it, so the document is not written");
+    Document nanRest = good;
+    nanRest.scene.edit().nodes[1].translation.y = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(refusal(nanRest), "node 1 \"arm\": its rest pose is not finite; a .kinema file cannot hold it, so the document is not written");
+    EXPECT_EQ(loadKinema(path), good);  // untouched by either refusal
 }
 
 TEST(KinemaFile, OtherBadDocuments)
