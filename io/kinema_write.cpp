@@ -3,7 +3,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -236,9 +235,6 @@ namespace {
 
 std::string writeKinema(const Document& doc);
 
-bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-bool finite(const Quat& q) { return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w); }
-
 [[noreturn]] void refuseNotFinite(const std::string& where, const std::string& what)
 {
     throw std::invalid_argument(where + ": " + what + "; a .kinema file cannot hold it, so the document is not written");
@@ -248,19 +244,18 @@ bool finite(const Quat& q) { return std::isfinite(q.x) && std::isfinite(q.y) && 
 
 std::string toKinemaJson(const Document& doc)
 {
-    // The scene's numbers go through nlohmann, which would write null: checked here.
-    for (std::size_t i = 0; i < doc.scene->nodes.size(); ++i) {
-        const Node& n = doc.scene->nodes[i];
-        const bool weights = std::all_of(n.weights.begin(), n.weights.end(), [](double x) { return std::isfinite(x); });
-        if (!finite(n.translation) || !finite(n.rotation) || !finite(n.scale) || !weights)
-            refuseNotFinite("node " + std::to_string(i) + " \"" + n.name + "\"", "its rest pose is not finite");
-    }
+    // validate() names every number that is not finite. The scene's numbers go through
+    // nlohmann, which would write null, so the scene is asked first; the clips' numbers go
+    // through TextWriter, which throws NotFinite.
+    const auto notFinite = [](const std::vector<Problem>& problems) {
+        for (const Problem& p : problems)
+            if (p.what.find("finite") != std::string::npos) refuseNotFinite(p.where, p.what);
+    };
+    notFinite(validate(*doc.scene));
     try {
         return writeKinema(doc);
     } catch (const NotFinite&) {
-        // Where: validate() names every key and value that is not finite.
-        for (const Problem& p : validate(doc))
-            if (p.what.find("finite") != std::string::npos) refuseNotFinite(p.where, p.what);
+        notFinite(validate(doc));
         for (const auto& clip : doc.clips)
             if (!std::isfinite(clip->duration) || !std::isfinite(clip->fps))
                 refuseNotFinite("clip \"" + clip->name + "\"", "its duration or fps is not a finite number");

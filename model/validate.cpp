@@ -1,5 +1,6 @@
 #include "model/validate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -20,6 +21,7 @@ void checkTimes(const std::vector<K>& keys, const std::string& where, std::vecto
 }
 
 bool finite(const Quat& q) { return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w); }
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 const char* componentName(TrackKind kind, std::size_t i)
 {
@@ -125,6 +127,9 @@ std::vector<Problem> validate(const Scene& scene)
         if (!ids.insert(node.id).second) out.push_back({where, "id " + std::to_string(node.id) + " is used twice"});
         if (node.parent != kNoNode && lookup.indexOf(node.parent) < 0)
             out.push_back({where, "parent id " + std::to_string(node.parent) + " is not in the scene"});
+        const bool weights = std::all_of(node.weights.begin(), node.weights.end(), [](double x) { return std::isfinite(x); });
+        if (!finite(node.translation) || !finite(node.rotation) || !finite(node.scale) || !weights)
+            out.push_back({where, "rest pose is not finite"});
     }
     // Walk each parent chain once: 0 unvisited, 1 on the current walk, 2 known to reach a
     // root. Meeting a node of the current walk is a cycle. (Linear in the node count; the

@@ -182,7 +182,7 @@ TEST(KinemaFile, ANumberJsonCannotHoldIsNotWrittenAndTheOldFileStays)
                             "a .kinema file cannot hold it, so the document is not written");
     Document nanRest = good;
     nanRest.scene.edit().nodes[1].translation.y = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_EQ(refusal(nanRest), "node 1 \"arm\": its rest pose is not finite; a .kinema file cannot hold it, so the document is not written");
+    EXPECT_EQ(refusal(nanRest), "node 1 (\"arm\"): rest pose is not finite; a .kinema file cannot hold it, so the document is not written");
     EXPECT_EQ(loadKinema(path), good);  // untouched by either refusal
 }
 

@@ -319,6 +319,25 @@ TEST(Validate, DocumentCollectsSceneAndClipProblems)
                                     "targets node id 1, which is not in the scene"}));
 }
 
+// A rest pose with an infinity or a NaN in any of its parts: JSON cannot hold it, and the
+// .kinema writer refuses the document by this problem (io/kinema_write.cpp).
+TEST(Validate, ARestPoseThatIsNotFinite)
+{
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    for (int part = 0; part < 4; ++part) {
+        Scene s = scene();
+        Node& arm = s.nodes[1];
+        if (part == 0) arm.translation.z = inf;
+        if (part == 1) arm.rotation.w = nan;
+        if (part == 2) arm.scale.x = -inf;
+        if (part == 3) arm.weights = {0.5, nan};
+        EXPECT_EQ(validate(s), (std::vector<Problem>{{"node 1 (\"arm\")", "rest pose is not finite"}})) << part;
+    }
+    Scene huge = scene();
+    huge.nodes[1].translation = {1e308, 1e308, 1e308};  // finite, though their sum is not
+    EXPECT_TRUE(validate(huge).empty());
+}
+
 TEST(Validate, Describe)
 {
     const Scene s = scene();
