@@ -120,9 +120,7 @@ bool PoseSource::follow(const Document& doc)
     if (!shown.sharesWith(builtClip_)) {
         const Clip& built = *builtClip_;
         const Clip& now = *shown;
-        if (now.id != built.id || now.tracks.size() != built.tracks.size() || now.duration < built.duration ||
-            now.duration > built.duration)
-            return false;
+        if (now.id != built.id || now.tracks.size() != built.tracks.size() || now.duration != built.duration) return false;
         for (std::size_t i = 0; i < now.tracks.size(); ++i) {
             // An edit copies only the path to what it changed (model/cow_vector.h), so an
             // untouched track is the same Cow, mostly in the same storage.

@@ -100,6 +100,18 @@ std::size_t trackOf(const Document& doc, TrackKind kind, std::size_t from = 0)
     throw std::runtime_error("no such track");
 }
 
+// A PoseSource built on `start` and then shown `edited` (clip 0) follows it with `overlaid`
+// tracks overlaid, and gives edited's poses, which differ from start's.
+void expectFollowed(const Document& start, const Document& edited, std::size_t overlaid)
+{
+    PoseSource shown;
+    shown.setContent(start, 0, -1);
+    shown.setContent(edited, 0, -1);
+    QCOMPARE(shown.overlaidTracks(), overlaid);
+    checkChanged(start, edited, 0);
+    checkPoses(shown, edited, 0);
+}
+
 Document moveKey(const Document& doc, std::size_t track, std::size_t curve, double dv)
 {
     const Curve& c = curveAt(doc, {0, track, curve});
@@ -188,14 +200,7 @@ private slots:
         const std::size_t rot = trackOf(start, TrackKind::QuatRotation);
         const std::size_t sc = trackOf(start, TrackKind::Scale);
         const Document edits[] = {moveKey(start, tr, 1, 0.3), turnQuatKey(start, rot, 0.6), moveKey(start, sc, 0, 0.4)};
-        for (const Document& edited : edits) {
-            PoseSource shown;
-            shown.setContent(start, 0, -1);
-            shown.setContent(edited, 0, -1);
-            QCOMPARE(shown.overlaidTracks(), std::size_t{1});
-            checkChanged(start, edited, 0);
-            checkPoses(shown, edited, 0);
-        }
+        for (const Document& edited : edits) expectFollowed(start, edited, 1);
         PoseSource shown;
         shown.setContent(start, 0, -1);
         Document all = moveKey(start, tr, 1, 0.3);
@@ -242,12 +247,7 @@ private slots:
         const Document start = asset("khronos-samples/AnimatedMorphCube.glb");
         const std::size_t w = trackOf(start, TrackKind::Weights);
         const Document edited = moveKey(start, w, 0, 0.35);
-        PoseSource shown;
-        shown.setContent(start, 0, -1);
-        shown.setContent(edited, 0, -1);
-        QCOMPARE(shown.overlaidTracks(), std::size_t{1});
-        checkChanged(start, edited, 0);
-        checkPoses(shown, edited, 0);
+        expectFollowed(start, edited, 1);
     }
 
     // CUBICSPLINE rotations exported by Blender: a cubic quaternion key.
@@ -256,12 +256,7 @@ private slots:
         const Document start = asset("blender-io-roundtrip/01_cs_rotate/01_cs_rotate.gltf");
         const std::size_t rot = trackOf(start, TrackKind::QuatRotation);
         const Document edited = turnQuatKey(start, rot, 0.4);
-        PoseSource shown;
-        shown.setContent(start, 0, -1);
-        shown.setContent(edited, 0, -1);
-        QCOMPARE(shown.overlaidTracks(), std::size_t{1});
-        checkChanged(start, edited, 0);
-        checkPoses(shown, edited, 0);
+        expectFollowed(start, edited, 1);
     }
 
     // The hand-made clip: an Euler track with a keyless curve (the rest angle in ZYX), a
@@ -272,14 +267,7 @@ private slots:
         // The last: a first key on the Euler track's keyless curve (the track had keys).
         const Document edits[] = {moveKey(start, 0, 0, 0.5), moveKey(start, 1, 2, -0.7), moveKey(start, 2, 0, -0.3),
                                   moveKey(start, 3, 1, 0.8), insertKey(start, {0, 1, 1}, Key{1, 0.4})};
-        for (const Document& edited : edits) {
-            PoseSource shown;
-            shown.setContent(start, 0, -1);
-            shown.setContent(edited, 0, -1);
-            QCOMPARE(shown.overlaidTracks(), std::size_t{1});
-            checkChanged(start, edited, 0);
-            checkPoses(shown, edited, 0);
-        }
+        for (const Document& edited : edits) expectFollowed(start, edited, 1);
         PoseSource shown;
         shown.setContent(start, 0, -1);
         Document all = start;

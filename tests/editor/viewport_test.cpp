@@ -493,10 +493,9 @@ private slots:
     }
 
     // An edit of one key of the upper arm's Euler track: the viewport follows it by overlaying
-    // the track
-    // (the head's motion path is model/evaluate's of the edited clip, and differs from the
-    // one before), then, kSettleMs after the edit, rebuilds the clip's runtime form off the GUI
-    // thread and shows the same pose from it.
+    // the track (the head's motion path is model/evaluate's of the edited clip, and differs
+    // from the one before), then, kSettleMs after the edit, rebuilds the clip's runtime form
+    // off the GUI thread and shows the same pose from it.
     void editFollowedThenSettled()
     {
         open(test::demoDocument());
