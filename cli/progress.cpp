@@ -100,20 +100,17 @@ void ProgressBar::run()
 
 void ProgressBar::finish()
 {
+    bool named = false;  // a bar with no step named yet is not drawn (run())
     {
         const std::lock_guard lock(mutex_);
         if (stop_) return;
         stop_ = true;
+        named = !what_.empty();
     }
     wake_.notify_all();
     if (thread_.joinable()) thread_.join();
     // Work that outlasted the delay shows its bar at least once, even if it ended between
     // two redraws.
-    bool named = false;
-    {
-        const std::lock_guard lock(mutex_);
-        named = !what_.empty();
-    }
     if (enabled_ && named && !drawn_ && elapsed() >= std::chrono::duration<double>(delay()).count()) draw(elapsed());
     if (drawn_) {
         std::fputs("\r\033[K", out_);
