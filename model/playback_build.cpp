@@ -196,10 +196,19 @@ public:
         auto emit = [&](std::uint32_t g, std::uint32_t j) {
             const PlaybackGroup& group = d.groups[g];
             const std::uint32_t offset = narrow(d.payload.size());
+            // The block's t_k and 1 / (t_k+1 - t_k) once, from its first record (its
+            // channels share their key times, so every record has the same two), then
+            // each record without them.
+            if (group.members[0] == group.members[4]) {
+                d.payload.insert(d.payload.end(), {0.0, 0.0});
+            } else {
+                const std::uint32_t first = recordData[firstRecord[members[group.members[0]]] + j];
+                d.payload.insert(d.payload.end(), {payload[first], payload[first + 1]});
+            }
             for (std::uint32_t m = group.members[0]; m < group.members[4]; ++m) {
                 const std::uint32_t c = members[m];
                 const std::uint32_t from = recordData[firstRecord[c] + j];
-                d.payload.insert(d.payload.end(), payload.begin() + from,
+                d.payload.insert(d.payload.end(), payload.begin() + from + 2,
                                  payload.begin() + static_cast<std::ptrdiff_t>(from + recordSize(d.channels[c], from)));
             }
             d.blockData[group.firstBlock + j] = offset;

@@ -86,8 +86,8 @@ const double* evaluatePoly(const PlaybackData& d, const double* p, std::uint32_t
     for (std::uint32_t i = begin; i < end; ++i) {
         double* __restrict out = values + slots[i];
         const std::size_t lanes = Lanes ? Lanes : d.memberLanes[i];
-        const double* c = p + 3;
-        if (p[2] == 0) {
+        const double* c = p + 1;
+        if (p[0] == 0) {
             for (std::size_t l = 0; l < lanes; ++l) out[l] = c[l] + u * c[lanes + l];
             p = c + 2 * lanes;
             continue;
@@ -121,12 +121,12 @@ void evaluateSlerps(const PlaybackData& d, const double* p, std::uint32_t begin,
                     double* __restrict values)
 {
     const std::uint32_t* slots = d.memberSlot.data();
-    for (std::uint32_t i = begin; i < end; ++i, p += 12) {
-        const double* m = p + 2;
-        const double* n = p + 6;
+    for (std::uint32_t i = begin; i < end; ++i, p += 10) {
+        const double* m = p;
+        const double* n = p + 4;
         double* __restrict q = values + slots[i];
-        if (p[11] == 0) {
-            const Double2 sc = sinCos((u - 0.5) * p[10]);
+        if (p[9] == 0) {
+            const Double2 sc = sinCos((u - 0.5) * p[8]);
             for (int l = 0; l < 4; ++l) q[l] = m[l] * sc[1] + n[l] * sc[0];
             continue;
         }
@@ -191,11 +191,12 @@ const double* samplePlayback(const PlaybackClip& clip, double t, PlaybackContext
     for (std::size_t g = 0; g < d.groups.size(); ++g) {
         const std::uint32_t* m = d.groups[g].members;
         const double* p = payload + s.current[g];
-        // s along the group's current segment, from its first record (every member's has
-        // the same t_k and 1 / (t_k+1 - t_k)). No clamp: the current block always holds t
+        // s along the group's current segment, from its block's t_k and 1 / (t_k+1 - t_k).
+        // No clamp: the current block always holds t
         // (t_k <= t < t_k+1, up to the rounding of the reciprocal), and a hold has 0 for
         // the reciprocal, so s = 0 for any finite t.
         const double u = (t - p[0]) * p[1];
+        p += 2;
         p = evaluatePoly<1>(d, p, m[0], m[1], u, values);
         p = evaluatePoly<3>(d, p, m[1], m[2], u, values);
         p = evaluatePoly<0>(d, p, m[2], m[3], u, values);

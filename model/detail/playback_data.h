@@ -3,21 +3,23 @@
 //
 // A channel's records, j = 0 .. keyCount: j = 0 holds the first key (before t_0),
 // j = k + 1 is segment k (from t_k), j = keyCount holds the last key (from t_n-1).
-// Record payloads:
-//   Poly (lanes L): t_k, 1 / (t_k+1 - t_k), cubic (0: every c2 and c3 is 0), then the
-//     coefficients by power, L of each: c0[L], c1[L], c2[L], c3[L] (so that the lanes of
-//     one power are adjacent and the compiler pairs them), c2 and c3 left out when cubic
-//     is 0 (linear and constant segments: 3 + 2L values, not 3 + 4L); a hold has t_k = 0
-//     and 1 / (t_k+1 - t_k) = 0.
-//   Slerp: t_k, 1 / (t_k+1 - t_k), m (4), n (4), theta, lerp. The slerp is centred on
+// Record payloads (in a block, t_k and 1 / (t_k+1 - t_k) come once, before its records;
+// a hold has t_k = 0 and 1 / (t_k+1 - t_k) = 0):
+//   Poly (lanes L): cubic (0: every c2 and c3 is 0), then the coefficients by power, L of
+//     each: c0[L], c1[L], c2[L], c3[L] (so that the lanes of one power are adjacent and
+//     the compiler pairs them), c2 and c3 left out when cubic is 0 (linear and constant
+//     segments: 1 + 2L values, not 1 + 4L).
+//   Slerp: m (4), n (4), theta, lerp. The slerp is centred on
 //     the segment's middle: with y = (s - 1/2) theta, q = m cos y + n sin y, where m is
 //     the slerp at s = 1/2 and n its orthogonal unit direction, so |y| <= theta / 2 <=
 //     pi / 4 and short series for sin and cos are exact to 1e-10. lerp 1 is three.js
 //     slerpFlat's branch for near-equal ends: q = normalise(m + s n), m = a, n = b - a.
 //
 // Channels whose key times are the same (the curves of a sampled export, every track of
-// a baked clip) form one group: a group's block j is the records j of its channels side
-// by side, so one cursor, one s and one stream entry serve them all. The stream lists the
+// a baked clip) form one group: a group's block j is t_k and 1 / (t_k+1 - t_k), then the
+// records j of its channels side by side, so one cursor, one s and one stream entry serve
+// them all. (The builder keeps both in every record until it lays out the blocks: 16
+// bytes a record that playback, bound by reading the blocks, no longer reads.) The stream lists the
 // blocks j >= 1 of every group by start time (ties in group, then segment order), so the
 // latest started block of a group is its current one.
 #include <cstdint>
