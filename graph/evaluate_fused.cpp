@@ -57,6 +57,7 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
         FusedStep st;
         st.values = samplePlayback(p.playback, pathClipTime(p, t), s.playback[pi]);
         st.path = &p;
+        st.ops = p.ops.data();
         st.w = w;
         if (p.additive) {
             st.first = sums.additiveWeight == 0;
@@ -75,88 +76,94 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     // result starts from the rest.)
     if (!(sums.weight > 0 || sums.additiveWeight > 0)) return;
 
-    // One loop per path and kind over all its ops, the path's values, ops and factor in
-    // registers; sums by op index in the scratch.
+    // Translations and scales: every path's contribution and the result in one pass per
+    // value, in the order accumulate, accumulateAdditive and result take them (the pose
+    // holds the rest, for a frame without a normal contribution and for the fill).
     const GraphPath& shape = paths_[0];
     const std::uint32_t vecs = shape.kindEnd[MixOp::Scale];  // translations, then scales
     const std::uint32_t rotBegin = vecs, rotEnd = shape.kindEnd[MixOp::Rotation];
     const std::uint32_t rots = rotEnd - rotBegin;
-    if (s.vecAccu.size() != vecs) {
-        s.vecAccu.assign(vecs, glm::dvec3(0.0));
-        s.vecAdd.assign(vecs, glm::dvec3(0.0));
+    NodePose* pose = out.nodes.data();
+    {
+        const FusedStep* normal = s.normal.data();
+        const FusedStep* additive = s.additive.data();
+        const std::size_t normals = s.normal.size(), additives = s.additive.size();
+        const bool anyNormal = sums.weight != 0, fill = sums.weight > 0 && sums.weight < 1;
+        const bool anyAdditive = sums.additiveWeight > 0;
+        const double restShare = 1 - sums.weight;
+        for (std::uint32_t j = 0; j < vecs; ++j) {
+            NodePose& n = pose[shape.ops[j].node];
+            glm::dvec3& v = shape.ops[j].kind == MixOp::Translation ? n.translation : n.scale;
+            glm::dvec3 r = v;
+            if (anyNormal) {
+                for (std::size_t k = 0; k < normals; ++k) {
+                    const glm::dvec3 x = vec3At(normal[k].values + normal[k].ops[j].offset);
+                    r = normal[k].first ? x : detail::lerp(r, x, normal[k].t);
+                }
+            }
+            if (fill) r = detail::lerp(r, v, restShare);
+            if (anyAdditive) {
+                glm::dvec3 add(0.0);
+                for (std::size_t k = 0; k < additives; ++k) {
+                    const FusedStep& a = additive[k];
+                    const MixOp& op = a.ops[j];
+                    const glm::dvec3 d = vec3At(a.values + op.offset) - a.path->refVec[op.track];
+                    add = (a.first ? glm::dvec3(0.0) : add) + d * a.w;
+                }
+                r = r + add;
+            }
+            v = r;
+        }
     }
+
+    // Rotations: one pass per path over its rotations, through the batched slerps; sums
+    // by op index in the scratch.
     if (s.quatAccu.size() != rots) {
         s.quatAccu.assign(rots, Quat{});
         s.quatAdd.assign(rots, Quat{});
         s.quatIn.assign(rots, Quat{});
     }
-    glm::dvec3* __restrict vAccu = s.vecAccu.data();
-    glm::dvec3* __restrict vAdd = s.vecAdd.data();
     Quat* __restrict qAccu = s.quatAccu.data();
     Quat* __restrict qAdd = s.quatAdd.data();
     Quat* __restrict qIn = s.quatIn.data();  // one path's rotations, gathered
 
     for (const FusedStep& st : s.normal) {
-        const MixOp* ops = st.path->ops.data();
+        const MixOp* ops = st.ops;
         const double* x = st.values;
-        const double f = st.t;
         if (st.first) {
-            for (std::uint32_t j = 0; j < vecs; ++j) vAccu[j] = vec3At(x + ops[j].offset);
             for (std::uint32_t r = 0; r < rots; ++r) qAccu[r] = quatAt(x + ops[rotBegin + r].offset);
             continue;
         }
-        for (std::uint32_t j = 0; j < vecs; ++j) vAccu[j] = detail::lerp(vAccu[j], vec3At(x + ops[j].offset), f);
         for (std::uint32_t r = 0; r < rots; ++r) qIn[r] = quatAt(x + ops[rotBegin + r].offset);
-        mixSlerpBatch(qAccu, qIn, f, rots, s.slerps);
+        mixSlerpBatch(qAccu, qIn, st.t, rots, s.slerps);
     }
 
     for (const FusedStep& st : s.additive) {
         const GraphPath& p = *st.path;
-        const MixOp* ops = p.ops.data();
+        const MixOp* ops = st.ops;
         const double* x = st.values;
         const double w = st.w;
-        for (std::uint32_t j = 0; j < vecs; ++j) {
-            const glm::dvec3 d = vec3At(x + ops[j].offset) - p.refVec[ops[j].track];
-            vAdd[j] = (st.first ? glm::dvec3(0.0) : vAdd[j]) + d * w;
-        }
-        const auto delta = [&](std::uint32_t r) {
-            const MixOp& op = ops[rotBegin + r];
-            return multiply(p.refQuatInverse[op.track], quatAt(x + op.offset));
-        };
+        // The deltas from the reference, conj(reference) * value.
+        Quat* delta = st.first ? qAdd : qIn;
+        for (std::uint32_t r = 0; r < rots; ++r) delta[r] = quatAt(x + ops[rotBegin + r].offset);
+        premultiplyBatch(p.refRotationOps.data(), delta, rots);
         if (st.first) {
-            for (std::uint32_t r = 0; r < rots; ++r) qAdd[r] = delta(r);
             mixSlerpFromIdentityBatch(qAdd, w, rots, s.slerps);
         } else {
-            for (std::uint32_t r = 0; r < rots; ++r) qAdd[r] = mixSlerp(qAdd[r], multiply(qAdd[r], delta(r)), w);
+            for (std::uint32_t r = 0; r < rots; ++r) qAdd[r] = mixSlerp(qAdd[r], multiply(qAdd[r], qIn[r]), w);
         }
     }
 
-    NodePose* pose = out.nodes.data();
-    // result for translations and scales (graph/mix.h), its tests made once for the frame;
-    // the pose holds the rest.
-    const bool noNormal = sums.weight == 0, fill = sums.weight > 0 && sums.weight < 1;
-    const bool additive = sums.additiveWeight > 0;
-    const double restShare = 1 - sums.weight;
-    for (std::uint32_t j = 0; j < vecs; ++j) {
-        NodePose& n = pose[shape.ops[j].node];
-        glm::dvec3& v = shape.ops[j].kind == MixOp::Translation ? n.translation : n.scale;
-        glm::dvec3 r = noNormal ? v : vAccu[j];
-        if (fill) r = detail::lerp(r, v, restShare);
-        if (additive) r = r + vAdd[j];
-        v = r;
-    }
     // result for rotations, its steps one pass each: the rest-pose fill (the pose holds
     // the rest), then the additive layers' sum.
     if (sums.weight > 0 && sums.weight < 1) {
         for (std::uint32_t r = 0; r < rots; ++r) qIn[r] = pose[shape.ops[rotBegin + r].node].rotation;
         mixSlerpBatch(qAccu, qIn, 1 - sums.weight, rots, s.slerps);
     }
-    for (std::uint32_t r = 0; r < rots; ++r) {
-        Quat& rotation = pose[shape.ops[rotBegin + r].node].rotation;
-        Quat v = sums.weight == 0 ? rotation : qAccu[r];
-        if (sums.additiveWeight > 0) v = mixSlerpToEnd(v, multiply(v, qAdd[r]));
-        rotation = v;
-    }
+    if (sums.weight == 0)
+        for (std::uint32_t r = 0; r < rots; ++r) qAccu[r] = pose[shape.ops[rotBegin + r].node].rotation;
+    if (sums.additiveWeight > 0) applyAdditiveBatch(qAccu, qAdd, rots);
+    for (std::uint32_t r = 0; r < rots; ++r) pose[shape.ops[rotBegin + r].node].rotation = qAccu[r];
 }
 
 }  // namespace kinema

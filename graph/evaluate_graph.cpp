@@ -203,6 +203,9 @@ void GraphEvaluator::buildPaths(std::size_t node, GraphPath context)
         std::stable_sort(p.ops.begin(), p.ops.end(), [](const MixOp& a, const MixOp& b) { return a.kind < b.kind; });
         for (const MixOp& op : p.ops)
             for (int k = op.kind; k < 5; ++k) ++p.kindEnd[k];
+        if (p.additive)
+            for (std::uint32_t j = p.kindEnd[MixOp::Scale]; j < p.kindEnd[MixOp::Rotation]; ++j)
+                p.refRotationOps.push_back(p.refQuatInverse[p.ops[j].track]);
         paths_.push_back(std::move(p));
     }
 }

@@ -31,11 +31,13 @@
 namespace kinema {
 
 struct GraphPath;
+struct MixOp;
 
 // One path's part in a frame of the fused evaluation (graph/evaluate_fused.cpp).
 struct FusedStep {
     const double* values = nullptr;  // the path's sampled clip
     const GraphPath* path = nullptr;
+    const MixOp* ops = nullptr;  // path->ops.data()
     double w = 0;        // the path's weight
     double t = 0;        // a normal path's w / W once it is added (its mix factor)
     bool first = false;  // it starts its sum (accumulate's weight == 0 case)
@@ -47,10 +49,8 @@ struct GraphScratch {
     std::vector<MixedQuat> rotation;
     std::vector<std::vector<MixedScalar>> weights;
     std::vector<std::vector<std::pair<std::string, MixedScalar>>> properties;
-    // The fused evaluation's paths of the frame, and its sums by op (translations and
-    // scales, then rotations).
+    // The fused evaluation's paths of the frame, and its sums by rotation op.
     std::vector<FusedStep> normal, additive;
-    std::vector<glm::dvec3> vecAccu, vecAdd;
     std::vector<Quat> quatAccu, quatAdd, quatIn;
     SlerpBatch slerps;
 };
@@ -93,6 +93,7 @@ struct GraphPath {
     PlaybackClip playback;                    // the clip's runtime form (model/playback.h)
     std::vector<glm::dvec3> refVec;           // per track, additive translation/scale reference
     std::vector<Quat> refQuatInverse;         // per track, conj(normalize(reference rotation))
+    std::vector<Quat> refRotationOps;         // the same per rotation op, in op order
     std::vector<std::vector<double>> refScalars;  // per track, weights/property reference
     std::vector<MixOp> ops;             // by kind (in MixOp::Kind's order), then track
     std::uint32_t kindEnd[5] = {};      // ops of kind k are [kindEnd[k - 1], kindEnd[k])

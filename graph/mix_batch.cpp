@@ -1,9 +1,10 @@
 #include "graph/mix_batch.h"
 
-// The AVX loop is GCC's on x86-64: it hands 32-byte vectors between graph/mix_slerp.h's
-// always-inlined kernels, which GCC inlines into the AVX function (its warning that such
+// The AVX and AVX-512 loops are GCC's on x86-64: they hand 32- and 64-byte vectors between graph/mix_slerp.h's
+// always-inlined kernels, which GCC inlines into the AVX functions (its warning that such
 // vectors pass differently without AVX is silenced before the includes, where the kernels
-// are written). Clang (the fuzzing build) refuses those calls, so it takes the SSE2 loop.
+// are written). Clang (the fuzzing build) refuses those calls, so it takes the SSE2 loop. The
+// widest the CPU has is chosen at run time.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define KINEMA_MIX_AVX 1
 #pragma GCC diagnostic ignored "-Wpsabi"
@@ -18,6 +19,34 @@ namespace kinema {
 namespace detail {
 
 namespace {
+
+// The slerp branch's test, as mixSlerp makes it after a == b: the dot on the shortest
+// path below 0.9995. Where it fails, c gets a harmless 0.5 and kind 0.
+void classifyOne(double dot, bool equal, double& c, unsigned char& kind)
+{
+    const double d = dot < 0 ? -dot : dot;
+    const bool slerp = !equal && d < 0.9995;
+    kind = slerp ? (dot < 0 ? 2 : 1) : 0;
+    c = slerp ? d : 0.5;
+}
+
+void slerpWeightsBatchSse2(const double* c, double t, double* s, double* u, std::size_t n)
+{
+    const MixDouble2 tv{t, t};
+    std::size_t i = 0;
+    for (; i + 2 <= n; i += 2) {
+        MixDouble2 cv;
+        std::memcpy(&cv, c + i, sizeof cv);
+        const SlerpWeights2 k = slerpWeights(cv, tv);
+        std::memcpy(s + i, &k.s, sizeof k.s);
+        std::memcpy(u + i, &k.t, sizeof k.t);
+    }
+    if (i < n) {
+        const SlerpWeights k = slerpWeights(c[i], t);
+        s[i] = k.s;
+        u[i] = k.t;
+    }
+}
 
 #if KINEMA_MIX_AVX
 typedef double MixDouble4 __attribute__((vector_size(32)));
@@ -39,45 +68,213 @@ typedef double MixDouble4 __attribute__((vector_size(32)));
     }
     if (i < n) slerpWeightsBatchSse2(c + i, t, s + i, u + i, n - i);
 }
+
+typedef double MixDouble8 __attribute__((vector_size(64)));
+
+// vsqrtpd on all eight lanes, rounded as the other widths round (the current direction).
+[[gnu::target("avx512f"), gnu::always_inline]] inline MixDouble8 sqrt8(MixDouble8 v)
+{
+    return __builtin_ia32_sqrtpd512_mask(v, v, static_cast<unsigned char>(0xff), 4);
+}
+
+// Eight lanes per register. The loop is bound by the length of each lane's chain, not by
+// the arithmetic units: the processor can hold about one chain's worth of waiting
+// operations, so twice the lanes per operation is about twice the weights per cycle.
+[[gnu::target("avx512f")]] void slerpWeightsBatchAvx512(const double* c, double t, double* s, double* u, std::size_t n)
+{
+    const MixDouble8 tv = MixDouble8{} + t;
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        MixDouble8 cv;
+        std::memcpy(&cv, c + i, sizeof cv);
+        const WeightsOf<MixDouble8> k = slerpWeightsOfHalves(sqrt8(halfAngleSineSquared(cv)), sqrt8(halfAngleCosineSquared(cv)), tv);
+        std::memcpy(s + i, &k.s, sizeof k.s);
+        std::memcpy(u + i, &k.t, sizeof k.t);
+    }
+    if (i < n) slerpWeightsBatchAvx(c + i, t, s + i, u + i, n - i);
+}
+
+// Four quaternions (x, y, z, w each) as four registers of one component each: a 4 x 4
+// transpose, its own inverse.
+typedef long long MixLong4 __attribute__((vector_size(32)));
+
+struct QuatLanes4 {
+    MixDouble4 x, y, z, w;
+};
+
+[[gnu::target("avx"), gnu::always_inline]] inline QuatLanes4 transpose4(MixDouble4 r0, MixDouble4 r1, MixDouble4 r2,
+                                                                         MixDouble4 r3)
+{
+    const MixDouble4 t0 = __builtin_shuffle(r0, r1, MixLong4{0, 4, 2, 6});  // x0 x1 z0 z1
+    const MixDouble4 t1 = __builtin_shuffle(r0, r1, MixLong4{1, 5, 3, 7});  // y0 y1 w0 w1
+    const MixDouble4 t2 = __builtin_shuffle(r2, r3, MixLong4{0, 4, 2, 6});
+    const MixDouble4 t3 = __builtin_shuffle(r2, r3, MixLong4{1, 5, 3, 7});
+    return {__builtin_shuffle(t0, t2, MixLong4{0, 1, 4, 5}), __builtin_shuffle(t1, t3, MixLong4{0, 1, 4, 5}),
+            __builtin_shuffle(t0, t2, MixLong4{2, 3, 6, 7}), __builtin_shuffle(t1, t3, MixLong4{2, 3, 6, 7})};
+}
+
+[[gnu::target("avx"), gnu::always_inline]] inline QuatLanes4 load4(const Quat* q)
+{
+    MixDouble4 r0, r1, r2, r3;  // a row each: one 32-byte load (one memcpy of all four is
+    std::memcpy(&r0, q, sizeof r0);  // done in 16-byte halves, which the loads then stall on)
+    std::memcpy(&r1, q + 1, sizeof r1);
+    std::memcpy(&r2, q + 2, sizeof r2);
+    std::memcpy(&r3, q + 3, sizeof r3);
+    return transpose4(r0, r1, r2, r3);
+}
+
+[[gnu::target("avx"), gnu::always_inline]] inline void store4(Quat* q, const QuatLanes4& v)
+{
+    const QuatLanes4 r = transpose4(v.x, v.y, v.z, v.w);
+    std::memcpy(static_cast<void*>(q), &r.x, sizeof r.x);
+    std::memcpy(static_cast<void*>(q + 1), &r.y, sizeof r.y);
+    std::memcpy(static_cast<void*>(q + 2), &r.z, sizeof r.z);
+    std::memcpy(static_cast<void*>(q + 3), &r.w, sizeof r.w);
+}
+
+// multiply(a, b) lane by lane, in its order of operations.
+[[gnu::target("avx"), gnu::always_inline]] inline QuatLanes4 multiply4(const QuatLanes4& a, const QuatLanes4& b)
+{
+    return {a.x * b.w + a.w * b.x + a.y * b.z - a.z * b.y, a.y * b.w + a.w * b.y + a.z * b.x - a.x * b.z,
+            a.z * b.w + a.w * b.z + a.x * b.y - a.y * b.x, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
+}
+
+[[gnu::target("avx")]] void premultiplyAvx(const Quat* a, Quat* b, std::size_t n)
+{
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) store4(b + i, multiply4(load4(a + i), load4(b + i)));
+    for (; i < n; ++i) b[i] = multiply(a[i], b[i]);
+}
+
+// mixSlerpToEnd(a, a * add) lane by lane: each lane's branch (a == b, the shortest path,
+// the lerp branch's normalisation) taken by selecting between the branches' results, all
+// computed.
+[[gnu::target("avx")]] void applyAdditiveAvx(Quat* a, const Quat* add, std::size_t n)
+{
+    std::size_t i = 0;
+    const MixDouble4 zero{}, one = MixDouble4{} + 1.0, threshold = MixDouble4{} + 0.9995;
+    for (; i + 4 <= n; i += 4) {
+        const QuatLanes4 p = load4(a + i);
+        const QuatLanes4 b = multiply4(p, load4(add + i));
+        const MixLong4 equal = (p.x == b.x) & (p.y == b.y) & (p.z == b.z) & (p.w == b.w);
+        const MixDouble4 c = p.x * b.x + p.y * b.y + p.z * b.z + p.w * b.w;
+        const MixLong4 negative = c < zero;
+        const QuatLanes4 q{negative ? -b.x : b.x, negative ? -b.y : b.y, negative ? -b.z : b.z, negative ? -b.w : b.w};
+        const MixLong4 slerp = (negative ? -c : c) < threshold;
+        const MixDouble4 f = one / __builtin_ia32_sqrtpd256(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+        const QuatLanes4 r{equal ? p.x : slerp ? q.x : q.x * f, equal ? p.y : slerp ? q.y : q.y * f,
+                           equal ? p.z : slerp ? q.z : q.z * f, equal ? p.w : slerp ? q.w : q.w * f};
+        store4(a + i, r);
+    }
+    for (; i < n; ++i) a[i] = mixSlerpToEnd(a[i], multiply(a[i], add[i]));
+}
+
+// mixSlerpBatch's first pass four at a time: the dot, the branch and the sign (classify
+// below, lane by lane).
+[[gnu::target("avx")]] void classifyAvx(const Quat* a, const Quat* b, std::size_t n, double* c, unsigned char* kind)
+{
+    const MixDouble4 zero{}, half = MixDouble4{} + 0.5, threshold = MixDouble4{} + 0.9995;
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        const QuatLanes4 p = load4(a + i), q = load4(b + i);
+        const MixLong4 equal = (p.x == q.x) & (p.y == q.y) & (p.z == q.z) & (p.w == q.w);
+        const MixDouble4 dot = p.x * q.x + p.y * q.y + p.z * q.z + p.w * q.w;
+        const MixLong4 negative = dot < zero;
+        const MixDouble4 d = negative ? -dot : dot;
+        const MixLong4 slerp = ~equal & (d < threshold);
+        const MixDouble4 cv = slerp ? d : half;
+        std::memcpy(c + i, &cv, sizeof cv);
+        for (int l = 0; l < 4; ++l) kind[i + l] = static_cast<unsigned char>(slerp[l] ? (negative[l] ? 2 : 1) : 0);
+    }
+    for (; i < n; ++i) classifyOne(dot(a[i], b[i]), a[i] == b[i], c[i], kind[i]);
+}
+
+// Its last pass four at a time: p s + q1 u on the slerp branch, with the lanes of the other
+// branches (kind 0) taken from mixSlerp itself.
+[[gnu::target("avx")]] void combineAvx(Quat* a, const Quat* b, double t, std::size_t n, const double* s, const double* u,
+                                       const unsigned char* kind)
+{
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        Quat other[4];
+        unsigned others = 0;
+        for (unsigned l = 0; l < 4; ++l)
+            if (kind[i + l] == 0) {
+                other[l] = mixSlerp(a[i + l], b[i + l], t);
+                others |= 1u << l;
+            }
+        if (others == 0xf) {
+            for (unsigned l = 0; l < 4; ++l) a[i + l] = other[l];
+            continue;
+        }
+        const QuatLanes4 p = load4(a + i), q = load4(b + i);
+        const MixLong4 negative{kind[i] == 2, kind[i + 1] == 2, kind[i + 2] == 2, kind[i + 3] == 2};
+        const MixLong4 flip = -negative;  // all ones where the lane takes -b
+        MixDouble4 sv, uv;
+        std::memcpy(&sv, s + i, sizeof sv);
+        std::memcpy(&uv, u + i, sizeof uv);
+        const QuatLanes4 q1{flip ? -q.x : q.x, flip ? -q.y : q.y, flip ? -q.z : q.z, flip ? -q.w : q.w};
+        store4(a + i, {p.x * sv + q1.x * uv, p.y * sv + q1.y * uv, p.z * sv + q1.z * uv, p.w * sv + q1.w * uv});
+        for (unsigned l = 0; l < 4; ++l)
+            if (others & (1u << l)) a[i + l] = other[l];
+    }
+    for (; i < n; ++i) {
+        if (kind[i] == 0) {
+            a[i] = mixSlerp(a[i], b[i], t);
+            continue;
+        }
+        const Quat q1 = kind[i] == 2 ? -b[i] : b[i];
+        const Quat& p = a[i];
+        a[i] = {p.x * s[i] + q1.x * u[i], p.y * s[i] + q1.y * u[i], p.z * s[i] + q1.z * u[i], p.w * s[i] + q1.w * u[i]};
+    }
+}
 #endif
 
 using WeightsFn = void (*)(const double*, double, double*, double*, std::size_t);
 
-WeightsFn chosenWeights()
+struct Weights {
+    WeightsFn fn;
+    std::size_t lanes;
+};
+
+Weights chosenWeights()
 {
-    static const WeightsFn fn = [] {
+    static const Weights chosen = []() -> Weights {
 #if KINEMA_MIX_AVX
         __builtin_cpu_init();
-        if (__builtin_cpu_supports("avx")) return slerpWeightsBatchAvx;
+        if (__builtin_cpu_supports("avx512f")) return {slerpWeightsBatchAvx512, 8};
+        if (__builtin_cpu_supports("avx")) return {slerpWeightsBatchAvx, 4};
 #endif
-        return slerpWeightsBatchSse2;
+        return {slerpWeightsBatchSse2, 2};
     }();
-    return fn;
+    return chosen;
 }
 
 }  // namespace
 
-void slerpWeightsBatchSse2(const double* c, double t, double* s, double* u, std::size_t n)
+void slerpWeightsBatch(const double* c, double t, double* s, double* u, std::size_t n) { chosenWeights().fn(c, t, s, u, n); }
+
+std::size_t slerpWeightsBatchLanes() { return chosenWeights().lanes; }
+
+bool slerpWeightsBatchOn(std::size_t lanes, const double* c, double t, double* s, double* u, std::size_t n)
 {
-    const MixDouble2 tv{t, t};
-    std::size_t i = 0;
-    for (; i + 2 <= n; i += 2) {
-        MixDouble2 cv;
-        std::memcpy(&cv, c + i, sizeof cv);
-        const SlerpWeights2 k = slerpWeights(cv, tv);
-        std::memcpy(s + i, &k.s, sizeof k.s);
-        std::memcpy(u + i, &k.t, sizeof k.t);
+    if (lanes > chosenWeights().lanes) return false;
+    if (lanes == 2) {
+        slerpWeightsBatchSse2(c, t, s, u, n);
+        return true;
     }
-    if (i < n) {
-        const SlerpWeights k = slerpWeights(c[i], t);
-        s[i] = k.s;
-        u[i] = k.t;
+#if KINEMA_MIX_AVX
+    if (lanes == 4) {
+        slerpWeightsBatchAvx(c, t, s, u, n);
+        return true;
     }
+    if (lanes == 8) {
+        slerpWeightsBatchAvx512(c, t, s, u, n);
+        return true;
+    }
+#endif
+    return false;
 }
-
-void slerpWeightsBatch(const double* c, double t, double* s, double* u, std::size_t n) { chosenWeights()(c, t, s, u, n); }
-
-bool slerpWeightsBatchUsesAvx() { return chosenWeights() != slerpWeightsBatchSse2; }
 
 }  // namespace detail
 
@@ -92,16 +289,18 @@ void sized(SlerpBatch& b, std::size_t n)
     b.kind.resize(n);
 }
 
-// The slerp branch's test, as mixSlerp makes it after a == b: the dot on the shortest
-// path below 0.9995. Where it fails, c gets a harmless 0.5 and kind 0.
-void classify(double dot, bool equal, double& c, unsigned char& kind)
-{
-    const double d = dot < 0 ? -dot : dot;
-    const bool slerp = !equal && d < 0.9995;
-    kind = slerp ? (dot < 0 ? 2 : 1) : 0;
-    c = slerp ? d : 0.5;
-}
+}  // namespace
 
+namespace {
+bool hasAvx()
+{
+#if KINEMA_MIX_AVX
+    static const bool avx = detail::slerpWeightsBatchLanes() >= 4;
+    return avx;
+#else
+    return false;
+#endif
+}
 }  // namespace
 
 void mixSlerpBatch(Quat* a, const Quat* b, double t, std::size_t n, SlerpBatch& w)
@@ -113,7 +312,14 @@ void mixSlerpBatch(Quat* a, const Quat* b, double t, std::size_t n, SlerpBatch& 
     sized(w, n);
     double *c = w.c.data(), *s = w.s.data(), *u = w.u.data();
     unsigned char* kind = w.kind.data();
-    for (std::size_t i = 0; i < n; ++i) classify(dot(a[i], b[i]), a[i] == b[i], c[i], kind[i]);
+#if KINEMA_MIX_AVX
+    if (hasAvx()) {
+        detail::classifyAvx(a, b, n, c, kind);
+        detail::slerpWeightsBatch(c, t, s, u, n);
+        return detail::combineAvx(a, b, t, n, s, u, kind);
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i) detail::classifyOne(dot(a[i], b[i]), a[i] == b[i], c[i], kind[i]);
     detail::slerpWeightsBatch(c, t, s, u, n);
     for (std::size_t i = 0; i < n; ++i) {
         if (kind[i] == 0) {
@@ -126,6 +332,22 @@ void mixSlerpBatch(Quat* a, const Quat* b, double t, std::size_t n, SlerpBatch& 
     }
 }
 
+void premultiplyBatch(const Quat* a, Quat* b, std::size_t n)
+{
+#if KINEMA_MIX_AVX
+    if (hasAvx()) return detail::premultiplyAvx(a, b, n);
+#endif
+    for (std::size_t i = 0; i < n; ++i) b[i] = multiply(a[i], b[i]);
+}
+
+void applyAdditiveBatch(Quat* a, const Quat* add, std::size_t n)
+{
+#if KINEMA_MIX_AVX
+    if (hasAvx()) return detail::applyAdditiveAvx(a, add, n);
+#endif
+    for (std::size_t i = 0; i < n; ++i) a[i] = mixSlerpToEnd(a[i], multiply(a[i], add[i]));
+}
+
 void mixSlerpFromIdentityBatch(Quat* q, double t, std::size_t n, SlerpBatch& w)
 {
     if (!(t > 0 && t < 1)) {
@@ -135,7 +357,7 @@ void mixSlerpFromIdentityBatch(Quat* q, double t, std::size_t n, SlerpBatch& w)
     sized(w, n);
     double *c = w.c.data(), *s = w.s.data(), *u = w.u.data();
     unsigned char* kind = w.kind.data();
-    for (std::size_t i = 0; i < n; ++i) classify(q[i].w, q[i] == Quat{}, c[i], kind[i]);  // dot(I, q) = q.w
+    for (std::size_t i = 0; i < n; ++i) detail::classifyOne(q[i].w, q[i] == Quat{}, c[i], kind[i]);  // dot(I, q) = q.w
     detail::slerpWeightsBatch(c, t, s, u, n);
     for (std::size_t i = 0; i < n; ++i) {
         if (kind[i] == 0) {

@@ -24,12 +24,21 @@ void mixSlerpBatch(Quat* a, const Quat* b, double t, std::size_t n, SlerpBatch& 
 // q[i] = mixSlerpFromIdentity(q[i], t) for i < n.
 void mixSlerpFromIdentityBatch(Quat* q, double t, std::size_t n, SlerpBatch& scratch);
 
+// The additive layer's quaternion steps, four at a time where the CPU has AVX, each equal
+// to its one-at-a-time form to the bit:
+// b[i] = multiply(a[i], b[i]) (a layer's delta from its reference: a = conj(reference));
+void premultiplyBatch(const Quat* a, Quat* b, std::size_t n);
+// a[i] = mixSlerpToEnd(a[i], multiply(a[i], add[i])) (graph/mix.h's result: base * add).
+void applyAdditiveBatch(Quat* a, const Quat* add, std::size_t n);
+
 namespace detail {
 // s[i], u[i] = slerpWeights(c[i], t) for i < n (0 <= c[i] < 0.9995, 0 < t < 1), on the
-// widest registers the CPU has, and on SSE2 alone (for the test that compares the two).
+// widest registers the CPU has (2 lanes: SSE2, 4: AVX, 8: AVX-512).
 void slerpWeightsBatch(const double* c, double t, double* s, double* u, std::size_t n);
-void slerpWeightsBatchSse2(const double* c, double t, double* s, double* u, std::size_t n);
-bool slerpWeightsBatchUsesAvx();
+std::size_t slerpWeightsBatchLanes();
+// The same on registers of `lanes` lanes; false (and nothing written) if the CPU or the
+// compiler has no such loop. For the test that compares the widths.
+bool slerpWeightsBatchOn(std::size_t lanes, const double* c, double t, double* s, double* u, std::size_t n);
 }  // namespace detail
 
 }  // namespace kinema

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "graph/mix_slerp.h"
@@ -64,21 +65,28 @@ TEST(MixBatch, WeightsEqualTheScalarWeightsOnEveryWidthAndTail)
 {
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> dot(0, 0.9995);
-    for (std::size_t n : {1u, 2u, 3u, 4u, 5u, 7u, 8u, 9u, 1000u, 1003u}) {
-        std::vector<double> c(n), s(n), u(n), s2(n), u2(n);
-        for (double& x : c) x = dot(rng);
-        c[0] = 0;  // half a turn apart
-        for (double t : {0.3, 1e-9, 1 - 1e-12, 0.5}) {
-            detail::slerpWeightsBatch(c.data(), t, s.data(), u.data(), n);
-            detail::slerpWeightsBatchSse2(c.data(), t, s2.data(), u2.data(), n);
-            for (std::size_t i = 0; i < n; ++i) {
-                const detail::SlerpWeights k = detail::slerpWeights(c[i], t);
-                ASSERT_TRUE(sameBits(s[i], k.s) && sameBits(u[i], k.t)) << "n " << n << " i " << i << " t " << t;
-                ASSERT_TRUE(sameBits(s2[i], k.s) && sameBits(u2[i], k.t)) << "sse2 n " << n << " i " << i;
+    int widths = 0;
+    for (std::size_t lanes : {2u, 4u, 8u}) {
+        std::vector<double> probe(1, 0.5), ps(1), pu(1);
+        if (!detail::slerpWeightsBatchOn(lanes, probe.data(), 0.5, ps.data(), pu.data(), 1)) continue;
+        ++widths;
+        for (std::size_t n : {1u, 2u, 3u, 4u, 5u, 7u, 8u, 9u, 15u, 1000u, 1003u}) {
+            std::vector<double> c(n), s(n), u(n);
+            for (double& x : c) x = dot(rng);
+            c[0] = 0;  // half a turn apart
+            for (double t : {0.3, 1e-9, 1 - 1e-12, 0.5}) {
+                ASSERT_TRUE(detail::slerpWeightsBatchOn(lanes, c.data(), t, s.data(), u.data(), n));
+                for (std::size_t i = 0; i < n; ++i) {
+                    const detail::SlerpWeights k = detail::slerpWeights(c[i], t);
+                    ASSERT_TRUE(sameBits(s[i], k.s) && sameBits(u[i], k.t))
+                        << "lanes " << lanes << " n " << n << " i " << i << " t " << t;
+                }
             }
         }
     }
-    RecordProperty("avx", detail::slerpWeightsBatchUsesAvx() ? "yes" : "no");
+    EXPECT_GE(widths, 1);  // SSE2 is always there
+    EXPECT_FALSE(detail::slerpWeightsBatchOn(3, nullptr, 0.5, nullptr, nullptr, 0));
+    RecordProperty("lanes", std::to_string(detail::slerpWeightsBatchLanes()));
 }
 
 TEST(MixBatch, MixSlerpBatchIsMixSlerpToTheBit)
@@ -106,6 +114,68 @@ TEST(MixBatch, FromIdentityBatchIsMixSlerpFromIdentityToTheBit)
             for (std::size_t i = 0; i < n; ++i)
                 ASSERT_TRUE(sameBits(q[i], mixSlerpFromIdentity(p.b[i], t))) << "n " << n << " i " << i << " t " << t;
         }
+    }
+}
+
+// The additive layer's quaternion steps against multiply and mixSlerpToEnd, on every
+// branch: a delta of exactly the identity (a == a * add), sums that put the product in
+// the lerp branch (dot past 0.9995), negative dots, NaN and zero quaternions; lengths
+// with every tail of the four-wide loop.
+Quat nearIdentity(std::mt19937_64& rng, double size)
+{
+    std::uniform_real_distribution<double> u(-size, size);
+    return normalize(Quat{u(rng), u(rng), u(rng), 1});
+}
+
+TEST(MixBatch, AdditiveStepsAreTheirOneAtATimeFormsToTheBit)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t n : {1u, 3u, 4u, 5u, 8u, 13u, 600u}) {
+        std::mt19937_64 rng(300 + n);
+        std::vector<Quat> base(n), add(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            base[i] = randomUnit(rng);
+            switch (i % 7) {
+            case 1: add[i] = Quat{}; break;                 // the product is the base itself
+            case 2: add[i] = nearIdentity(rng, 1e-3); break;  // the lerp branch
+            case 3: add[i] = -nearIdentity(rng, 1e-3); break;  // and its negative dot
+            case 4: add[i] = randomUnit(rng); add[i].z = nan; break;
+            case 5: add[i] = Quat{0, 0, 0, 0}; break;
+            default: add[i] = randomUnit(rng); break;
+            }
+        }
+        std::vector<Quat> product = add, applied = base;
+        premultiplyBatch(base.data(), product.data(), n);
+        applyAdditiveBatch(applied.data(), add.data(), n);
+        int lerps = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            ASSERT_TRUE(sameBits(product[i], multiply(base[i], add[i]))) << "n " << n << " i " << i;
+            const Quat b = multiply(base[i], add[i]);
+            ASSERT_TRUE(sameBits(applied[i], mixSlerpToEnd(base[i], b))) << "n " << n << " i " << i;
+            const double c = dot(base[i], b);
+            if (!(base[i] == b) && (c < 0 ? -c : c) >= 0.9995) ++lerps;
+        }
+        if (n >= 8) {
+            EXPECT_GT(lerps, 0) << "n " << n;  // the lerp branch was taken
+        }
+    }
+    // Independent of mixSlerpToEnd: an add that is a turn of 0.5 rad about z applied to
+    // the identity gives that turn, and a delta of a rotation from itself is the identity.
+    const double h = 0.25;
+    const Quat turn{0, 0, std::sin(h), std::cos(h)};
+    std::vector<Quat> id(5, Quat{}), adds(5, turn);
+    applyAdditiveBatch(id.data(), adds.data(), 5);
+    for (const Quat& q : id) EXPECT_TRUE(sameBits(q, turn));
+    std::vector<Quat> refs(6), values(6);
+    std::mt19937_64 rng(9);
+    for (std::size_t i = 0; i < 6; ++i) {
+        values[i] = randomUnit(rng);
+        refs[i] = conjugate(values[i]);
+    }
+    premultiplyBatch(refs.data(), values.data(), 6);
+    for (const Quat& q : values) {
+        EXPECT_NEAR(q.w, 1, 1e-15);
+        EXPECT_NEAR(std::abs(q.x) + std::abs(q.y) + std::abs(q.z), 0, 1e-15);
     }
 }
 
