@@ -7,6 +7,7 @@
 // additive weight sum. The operations on each value are graph/mix.h's, in the same order,
 // so the results are those of the general pass to the bit (tests/graph/
 // graph_fused_test.cpp compares them).
+#include <array>
 #include <set>
 #include <utility>
 
@@ -24,6 +25,62 @@ Quat quatAt(const double* v) { return {v[0], v[1], v[2], v[3]}; }
 struct FrameSums {
     double weight = 0, additiveWeight = 0;
 };
+
+struct VectorFrame {
+    bool anyNormal = false, fill = false, anyAdditive = false;
+    double restShare = 0;
+};
+
+// Every path's contribution to translation or scale j and the result, in the order
+// accumulate, accumulateAdditive and result take them (graph/mix.h). v holds the rest.
+template <class Normals, class Additives>
+[[gnu::always_inline]] inline glm::dvec3 mixVector(const Normals& normal, const Additives& additive,
+                                                   const VectorFrame& f, std::uint32_t j, const glm::dvec3& v)
+{
+    glm::dvec3 r = v;
+    if (f.anyNormal) {
+        for (const VectorPart& n : normal) {
+            const glm::dvec3 x = vec3At(n.values + n.offsets[j]);
+            r = n.first ? x : detail::lerp(r, x, n.factor);
+        }
+    }
+    if (f.fill) r = detail::lerp(r, v, f.restShare);
+    if (f.anyAdditive) {
+        glm::dvec3 add(0.0);
+        for (const VectorPart& a : additive) {
+            const glm::dvec3 d = vec3At(a.values + a.offsets[j]) - a.refs[j];
+            add = (a.first ? glm::dvec3(0.0) : add) + d * a.factor;
+        }
+        r = r + add;
+    }
+    return r;
+}
+
+// The pass over all translations and scales; with N normal and A additive paths fixed at
+// compile time (the common graphs), their parts stay in registers.
+template <class Normals, class Additives>
+void mixVectors(const Normals& normal, const Additives& additive, const VectorFrame& f, const std::uint32_t* targets,
+                std::uint32_t count, NodePose* pose)
+{
+    for (std::uint32_t j = 0; j < count; ++j) {
+        NodePose& n = pose[targets[j] >> 1];
+        glm::dvec3& v = (targets[j] & 1) ? n.scale : n.translation;
+        v = mixVector(normal, additive, f, j, v);
+    }
+}
+
+template <std::size_t N, std::size_t A>
+bool mixVectorsFixed(const std::vector<VectorPart>& normal, const std::vector<VectorPart>& additive,
+                     const VectorFrame& f, const std::uint32_t* targets, std::uint32_t count, NodePose* pose)
+{
+    if (normal.size() != N || additive.size() != A) return false;
+    std::array<VectorPart, N> n;
+    std::array<VectorPart, A> a;
+    for (std::size_t k = 0; k < N; ++k) n[k] = normal[k];
+    for (std::size_t k = 0; k < A; ++k) a[k] = additive[k];
+    mixVectors(n, a, f, targets, count, pose);
+    return true;
+}
 
 }  // namespace
 
@@ -57,7 +114,6 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
         FusedStep st;
         st.values = samplePlayback(p.playback, pathClipTime(p, t), s.playback[pi]);
         st.path = &p;
-        st.ops = p.ops.data();
         st.w = w;
         if (p.additive) {
             st.first = sums.additiveWeight == 0;
@@ -85,34 +141,31 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     const std::uint32_t rots = rotEnd - rotBegin;
     NodePose* pose = out.nodes.data();
     {
-        const FusedStep* normal = s.normal.data();
-        const FusedStep* additive = s.additive.data();
-        const std::size_t normals = s.normal.size(), additives = s.additive.size();
-        const bool anyNormal = sums.weight != 0, fill = sums.weight > 0 && sums.weight < 1;
-        const bool anyAdditive = sums.additiveWeight > 0;
-        const double restShare = 1 - sums.weight;
-        for (std::uint32_t j = 0; j < vecs; ++j) {
-            NodePose& n = pose[shape.ops[j].node];
-            glm::dvec3& v = shape.ops[j].kind == MixOp::Translation ? n.translation : n.scale;
-            glm::dvec3 r = v;
-            if (anyNormal) {
-                for (std::size_t k = 0; k < normals; ++k) {
-                    const glm::dvec3 x = vec3At(normal[k].values + normal[k].ops[j].offset);
-                    r = normal[k].first ? x : detail::lerp(r, x, normal[k].t);
-                }
+        VectorFrame f;
+        f.anyNormal = sums.weight != 0;
+        f.fill = sums.weight > 0 && sums.weight < 1;
+        f.anyAdditive = sums.additiveWeight > 0;
+        f.restShare = 1 - sums.weight;
+        const auto part = [](const FusedStep& st, double factor) {
+            return VectorPart{st.values, st.path->vectorOffsets.data(), st.path->refVectorOps.data(), factor, st.first};
+        };
+        s.normalVectors.clear();
+        s.additiveVectors.clear();
+        for (const FusedStep& st : s.normal) s.normalVectors.push_back(part(st, st.t));
+        for (const FusedStep& st : s.additive) s.additiveVectors.push_back(part(st, st.w));
+        const std::uint32_t* targets = shape.vectorTargets.data();
+        const auto& nv = s.normalVectors;
+        const auto& av = s.additiveVectors;
+        if (nv.size() == 1 && av.empty() && !f.fill) {  // one clip playing: its values
+            for (std::uint32_t j = 0; j < vecs; ++j) {
+                NodePose& n = pose[targets[j] >> 1];
+                ((targets[j] & 1) ? n.scale : n.translation) = vec3At(nv[0].values + nv[0].offsets[j]);
             }
-            if (fill) r = detail::lerp(r, v, restShare);
-            if (anyAdditive) {
-                glm::dvec3 add(0.0);
-                for (std::size_t k = 0; k < additives; ++k) {
-                    const FusedStep& a = additive[k];
-                    const MixOp& op = a.ops[j];
-                    const glm::dvec3 d = vec3At(a.values + op.offset) - a.path->refVec[op.track];
-                    add = (a.first ? glm::dvec3(0.0) : add) + d * a.w;
-                }
-                r = r + add;
-            }
-            v = r;
+        } else if (!mixVectorsFixed<1, 0>(nv, av, f, targets, vecs, pose) &&
+                   !mixVectorsFixed<2, 0>(nv, av, f, targets, vecs, pose) &&
+                   !mixVectorsFixed<1, 1>(nv, av, f, targets, vecs, pose) &&
+                   !mixVectorsFixed<2, 1>(nv, av, f, targets, vecs, pose)) {
+            mixVectors(nv, av, f, targets, vecs, pose);
         }
     }
 
@@ -128,24 +181,24 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     Quat* __restrict qIn = s.quatIn.data();  // one path's rotations, gathered
 
     for (const FusedStep& st : s.normal) {
-        const MixOp* ops = st.ops;
+        const std::uint32_t* offsets = st.path->rotationOffsets.data();
         const double* x = st.values;
         if (st.first) {
-            for (std::uint32_t r = 0; r < rots; ++r) qAccu[r] = quatAt(x + ops[rotBegin + r].offset);
+            for (std::uint32_t r = 0; r < rots; ++r) qAccu[r] = quatAt(x + offsets[r]);
             continue;
         }
-        for (std::uint32_t r = 0; r < rots; ++r) qIn[r] = quatAt(x + ops[rotBegin + r].offset);
+        for (std::uint32_t r = 0; r < rots; ++r) qIn[r] = quatAt(x + offsets[r]);
         mixSlerpBatch(qAccu, qIn, st.t, rots, s.slerps);
     }
 
     for (const FusedStep& st : s.additive) {
         const GraphPath& p = *st.path;
-        const MixOp* ops = st.ops;
+        const std::uint32_t* offsets = p.rotationOffsets.data();
         const double* x = st.values;
         const double w = st.w;
         // The deltas from the reference, conj(reference) * value.
         Quat* delta = st.first ? qAdd : qIn;
-        for (std::uint32_t r = 0; r < rots; ++r) delta[r] = quatAt(x + ops[rotBegin + r].offset);
+        for (std::uint32_t r = 0; r < rots; ++r) delta[r] = quatAt(x + offsets[r]);
         premultiplyBatch(p.refRotationOps.data(), delta, rots);
         if (st.first) {
             mixSlerpFromIdentityBatch(qAdd, w, rots, s.slerps);
@@ -157,13 +210,13 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     // result for rotations, its steps one pass each: the rest-pose fill (the pose holds
     // the rest), then the additive layers' sum.
     if (sums.weight > 0 && sums.weight < 1) {
-        for (std::uint32_t r = 0; r < rots; ++r) qIn[r] = pose[shape.ops[rotBegin + r].node].rotation;
+        for (std::uint32_t r = 0; r < rots; ++r) qIn[r] = pose[shape.rotationNodes[r]].rotation;
         mixSlerpBatch(qAccu, qIn, 1 - sums.weight, rots, s.slerps);
     }
     if (sums.weight == 0)
-        for (std::uint32_t r = 0; r < rots; ++r) qAccu[r] = pose[shape.ops[rotBegin + r].node].rotation;
+        for (std::uint32_t r = 0; r < rots; ++r) qAccu[r] = pose[shape.rotationNodes[r]].rotation;
     if (sums.additiveWeight > 0) applyAdditiveBatch(qAccu, qAdd, rots);
-    for (std::uint32_t r = 0; r < rots; ++r) pose[shape.ops[rotBegin + r].node].rotation = qAccu[r];
+    for (std::uint32_t r = 0; r < rots; ++r) pose[shape.rotationNodes[r]].rotation = qAccu[r];
 }
 
 }  // namespace kinema

@@ -203,9 +203,17 @@ void GraphEvaluator::buildPaths(std::size_t node, GraphPath context)
         std::stable_sort(p.ops.begin(), p.ops.end(), [](const MixOp& a, const MixOp& b) { return a.kind < b.kind; });
         for (const MixOp& op : p.ops)
             for (int k = op.kind; k < 5; ++k) ++p.kindEnd[k];
-        if (p.additive)
-            for (std::uint32_t j = p.kindEnd[MixOp::Scale]; j < p.kindEnd[MixOp::Rotation]; ++j)
-                p.refRotationOps.push_back(p.refQuatInverse[p.ops[j].track]);
+        // The fused pass's view of the ops (graph/evaluate_fused.cpp): offsets, targets and
+        // additive references by op, side by side.
+        for (std::uint32_t j = 0; j < p.kindEnd[MixOp::Rotation]; ++j) {
+            const MixOp& op = p.ops[j];
+            const bool rotation = op.kind == MixOp::Rotation;
+            (rotation ? p.rotationOffsets : p.vectorOffsets).push_back(op.offset);
+            if (rotation) p.rotationNodes.push_back(op.node);
+            if (!rotation) p.vectorTargets.push_back(2 * op.node + (op.kind == MixOp::Scale ? 1 : 0));
+            if (p.additive && rotation) p.refRotationOps.push_back(p.refQuatInverse[op.track]);
+            if (p.additive && !rotation) p.refVectorOps.push_back(p.refVec[op.track]);
+        }
         paths_.push_back(std::move(p));
     }
 }

@@ -31,16 +31,24 @@
 namespace kinema {
 
 struct GraphPath;
-struct MixOp;
 
 // One path's part in a frame of the fused evaluation (graph/evaluate_fused.cpp).
 struct FusedStep {
     const double* values = nullptr;  // the path's sampled clip
     const GraphPath* path = nullptr;
-    const MixOp* ops = nullptr;  // path->ops.data()
     double w = 0;        // the path's weight
     double t = 0;        // a normal path's w / W once it is added (its mix factor)
     bool first = false;  // it starts its sum (accumulate's weight == 0 case)
+};
+
+// One path's part in a frame's translations and scales, read once before the fused
+// pass's loop over them.
+struct VectorPart {
+    const double* values = nullptr;
+    const std::uint32_t* offsets = nullptr;
+    const glm::dvec3* refs = nullptr;  // additive: GraphPath::refVectorOps
+    double factor = 0;                 // a normal path's w / W, an additive one's w
+    bool first = false;
 };
 
 struct GraphScratch {
@@ -51,6 +59,7 @@ struct GraphScratch {
     std::vector<std::vector<std::pair<std::string, MixedScalar>>> properties;
     // The fused evaluation's paths of the frame, and its sums by rotation op.
     std::vector<FusedStep> normal, additive;
+    std::vector<VectorPart> normalVectors, additiveVectors;
     std::vector<Quat> quatAccu, quatAdd, quatIn;
     SlerpBatch slerps;
 };
@@ -93,7 +102,12 @@ struct GraphPath {
     PlaybackClip playback;                    // the clip's runtime form (model/playback.h)
     std::vector<glm::dvec3> refVec;           // per track, additive translation/scale reference
     std::vector<Quat> refQuatInverse;         // per track, conj(normalize(reference rotation))
-    std::vector<Quat> refRotationOps;         // the same per rotation op, in op order
+    std::vector<Quat> refRotationOps;         // additive: the same per rotation op, in op order
+    std::vector<glm::dvec3> refVectorOps;     // additive: refVec per translation and scale op
+    // Per translation and scale op (kinds Translation, Scale): its offset in the sampled
+    // values and its target, 2 * node + (1 for a scale); per rotation op, its offset and
+    // node.
+    std::vector<std::uint32_t> vectorOffsets, vectorTargets, rotationOffsets, rotationNodes;
     std::vector<std::vector<double>> refScalars;  // per track, weights/property reference
     std::vector<MixOp> ops;             // by kind (in MixOp::Kind's order), then track
     std::uint32_t kindEnd[5] = {};      // ops of kind k are [kindEnd[k - 1], kindEnd[k])

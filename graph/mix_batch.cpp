@@ -1,15 +1,17 @@
 #include "graph/mix_batch.h"
 
-// The AVX and AVX-512 loops are GCC's on x86-64: they hand 32- and 64-byte vectors between graph/mix_slerp.h's
-// always-inlined kernels, which GCC inlines into the AVX functions (its warning that such
-// vectors pass differently without AVX is silenced before the includes, where the kernels
-// are written). Clang (the fuzzing build) refuses those calls, so it takes the SSE2 loop. The
-// widest the CPU has is chosen at run time.
+// The AVX and AVX-512 loops are GCC's on x86-64: they hand 32- and 64-byte vectors
+// between graph/mix_slerp.h's always-inlined kernels, which GCC inlines into the AVX
+// functions (its warning that such vectors pass differently without AVX is silenced
+// before the includes, where the kernels are written). Clang (the fuzzing build) refuses
+// those calls, so it takes the SSE2 and one-at-a-time loops. The widest the CPU has is
+// chosen at run time. None of them may fuse a multiply and an add (see CMakeLists.txt).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define KINEMA_MIX_AVX 1
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
+#include <cstdint>
 #include <cstring>
 
 #include "graph/mix_slerp.h"
@@ -78,8 +80,9 @@ typedef double MixDouble8 __attribute__((vector_size(64)));
 }
 
 // Eight lanes per register. The loop is bound by the length of each lane's chain, not by
-// the arithmetic units: the processor can hold about one chain's worth of waiting
-// operations, so twice the lanes per operation is about twice the weights per cycle.
+// the arithmetic units: the processor holds about one chain's worth of waiting
+// operations, so twice the lanes per operation took about half the time (perf: from 15%
+// of the blend's frame to 8%; docs/PERFORMANCE.md, "Blend mixing, fifth pass").
 [[gnu::target("avx512f")]] void slerpWeightsBatchAvx512(const double* c, double t, double* s, double* u, std::size_t n)
 {
     const MixDouble8 tv = MixDouble8{} + t;
@@ -87,7 +90,8 @@ typedef double MixDouble8 __attribute__((vector_size(64)));
     for (; i + 8 <= n; i += 8) {
         MixDouble8 cv;
         std::memcpy(&cv, c + i, sizeof cv);
-        const WeightsOf<MixDouble8> k = slerpWeightsOfHalves(sqrt8(halfAngleSineSquared(cv)), sqrt8(halfAngleCosineSquared(cv)), tv);
+        const MixDouble8 sh = sqrt8(halfAngleSineSquared(cv)), ch = sqrt8(halfAngleCosineSquared(cv));
+        const WeightsOf<MixDouble8> k = slerpWeightsOfHalves(sh, ch, tv);
         std::memcpy(s + i, &k.s, sizeof k.s);
         std::memcpy(u + i, &k.t, sizeof k.t);
     }
@@ -170,10 +174,12 @@ struct QuatLanes4 {
 }
 
 // mixSlerpBatch's first pass four at a time: the dot, the branch and the sign (classify
-// below, lane by lane).
-[[gnu::target("avx")]] void classifyAvx(const Quat* a, const Quat* b, std::size_t n, double* c, unsigned char* kind)
+// above, lane by lane), the sign also as the bit to flip in b.
+[[gnu::target("avx")]] void classifyAvx(const Quat* a, const Quat* b, std::size_t n, double* c, unsigned char* kind,
+                                        std::uint64_t* flip)
 {
     const MixDouble4 zero{}, half = MixDouble4{} + 0.5, threshold = MixDouble4{} + 0.9995;
+    const MixLong4 signBit = MixLong4{} + static_cast<long long>(std::uint64_t{1} << 63);
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
         const QuatLanes4 p = load4(a + i), q = load4(b + i);
@@ -183,50 +189,48 @@ struct QuatLanes4 {
         const MixDouble4 d = negative ? -dot : dot;
         const MixLong4 slerp = ~equal & (d < threshold);
         const MixDouble4 cv = slerp ? d : half;
+        const MixLong4 bits = negative & signBit;
         std::memcpy(c + i, &cv, sizeof cv);
+        std::memcpy(flip + i, &bits, sizeof bits);
         for (int l = 0; l < 4; ++l) kind[i + l] = static_cast<unsigned char>(slerp[l] ? (negative[l] ? 2 : 1) : 0);
     }
     for (; i < n; ++i) classifyOne(dot(a[i], b[i]), a[i] == b[i], c[i], kind[i]);
 }
 
-// Its last pass four at a time: p s + q1 u on the slerp branch, with the lanes of the other
-// branches (kind 0) taken from mixSlerp itself.
+// Its last pass, p s + q1 u, four at a time where all four are on the slerp branch; a group
+// of four with another branch in it (equal ends, the lerp branch, NaN) goes lane by lane.
 [[gnu::target("avx")]] void combineAvx(Quat* a, const Quat* b, double t, std::size_t n, const double* s, const double* u,
-                                       const unsigned char* kind)
+                                       const unsigned char* kind, const std::uint64_t* flip)
 {
-    std::size_t i = 0;
-    for (; i + 4 <= n; i += 4) {
-        Quat other[4];
-        unsigned others = 0;
-        for (unsigned l = 0; l < 4; ++l)
-            if (kind[i + l] == 0) {
-                other[l] = mixSlerp(a[i + l], b[i + l], t);
-                others |= 1u << l;
-            }
-        if (others == 0xf) {
-            for (unsigned l = 0; l < 4; ++l) a[i + l] = other[l];
-            continue;
-        }
-        const QuatLanes4 p = load4(a + i), q = load4(b + i);
-        const MixLong4 negative{kind[i] == 2, kind[i + 1] == 2, kind[i + 2] == 2, kind[i + 3] == 2};
-        const MixLong4 flip = -negative;  // all ones where the lane takes -b
-        MixDouble4 sv, uv;
-        std::memcpy(&sv, s + i, sizeof sv);
-        std::memcpy(&uv, u + i, sizeof uv);
-        const QuatLanes4 q1{flip ? -q.x : q.x, flip ? -q.y : q.y, flip ? -q.z : q.z, flip ? -q.w : q.w};
-        store4(a + i, {p.x * sv + q1.x * uv, p.y * sv + q1.y * uv, p.z * sv + q1.z * uv, p.w * sv + q1.w * uv});
-        for (unsigned l = 0; l < 4; ++l)
-            if (others & (1u << l)) a[i + l] = other[l];
-    }
-    for (; i < n; ++i) {
+    const auto one = [&](std::size_t i) {
         if (kind[i] == 0) {
             a[i] = mixSlerp(a[i], b[i], t);
-            continue;
+            return;
         }
         const Quat q1 = kind[i] == 2 ? -b[i] : b[i];
         const Quat& p = a[i];
         a[i] = {p.x * s[i] + q1.x * u[i], p.y * s[i] + q1.y * u[i], p.z * s[i] + q1.z * u[i], p.w * s[i] + q1.w * u[i]};
+    };
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        std::uint32_t k4;
+        std::memcpy(&k4, kind + i, sizeof k4);
+        if (((k4 - 0x01010101u) & ~k4 & 0x80808080u) != 0) {  // a kind 0 among the four
+            for (std::size_t l = 0; l < 4; ++l) one(i + l);
+            continue;
+        }
+        const QuatLanes4 p = load4(a + i), q = load4(b + i);
+        MixDouble4 sv, uv;
+        MixLong4 f;
+        std::memcpy(&sv, s + i, sizeof sv);
+        std::memcpy(&uv, u + i, sizeof uv);
+        std::memcpy(&f, flip + i, sizeof f);
+        // -x as the scalar form takes it: the sign bit flipped.
+        const auto flipped = [&](MixDouble4 x) { return reinterpret_cast<MixDouble4>(reinterpret_cast<MixLong4>(x) ^ f); };
+        const QuatLanes4 q1{flipped(q.x), flipped(q.y), flipped(q.z), flipped(q.w)};
+        store4(a + i, {p.x * sv + q1.x * uv, p.y * sv + q1.y * uv, p.z * sv + q1.z * uv, p.w * sv + q1.w * uv});
     }
+    for (; i < n; ++i) one(i);
 }
 #endif
 
@@ -287,21 +291,20 @@ void sized(SlerpBatch& b, std::size_t n)
     b.s.resize(n);
     b.u.resize(n);
     b.kind.resize(n);
+    b.flip.resize(n);
 }
 
 }  // namespace
 
+#if KINEMA_MIX_AVX
 namespace {
 bool hasAvx()
 {
-#if KINEMA_MIX_AVX
     static const bool avx = detail::slerpWeightsBatchLanes() >= 4;
     return avx;
-#else
-    return false;
-#endif
 }
 }  // namespace
+#endif
 
 void mixSlerpBatch(Quat* a, const Quat* b, double t, std::size_t n, SlerpBatch& w)
 {
@@ -314,9 +317,9 @@ void mixSlerpBatch(Quat* a, const Quat* b, double t, std::size_t n, SlerpBatch& 
     unsigned char* kind = w.kind.data();
 #if KINEMA_MIX_AVX
     if (hasAvx()) {
-        detail::classifyAvx(a, b, n, c, kind);
+        detail::classifyAvx(a, b, n, c, kind, w.flip.data());
         detail::slerpWeightsBatch(c, t, s, u, n);
-        return detail::combineAvx(a, b, t, n, s, u, kind);
+        return detail::combineAvx(a, b, t, n, s, u, kind, w.flip.data());
     }
 #endif
     for (std::size_t i = 0; i < n; ++i) detail::classifyOne(dot(a[i], b[i]), a[i] == b[i], c[i], kind[i]);

@@ -7,6 +7,7 @@
 // CPU has AVX, else two per SSE2 register): the dots and branch tests first, then the
 // weights, then the combinations. docs/PERFORMANCE.md, "Blend mixing, fourth pass".
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "model/quat.h"
@@ -17,6 +18,7 @@ namespace kinema {
 struct SlerpBatch {
     std::vector<double> c, s, u;
     std::vector<unsigned char> kind;  // 0: the scalar mixSlerp; 1, 2: the slerp branch, 2 with b negated
+    std::vector<std::uint64_t> flip;  // the four-wide passes: b's sign bits to flip (kind 2)
 };
 
 // a[i] = mixSlerp(a[i], b[i], t) for i < n.

@@ -35,7 +35,9 @@ Quat randomUnit(std::mt19937_64& rng)
 struct Pairs {
     std::vector<Quat> a, b;
 };
-Pairs pairs(std::size_t n, std::uint64_t seed)
+// `spacing` 8 puts a special case in every group of four; a larger one leaves whole
+// groups on the slerp branch (the four-wide passes' fast path), both dot signs.
+Pairs pairs(std::size_t n, std::uint64_t seed, std::size_t spacing = 8)
 {
     std::mt19937_64 rng(seed);
     Pairs p;
@@ -43,6 +45,11 @@ Pairs pairs(std::size_t n, std::uint64_t seed)
     for (std::size_t i = 0; i < n; ++i) {
         const Quat a = randomUnit(rng);
         Quat b = randomUnit(rng);
+        if (spacing > 8 && i % spacing >= 8) {
+            p.a.push_back(a);
+            p.b.push_back(dot(a, b) < 0 && i % 3 == 0 ? b : -b);
+            continue;
+        }
         switch (i % 8) {
         case 1: b = a; break;
         case 2: b = normalize(a + Quat{1e-3, -2e-3, 1e-3, 0}); break;  // dot above 0.9995
@@ -92,8 +99,8 @@ TEST(MixBatch, WeightsEqualTheScalarWeightsOnEveryWidthAndTail)
 TEST(MixBatch, MixSlerpBatchIsMixSlerpToTheBit)
 {
     SlerpBatch scratch;
-    for (std::size_t n : {1u, 3u, 4u, 6u, 17u, 800u}) {
-        const Pairs p = pairs(n, 100 + n);
+    for (std::size_t n : {1u, 3u, 4u, 6u, 17u, 800u, 1001u}) {
+        const Pairs p = pairs(n, 100 + n, n == 1001 ? 29 : 8);
         for (double t : kTimes) {
             std::vector<Quat> a = p.a;
             mixSlerpBatch(a.data(), p.b.data(), t, n, scratch);
