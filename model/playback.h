@@ -25,7 +25,10 @@
 // A PlaybackClip is immutable and shared; each playing instance owns a PlaybackContext,
 // so one clip plays on any number of threads. A curve without keys takes the bound
 // node's rest value, as evaluate.h's fallback does when a clip is applied over the rest
-// pose; a track without any key changes nothing.
+// pose; a track without any key changes nothing. Where an earlier track of the clip
+// animates the same property (validate() allows it, glTF does not), the curve without
+// keys takes the earlier track's value instead, as applyClip leaves it (an Euler angle:
+// the earlier rotation's, in this track's order).
 #include <cstdint>
 #include <memory>
 #include <string>

@@ -6,7 +6,10 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
+#include <string>
+#include <tuple>
 #include <unordered_map>
 
 #include "model/detail/playback_data.h"
@@ -368,6 +371,74 @@ double restWeight(const Node* node, std::size_t i)
 
 }  // namespace
 
+namespace {
+
+// Where two tracks of the clip animate the same property (validate() allows it; glTF does
+// not), applyClip applies them in order and a later track's component without keys keeps
+// what the earlier left: its fallback is the pose, not the rest. The builder gave such
+// components the rest value; here they take the earlier value instead, by a copy of its
+// slot after sampling (translation, scale, weights, properties) or, for an Euler track's
+// angle, from the earlier rotation in the Euler loop.
+void linkSharedTargets(const Clip& clip, const std::vector<PlaybackTrack>& tracks, detail::PlaybackData& d)
+{
+    // (node, kind, component or weight index) and (node, property) -> the slot holding the
+    // value the latest keyed track left; rotations by node -> its quaternion's slot.
+    std::map<std::tuple<int, int, std::size_t>, std::uint32_t> lanes;
+    std::map<std::pair<int, std::string>, std::uint32_t> properties;
+    std::map<int, std::uint32_t> rotations;
+    const auto keyless = [](const Track& track, std::size_t i) {
+        return i >= track.curves.size() || track.curves[i]->keys.empty();
+    };
+    for (std::size_t k = 0; k < tracks.size(); ++k) {
+        const PlaybackTrack& t = tracks[k];
+        const Track& track = *clip.tracks[k];
+        if (t.node < 0 || !t.keyed) continue;  // applyPlayback leaves the pose alone
+        switch (t.kind) {
+        case TrackKind::Translation:
+        case TrackKind::Scale:
+        case TrackKind::Weights: {
+            const std::size_t n = t.kind == TrackKind::Weights ? t.size : 3;
+            // evaluate3: fewer than 3 curves hold the whole value.
+            const bool whole = t.kind != TrackKind::Weights && track.curves.size() < 3;
+            for (std::size_t i = 0; i < n; ++i) {
+                const auto key = std::make_tuple(t.node, static_cast<int>(t.kind), i);
+                const std::uint32_t slot = t.offset + static_cast<std::uint32_t>(i);
+                const auto earlier = lanes.find(key);
+                if ((whole || keyless(track, i)) && earlier != lanes.end()) d.copies.push_back({earlier->second, slot});
+                lanes[key] = slot;
+            }
+            break;
+        }
+        case TrackKind::Property: {
+            if (t.size == 0) break;
+            const auto key = std::make_pair(t.node, t.property);
+            const auto earlier = properties.find(key);
+            if (keyless(track, 0) && earlier != properties.end()) d.copies.push_back({earlier->second, t.offset});
+            properties[key] = t.offset;
+            break;
+        }
+        case TrackKind::QuatRotation: rotations[t.node] = t.offset; break;
+        case TrackKind::EulerRotation: {
+            const auto earlier = rotations.find(t.node);
+            if (earlier != rotations.end()) {
+                detail::PlaybackEuler& e = d.euler[(t.offset - d.euler.front().out) / 4];
+                // rotationAt: fewer than 3 curves hold all three angles, else each angle
+                // without keys holds its own.
+                std::uint8_t mask = 0;
+                for (std::size_t i = 0; i < 3; ++i)
+                    if (track.curves.size() < 3 || keyless(track, i)) mask = static_cast<std::uint8_t>(mask | (1u << i));
+                e.fromCurrent = mask;
+                e.current = earlier->second;
+            }
+            rotations[t.node] = t.offset;
+            break;
+        }
+        }
+    }
+}
+
+}  // namespace
+
 PlaybackClip::PlaybackClip()  // built 0: no channels
 {
     auto d = std::make_shared<PlaybackData>();
@@ -472,6 +543,7 @@ PlaybackClip::PlaybackClip(const Scene& scene, const Clip& clip)
         }
     }
     d.valueCount = narrow(eulerBase + 4 * d.euler.size());
+    linkSharedTargets(clip, tracks_, d);
     for (std::size_t i = 0; i < tracks_.size(); ++i) {
         const PlaybackTrack& t = tracks_[i];
         if (t.node < 0 || t.size == 0 || !t.keyed) continue;

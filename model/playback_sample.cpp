@@ -203,8 +203,15 @@ const double* samplePlayback(const PlaybackClip& clip, double t, PlaybackContext
         evaluateSlerps(d, p, m[3], m[4], u, values);
     }
     for (std::uint32_t lane : d.normalise) normalise(values + lane);
+    for (const detail::PlaybackCopy& c : d.copies) values[c.to] = values[c.from];
     for (const detail::PlaybackEuler& e : d.euler) {
-        const double* a = values + e.angles;
+        double* a = values + e.angles;
+        if (e.fromCurrent != 0) {
+            const double* c = values + e.current;
+            const glm::dvec3 current = eulerFromQuat({c[0], c[1], c[2], c[3]}, e.order);
+            for (int i = 0; i < 3; ++i)
+                if (e.fromCurrent & (1u << i)) a[i] = current[i];
+        }
         const Quat q = quatFromEuler({a[0], a[1], a[2]}, e.order);
         double* out = values + e.out;
         out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = q.w;

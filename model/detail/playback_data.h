@@ -55,6 +55,19 @@ struct PlaybackEuler {
     std::uint32_t angles = 0;  // first of 3 poly lanes: x, y, z
     std::uint32_t out = 0;     // value slot of the quaternion
     EulerOrder order = EulerOrder::XYZ;
+    // An earlier track of the clip rotates the same node and this one misses components
+    // (bit i: angle i has no curve with keys): those angles are the earlier rotation's in
+    // this order, taken from its quaternion at `current` (rotationAt's rule, whose rest is
+    // the pose as the earlier track left it).
+    std::uint8_t fromCurrent = 0;
+    std::uint32_t current = 0;
+};
+
+// A value slot that takes another's value after sampling: a component with no keys of a
+// track whose property an earlier track of the clip also animates (applyTrack's
+// fallback is the pose as the earlier track left it, not the rest).
+struct PlaybackCopy {
+    std::uint32_t from = 0, to = 0;
 };
 
 // A keyed, bound translation, rotation or scale track, for applyPlayback's loops.
@@ -81,6 +94,7 @@ struct PlaybackData {
     // its lanes (4 for a Slerp).
     std::vector<std::uint32_t> memberSlot, memberLanes;
     std::vector<std::uint32_t> normalise;   // first lanes of cubic quaternions
+    std::vector<PlaybackCopy> copies;       // in track order, before the Euler tracks
     std::vector<PlaybackEuler> euler;
     std::vector<PlaybackApply> applyTranslation, applyRotation, applyScale;
     std::size_t applyNodes = 0;             // 1 + the largest node they write

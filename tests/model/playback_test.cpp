@@ -193,6 +193,97 @@ TEST_P(PlaybackAgainstModel, EveryTrackKindAtTimesPlayedEveryWay)
 
 INSTANTIATE_TEST_SUITE_P(Seeds, PlaybackAgainstModel, ::testing::Values(1u, 2u, 3u, 4u, 5u));
 
+// Two tracks of one clip on the same property (validate() allows it, glTF does not):
+// applyClip applies them in order, so a later track's component without keys keeps what
+// the earlier one left, not the rest value. On every kind: translation (a keyless curve,
+// and a track of 2 curves, which evaluate3 holds whole), scale under a track with no keys
+// at all (which changes nothing), an Euler angle after a quaternion track of either
+// interpolation and after another Euler track, weights and a property.
+TEST(Playback, TracksSharingATargetPlayAsApplyClip)
+{
+    Rng rng(17);
+    const Scene scene = sceneOf(3);
+    Clip clip;
+    clip.duration = 4;
+    const auto curves = [&](NodeId node, TrackKind kind, std::size_t count = 3) {
+        Track t = makeTrack(node, kind, count);
+        for (auto& c : t.curves) c = randomCurve(rng, 7, 0.1, 0.5, true);
+        return t;
+    };
+    clip.tracks.emplace_back(curves(1, TrackKind::Translation));
+    Track later = curves(1, TrackKind::Translation);
+    later.curves[1] = Curve{};
+    later.curves[2] = Curve{};
+    clip.tracks.emplace_back(later);
+    Track two = curves(1, TrackKind::Translation);
+    two.curves.resize(2);
+    clip.tracks.emplace_back(two);
+    clip.tracks.emplace_back(curves(1, TrackKind::Scale));
+    Track nothing = makeTrack(1, TrackKind::Scale);  // no keys: leaves the scale alone
+    clip.tracks.emplace_back(nothing);
+    Track partScale = curves(1, TrackKind::Scale);
+    partScale.curves[0] = Curve{};
+    clip.tracks.emplace_back(partScale);
+
+    Track quat = makeTrack(2, TrackKind::QuatRotation);
+    quat.rotation = randomQuatCurve(rng, 9, Interpolation::Linear);
+    clip.tracks.emplace_back(std::move(quat));
+    Track zyx = curves(2, TrackKind::EulerRotation);
+    zyx.order = EulerOrder::ZYX;
+    zyx.curves[1] = Curve{};
+    clip.tracks.emplace_back(zyx);
+    Track xyz = curves(2, TrackKind::EulerRotation);
+    xyz.curves[0] = Curve{};
+    xyz.curves[2] = Curve{};
+    clip.tracks.emplace_back(xyz);
+
+    Track euler = curves(3, TrackKind::EulerRotation);
+    clip.tracks.emplace_back(euler);
+    Track cubic = makeTrack(3, TrackKind::QuatRotation);
+    cubic.rotation = randomQuatCurve(rng, 6, Interpolation::Cubic);
+    clip.tracks.emplace_back(std::move(cubic));
+    Track yxz = curves(3, TrackKind::EulerRotation);
+    yxz.order = EulerOrder::YXZ;
+    yxz.curves[2] = Curve{};
+    clip.tracks.emplace_back(yxz);
+
+    clip.tracks.emplace_back(curves(2, TrackKind::Weights, 2));
+    Track weights = curves(2, TrackKind::Weights, 3);
+    weights.curves[0] = Curve{};
+    weights.curves[2] = Curve{};  // no earlier weight 2: the rest (none: 0)
+    clip.tracks.emplace_back(weights);
+    Track opacity = curves(3, TrackKind::Property, 1);
+    opacity.property = ".material.opacity";
+    clip.tracks.emplace_back(opacity);
+    Track keylessOpacity = makeTrack(3, TrackKind::Property);
+    keylessOpacity.property = ".material.opacity";
+    clip.tracks.emplace_back(keylessOpacity);
+    Track keylessOther = makeTrack(3, TrackKind::Property);
+    keylessOther.property = ".material.roughness";
+    clip.tracks.emplace_back(keylessOther);
+
+    const ClipBinding binding = bindClip(scene, clip);
+    const PlaybackClip playback(scene, clip);
+    PlaybackContext context;
+    std::vector<double> times;
+    for (double t = -0.5; t < 4.5; t += 1.0 / 60) times.push_back(t);
+    std::uniform_real_distribution<double> u(-1, 5);
+    for (int i = 0; i < 200; ++i) times.push_back(u(rng));
+    for (double t : times) {
+        Pose expected = restPose(scene);
+        applyClip(clip, binding, t, expected);
+        Pose actual = restPose(scene);
+        samplePlayback(playback, t, context);
+        applyPlayback(playback, context, actual);
+        expectSamePose(expected, actual, t);
+        if (HasFailure()) return;
+    }
+    // Not the rest: the later translation's y is the earlier track's.
+    Pose atOne = restPose(scene);
+    applyClip(clip, binding, 1.0, atOne);
+    EXPECT_NE(atOne.nodes[0].translation.y, scene.nodes[0].translation.y);
+}
+
 TEST(Playback, ChannelsShareCursorsOnlyWhereKeyTimesAreShared)
 {
     const Scene scene = sceneOf(6);
