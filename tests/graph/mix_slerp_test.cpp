@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <numbers>
 #include <utility>
@@ -101,7 +102,9 @@ TEST(MixSlerp, MatchesLibmSlerpFlatOverADenseSweep)
         }
     }
     EXPECT_GT(count, 1'000'000u);
-    RecordProperty("worst", std::to_string(worst));
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3e", worst);  // std::to_string prints 0.000000
+    RecordProperty("worst", text);
 }
 
 TEST(MixSlerp, KeepsSlerpFlatsOtherBranchesBitForBit)
