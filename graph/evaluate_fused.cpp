@@ -7,7 +7,9 @@
 // additive weight sum. The operations on each value are graph/mix.h's, in the same order,
 // so the results are those of the general pass to the bit (tests/graph/
 // graph_fused_test.cpp compares them).
+#include <algorithm>
 #include <array>
+#include <cstring>
 #include <set>
 #include <utility>
 
@@ -19,7 +21,6 @@ namespace kinema {
 namespace {
 
 glm::dvec3 vec3At(const double* v) { return {v[0], v[1], v[2]}; }
-Quat quatAt(const double* v) { return {v[0], v[1], v[2], v[3]}; }
 
 // The sums of one frame: what accumulate leaves in a Mixed's weights (graph/mix.h).
 struct FrameSums {
@@ -69,6 +70,16 @@ void mixVectors(const Normals& normal, const Additives& additive, const VectorFr
     }
 }
 
+// Translations and scales placed from numbers: op j's at values + offsets[j].
+void placeVectors(const double* values, const std::uint32_t* offsets, const std::uint32_t* targets, std::uint32_t count,
+                  NodePose* pose)
+{
+    for (std::uint32_t j = 0; j < count; ++j) {
+        NodePose& n = pose[targets[j] >> 1];
+        ((targets[j] & 1) ? n.scale : n.translation) = vec3At(values + offsets[j]);
+    }
+}
+
 template <std::size_t N, std::size_t A>
 bool mixVectorsFixed(const std::vector<VectorPart>& normal, const std::vector<VectorPart>& additive,
                      const VectorFrame& f, const std::uint32_t* targets, std::uint32_t count, NodePose* pose)
@@ -99,6 +110,62 @@ bool GraphEvaluator::pathsAligned() const
             if (p.ops[j].kind != first[j].kind || p.ops[j].node != first[j].node) return false;
     }
     return true;
+}
+
+void GraphEvaluator::layOutFused()
+{
+    const GraphPath& shape = paths_[0];
+    const std::uint32_t vecs = shape.kindEnd[MixOp::Scale];
+    const std::uint32_t rots = shape.kindEnd[MixOp::Rotation] - vecs;
+    FusedLayout l;
+    const auto everyPath = [&](const auto& same) {
+        for (const GraphPath& p : paths_)
+            if (!same(p)) return false;
+        return true;
+    };
+    // Translations and scales: one run, distinct slots of 3, the same in every path.
+    if (vecs > 0 && everyPath([&](const GraphPath& p) { return p.vectorOffsets == shape.vectorOffsets; })) {
+        const std::uint32_t begin = *std::min_element(shape.vectorOffsets.begin(), shape.vectorOffsets.end());
+        std::vector<char> taken(vecs, 0);
+        bool run = true;
+        for (const std::uint32_t offset : shape.vectorOffsets) {
+            const std::uint32_t d = offset - begin;
+            run = run && d % 3 == 0 && d / 3 < vecs && !taken[d / 3];
+            if (run) taken[d / 3] = 1;
+        }
+        if (run) {
+            l.vectors = true;
+            l.vectorBegin = begin;
+            l.vectorLanes = 3 * vecs;
+            l.restLanes.assign(l.vectorLanes, 0.0);
+            for (std::uint32_t j = 0; j < vecs; ++j) {
+                const std::uint32_t slot = shape.vectorOffsets[j] - begin, target = shape.vectorTargets[j];
+                const NodePose& rest = rest_.nodes[target >> 1];
+                const glm::dvec3& v = (target & 1) ? rest.scale : rest.translation;
+                l.vectorSlots.push_back(slot);
+                for (int c = 0; c < 3; ++c) l.restLanes[slot + static_cast<std::uint32_t>(c)] = v[c];
+            }
+            for (GraphPath& p : paths_) {
+                if (!p.additive) continue;
+                p.refLanes.assign(l.vectorLanes, 0.0);
+                for (std::uint32_t j = 0; j < vecs; ++j)
+                    for (int c = 0; c < 3; ++c) p.refLanes[l.vectorSlots[j] + static_cast<std::uint32_t>(c)] = p.refVectorOps[j][c];
+            }
+        }
+    }
+    // Rotations: op r at the run's start + 4 r, in every path.
+    l.rotations = rots > 0 && everyPath([&](const GraphPath& p) {
+        if (p.rotationOffsets != shape.rotationOffsets) return false;
+        for (std::uint32_t r = 0; r < rots; ++r)
+            if (p.rotationOffsets[r] != shape.rotationOffsets[0] + 4 * r) return false;
+        return true;
+    });
+    if (l.rotations) l.rotationBegin = shape.rotationOffsets[0];
+    for (const std::uint32_t node : shape.rotationNodes) {
+        const Quat& q = rest_.nodes[node].rotation;
+        l.restRotations.insert(l.restRotations.end(), {q.x, q.y, q.z, q.w});
+    }
+    layout_ = std::move(l);
 }
 
 void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
@@ -137,15 +204,39 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     // holds the rest, for a frame without a normal contribution and for the fill).
     const GraphPath& shape = paths_[0];
     const std::uint32_t vecs = shape.kindEnd[MixOp::Scale];  // translations, then scales
-    const std::uint32_t rotBegin = vecs, rotEnd = shape.kindEnd[MixOp::Rotation];
-    const std::uint32_t rots = rotEnd - rotBegin;
+    const auto rots = static_cast<std::uint32_t>(shape.rotationOffsets.size());
     NodePose* pose = out.nodes.data();
-    {
-        VectorFrame f;
-        f.anyNormal = sums.weight != 0;
-        f.fill = sums.weight > 0 && sums.weight < 1;
-        f.anyAdditive = sums.additiveWeight > 0;
-        f.restShare = 1 - sums.weight;
+    VectorFrame f;
+    f.anyNormal = sums.weight != 0;
+    f.fill = sums.weight > 0 && sums.weight < 1;
+    f.anyAdditive = sums.additiveWeight > 0;
+    f.restShare = 1 - sums.weight;
+    const std::uint32_t* targets = shape.vectorTargets.data();
+    const bool alone = s.normal.size() == 1 && s.additive.empty() && !f.fill;  // one clip playing: its values
+    if (layout_.vectors) {
+        // The run of numbers mixed in one pass (or one clip's own), then placed.
+        const double* mixed = s.normal.empty() ? nullptr : s.normal[0].values + layout_.vectorBegin;
+        if (!alone) {
+            s.normalLanes.clear();
+            s.additiveLanes.clear();
+            for (const FusedStep& st : s.normal) s.normalLanes.push_back({st.values + layout_.vectorBegin, nullptr, st.t, st.first});
+            for (const FusedStep& st : s.additive)
+                s.additiveLanes.push_back({st.values + layout_.vectorBegin, st.path->refLanes.data(), st.w, st.first});
+            LaneFrame lanes;
+            lanes.normal = s.normalLanes.data();
+            lanes.normals = s.normalLanes.size();
+            lanes.additive = s.additiveLanes.data();
+            lanes.additives = s.additiveLanes.size();
+            lanes.anyNormal = f.anyNormal;
+            lanes.fill = f.fill;
+            lanes.anyAdditive = f.anyAdditive;
+            lanes.restShare = f.restShare;
+            s.vectorLanes.resize(layout_.vectorLanes);
+            mixLanesBatch(lanes, layout_.restLanes.data(), s.vectorLanes.data(), layout_.vectorLanes);
+            mixed = s.vectorLanes.data();
+        }
+        placeVectors(mixed, layout_.vectorSlots.data(), targets, vecs, pose);
+    } else {
         const auto part = [](const FusedStep& st, double factor) {
             return VectorPart{st.values, st.path->vectorOffsets.data(), st.path->refVectorOps.data(), factor, st.first};
         };
@@ -153,14 +244,10 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
         s.additiveVectors.clear();
         for (const FusedStep& st : s.normal) s.normalVectors.push_back(part(st, st.t));
         for (const FusedStep& st : s.additive) s.additiveVectors.push_back(part(st, st.w));
-        const std::uint32_t* targets = shape.vectorTargets.data();
         const auto& nv = s.normalVectors;
         const auto& av = s.additiveVectors;
-        if (nv.size() == 1 && av.empty() && !f.fill) {  // one clip playing: its values
-            for (std::uint32_t j = 0; j < vecs; ++j) {
-                NodePose& n = pose[targets[j] >> 1];
-                ((targets[j] & 1) ? n.scale : n.translation) = vec3At(nv[0].values + nv[0].offsets[j]);
-            }
+        if (alone) {
+            placeVectors(nv[0].values, nv[0].offsets, targets, vecs, pose);
         } else if (!mixVectorsFixed<1, 0>(nv, av, f, targets, vecs, pose) &&
                    !mixVectorsFixed<2, 0>(nv, av, f, targets, vecs, pose) &&
                    !mixVectorsFixed<1, 1>(nv, av, f, targets, vecs, pose) &&
@@ -170,51 +257,67 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     }
 
     // Rotations: one pass per path over its rotations, through the batched slerps; sums
-    // by op index in the scratch.
+    // by op index in the scratch. A path's rotations are read where they were sampled, or
+    // gathered first (FusedLayout).
     if (s.quatAccu.size() != rots) {
         s.quatAccu.assign(rots, Quat{});
         s.quatAdd.assign(rots, Quat{});
         s.quatIn.assign(rots, Quat{});
+        s.quatValues.assign(4 * std::size_t{rots}, 0.0);
     }
     Quat* __restrict qAccu = s.quatAccu.data();
     Quat* __restrict qAdd = s.quatAdd.data();
-    Quat* __restrict qIn = s.quatIn.data();  // one path's rotations, gathered
-
-    for (const FusedStep& st : s.normal) {
+    Quat* __restrict qDelta = s.quatIn.data();  // a later additive path's deltas
+    const std::size_t quatBytes = sizeof(Quat) * rots;
+    const auto rotationsOf = [&](const FusedStep& st) -> const double* {
+        if (layout_.rotations) return st.values + layout_.rotationBegin;
         const std::uint32_t* offsets = st.path->rotationOffsets.data();
-        const double* x = st.values;
-        if (st.first) {
-            for (std::uint32_t r = 0; r < rots; ++r) qAccu[r] = quatAt(x + offsets[r]);
-            continue;
-        }
-        for (std::uint32_t r = 0; r < rots; ++r) qIn[r] = quatAt(x + offsets[r]);
-        mixSlerpBatch(qAccu, qIn, st.t, rots, s.slerps);
+        double* g = s.quatValues.data();
+        for (std::uint32_t r = 0; r < rots; ++r) std::memcpy(g + 4 * r, st.values + offsets[r], sizeof(Quat));
+        return g;
+    };
+
+    if (alone) {  // one clip playing: its rotations, placed
+        const double* x = rotationsOf(s.normal[0]);
+        for (std::uint32_t r = 0; r < rots; ++r)
+            pose[shape.rotationNodes[r]].rotation = {x[4 * r], x[4 * r + 1], x[4 * r + 2], x[4 * r + 3]};
+        return;
     }
+    // A sum's first rotations are read where they lie (gathered ones are copied, as the
+    // gathering buffer is reused) until the next path mixes them into the sum.
+    const double* start = nullptr;
+    for (const FusedStep& st : s.normal) {
+        const double* x = rotationsOf(st);
+        if (st.first) {
+            start = x;
+            if (!layout_.rotations) {
+                std::memcpy(static_cast<void*>(qAccu), x, quatBytes);
+                start = nullptr;
+            }
+        } else if (start) {
+            mixSlerpBatch(start, x, qAccu, st.t, rots, s.slerps);
+            start = nullptr;
+        } else {
+            mixSlerpBatch(qAccu, x, st.t, rots, s.slerps);
+        }
+    }
+    if (start) std::memcpy(static_cast<void*>(qAccu), start, quatBytes);
 
     for (const FusedStep& st : s.additive) {
-        const GraphPath& p = *st.path;
-        const std::uint32_t* offsets = p.rotationOffsets.data();
-        const double* x = st.values;
-        const double w = st.w;
         // The deltas from the reference, conj(reference) * value.
-        Quat* delta = st.first ? qAdd : qIn;
-        for (std::uint32_t r = 0; r < rots; ++r) delta[r] = quatAt(x + offsets[r]);
-        premultiplyBatch(p.refRotationOps.data(), delta, rots);
+        premultiplyBatch(st.path->refRotationOps.data(), rotationsOf(st), st.first ? qAdd : qDelta, rots);
         if (st.first) {
-            mixSlerpFromIdentityBatch(qAdd, w, rots, s.slerps);
+            mixSlerpFromIdentityBatch(qAdd, st.w, rots, s.slerps);
         } else {
-            for (std::uint32_t r = 0; r < rots; ++r) qAdd[r] = mixSlerp(qAdd[r], multiply(qAdd[r], qIn[r]), w);
+            for (std::uint32_t r = 0; r < rots; ++r) qAdd[r] = mixSlerp(qAdd[r], multiply(qAdd[r], qDelta[r]), st.w);
         }
     }
 
-    // result for rotations, its steps one pass each: the rest-pose fill (the pose holds
-    // the rest), then the additive layers' sum.
-    if (sums.weight > 0 && sums.weight < 1) {
-        for (std::uint32_t r = 0; r < rots; ++r) qIn[r] = pose[shape.rotationNodes[r]].rotation;
-        mixSlerpBatch(qAccu, qIn, 1 - sums.weight, rots, s.slerps);
-    }
-    if (sums.weight == 0)
-        for (std::uint32_t r = 0; r < rots; ++r) qAccu[r] = pose[shape.rotationNodes[r]].rotation;
+    // result for rotations, its steps one pass each: the rest-pose fill, then the additive
+    // layers' sum.
+    const double* restRotations = layout_.restRotations.data();
+    if (sums.weight > 0 && sums.weight < 1) mixSlerpBatch(qAccu, restRotations, 1 - sums.weight, rots, s.slerps);
+    if (sums.weight == 0) std::memcpy(static_cast<void*>(qAccu), restRotations, quatBytes);
     if (sums.additiveWeight > 0) applyAdditiveBatch(qAccu, qAdd, rots);
     for (std::uint32_t r = 0; r < rots; ++r) pose[shape.rotationNodes[r]].rotation = qAccu[r];
 }

@@ -92,6 +92,7 @@ GraphEvaluator::GraphEvaluator(const Document& doc, const BlendGraph& graph, Gra
     for (std::size_t i = 0; i < on.size(); ++i)
         if (on[i]) touched_.push_back(static_cast<std::uint32_t>(i));
     fused_ = options.fuse && pathsAligned();
+    if (fused_) layOutFused();
 }
 
 std::size_t GraphEvaluator::follow(GraphPath& path, std::size_t node, int port) const

@@ -42,13 +42,31 @@ struct FusedStep {
 };
 
 // One path's part in a frame's translations and scales, read once before the fused
-// pass's loop over them.
+// pass's loop over them (the layout that gathers them; FusedLayout).
 struct VectorPart {
     const double* values = nullptr;
     const std::uint32_t* offsets = nullptr;
     const glm::dvec3* refs = nullptr;  // additive: GraphPath::refVectorOps
     double factor = 0;                 // a normal path's w / W, an additive one's w
     bool first = false;
+};
+
+// How the fused pass reads the paths' sampled values. Clips of one rig built alike put
+// each property at the same place in every path's values; then
+// - vectors: every path's translations and scales fill values[vectorBegin, + vectorLanes)
+//   at the same offsets, and the pass mixes that run as one array of numbers
+//   (mixLanesBatch) before it places them;
+// - rotations: every path's rotation op r is the quaternion at rotationBegin + 4 r, and
+//   the slerps read them where they were sampled.
+// Otherwise the pass gathers them by op. Either way the results are the same, to the bit.
+struct FusedLayout {
+    bool vectors = false;
+    std::uint32_t vectorBegin = 0, vectorLanes = 0;
+    std::vector<std::uint32_t> vectorSlots;  // per vector op: its offset - vectorBegin
+    std::vector<double> restLanes;           // per number of the run: its target's rest value
+    bool rotations = false;
+    std::uint32_t rotationBegin = 0;
+    std::vector<double> restRotations;  // per rotation op: its node's rest rotation (x, y, z, w)
 };
 
 struct GraphScratch {
@@ -60,6 +78,9 @@ struct GraphScratch {
     // The fused evaluation's paths of the frame, and its sums by rotation op.
     std::vector<FusedStep> normal, additive;
     std::vector<VectorPart> normalVectors, additiveVectors;
+    std::vector<LanePart> normalLanes, additiveLanes;
+    std::vector<double> vectorLanes;  // the mixed run of translations and scales
+    std::vector<double> quatValues;   // one path's rotations, gathered (x, y, z, w each)
     std::vector<Quat> quatAccu, quatAdd, quatIn;
     SlerpBatch slerps;
 };
@@ -104,6 +125,7 @@ struct GraphPath {
     std::vector<Quat> refQuatInverse;         // per track, conj(normalize(reference rotation))
     std::vector<Quat> refRotationOps;         // additive: the same per rotation op, in op order
     std::vector<glm::dvec3> refVectorOps;     // additive: refVec per translation and scale op
+    std::vector<double> refLanes;             // additive, FusedLayout::vectors: the same per number of the run
     // Per translation and scale op (kinds Translation, Scale): its offset in the sampled
     // values and its target, 2 * node + (1 for a scale); per rotation op, its offset and
     // node.
@@ -145,6 +167,7 @@ public:
     std::vector<int> animatedNodes() const;
     // Whether evaluate uses the fused pass (see GraphEvaluatorOptions).
     bool fused() const { return fused_; }
+    const FusedLayout& fusedLayout() const { return layout_; }
     // Where the graph's content ends: the latest end of a Clip node's first play (start +
     // duration / speed) or of a timed crossfade, in graph time. Loops play on after it.
     double naturalDuration() const;
@@ -156,6 +179,8 @@ private:
     void mixAdditive(const GraphPath& p, const double* values, double w, GraphScratch& s) const;
     // Whether every path has the same ops (kind and node, each property once, TRS only).
     bool pathsAligned() const;
+    // The fused pass's layout, and each additive path's references in it.
+    void layOutFused();
     // evaluate's pass over the properties when they are aligned, every path's
     // contribution to a property at once, the per-frame factors computed once.
     void evaluateFused(double t, GraphScratch& s, Pose& out) const;
@@ -172,6 +197,7 @@ private:
     std::vector<GraphPath> paths_;
     std::vector<std::uint32_t> touched_;  // scene nodes some path mixes, ascending
     bool fused_ = false;
+    FusedLayout layout_;
     std::map<std::size_t, PlaybackClip> playback_;
 };
 

@@ -11,6 +11,7 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 
@@ -18,9 +19,21 @@
 
 namespace kinema {
 
+static_assert(sizeof(Quat) == 4 * sizeof(double), "a Quat is x, y, z, w, as the value side holds them");
+
 namespace detail {
 
 namespace {
+
+// The value side's quaternion i (mix_batch.h).
+Quat quatAt(const double* b, std::size_t i) { return {b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]}; }
+// Quaternion i of a slerp's start, 32 bytes each: Quats, or numbers as the value side's.
+Quat quatFrom(const void* a, std::size_t i)
+{
+    Quat q;
+    std::memcpy(static_cast<void*>(&q), static_cast<const char*>(a) + sizeof(Quat) * i, sizeof q);
+    return q;
+}
 
 // The slerp branch's test, as mixSlerp makes it after a == b: the dot on the shortest
 // path below 0.9995. Where it fails, c gets a harmless 0.5 and kind 0.
@@ -30,6 +43,20 @@ void classifyOne(double dot, bool equal, double& c, unsigned char& kind)
     const bool slerp = !equal && d < 0.9995;
     kind = slerp ? (dot < 0 ? 2 : 1) : 0;
     c = slerp ? d : 0.5;
+}
+
+// mixSlerpBatch's last pass for one quaternion: p s + q1 u on the slerp branch (q1 = b_i,
+// negated for kind 2), mixSlerp itself on the others.
+void combineOne(const void* a, const double* b, Quat* out, double t, const double* s, const double* u,
+                const unsigned char* kind, std::size_t i)
+{
+    const Quat q = quatAt(b, i), p = quatFrom(a, i);
+    if (kind[i] == 0) {
+        out[i] = mixSlerp(p, q, t);
+        return;
+    }
+    const Quat q1 = kind[i] == 2 ? -q : q;
+    out[i] = {p.x * s[i] + q1.x * u[i], p.y * s[i] + q1.y * u[i], p.z * s[i] + q1.z * u[i], p.w * s[i] + q1.w * u[i]};
 }
 
 void slerpWeightsBatchSse2(const double* c, double t, double* s, double* u, std::size_t n)
@@ -50,8 +77,107 @@ void slerpWeightsBatchSse2(const double* c, double t, double* s, double* u, std:
     }
 }
 
+// mixLanesBatch's numbers, a register of V at a time (V = double: one). Each lane takes
+// graph/mix.h's steps for a number: the normal parts' sum (lerp = a s + b t, s = 1 - t),
+// the fill towards the rest, then the additive parts' sum added.
+template <class V>
+[[gnu::always_inline]] inline V loadLanes(const double* p)
+{
+    V v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+template <class V>
+[[gnu::always_inline]] inline V lerpLanes(V a, V b, double t)
+{
+    const double s = 1 - t;
+    return a * s + b * t;
+}
+// The same with s = 1 - t taken before the loop.
+template <class V>
+[[gnu::always_inline]] inline V lerpLanes(V a, V b, double s, double t)
+{
+    return a * s + b * t;
+}
+
+// The parts as the loop reads them: a fixed number by value whose first part alone
+// starts each sum (the common frame: its loops unrolled, its parts in registers), or the
+// frame's own lists, any part starting a sum.
+template <std::size_t N>
+struct FixedParts {
+    static_assert(N <= 4, "mixLanesRun keeps at most four normal factors");
+    static constexpr bool fixed = true;
+    std::array<LanePart, N> parts;
+    const LanePart& operator[](std::size_t k) const { return parts[k]; }
+    std::size_t size() const { return N; }
+};
+struct PartList {
+    static constexpr bool fixed = false;
+    const LanePart* parts;
+    std::size_t count;
+    const LanePart& operator[](std::size_t k) const { return parts[k]; }
+    std::size_t size() const { return count; }
+};
+
+template <class V, class Normals, class Additives>
+[[gnu::always_inline]] inline std::size_t mixLanesRun(const Normals& normal, const Additives& additive, const LaneFrame& f,
+                                                      const double* rest, double* __restrict out, std::size_t i,
+                                                      std::size_t n)
+{
+    constexpr std::size_t lanes = sizeof(V) / sizeof(double);
+    const bool anyNormal = f.anyNormal, fill = f.fill, anyAdditive = f.anyAdditive;
+    const double restShare = f.restShare, restKeep = 1 - restShare;
+    std::array<double, 4> keep{};  // fixed parts: each normal one's 1 - factor
+    if constexpr (Normals::fixed)
+        for (std::size_t k = 0; k < normal.size(); ++k) keep[k] = 1 - normal[k].factor;
+    for (; i + lanes <= n; i += lanes) {
+        const V v = loadLanes<V>(rest + i);
+        V r = v;
+        if (anyNormal) {
+            for (std::size_t k = 0; k < normal.size(); ++k) {
+                const LanePart& p = normal[k];
+                const V x = loadLanes<V>(p.x + i);
+                if constexpr (Normals::fixed) r = k == 0 ? x : lerpLanes(r, x, keep[k], p.factor);
+                else r = p.first ? x : lerpLanes(r, x, p.factor);
+            }
+        }
+        if (fill) r = lerpLanes(r, v, restKeep, restShare);
+        if (anyAdditive) {
+            V add = V{};
+            for (std::size_t k = 0; k < additive.size(); ++k) {
+                const LanePart& a = additive[k];
+                const V d = loadLanes<V>(a.x + i) - loadLanes<V>(a.ref + i);
+                const bool first = Additives::fixed ? k == 0 : a.first;
+                add = (first ? V{} : add) + d * a.factor;
+            }
+            r = r + add;
+        }
+        std::memcpy(out + i, &r, sizeof r);
+    }
+    return i;
+}
+
+template <class Normals, class Additives>
+void mixLanesSse2(const Normals normal, const Additives additive, const LaneFrame& f, const double* rest,
+                  double* __restrict out, std::size_t n)
+{
+    const std::size_t i = mixLanesRun<MixDouble2>(normal, additive, f, rest, out, 0, n);
+    mixLanesRun<double>(normal, additive, f, rest, out, i, n);
+}
+
 #if KINEMA_MIX_AVX
 typedef double MixDouble4 __attribute__((vector_size(32)));
+
+// Four numbers a register (no fused multiply-add: each lane rounds as SSE2's).
+template <class Normals, class Additives>
+[[gnu::target("avx")]] void mixLanesAvx(const Normals normal, const Additives additive, const LaneFrame& f,
+                                        const double* rest, double* __restrict out, std::size_t n)
+{
+    std::size_t i = mixLanesRun<MixDouble4>(normal, additive, f, rest, out, 0, n);
+    i = mixLanesRun<MixDouble2>(normal, additive, f, rest, out, i, n);
+    mixLanesRun<double>(normal, additive, f, rest, out, i, n);
+}
 
 // AVX without FMA on purpose: a fused multiply-add rounds once where SSE2 rounds twice,
 // and the lanes must give the SSE2 path's bits.
@@ -117,13 +243,15 @@ struct QuatLanes4 {
             __builtin_shuffle(t0, t2, MixLong4{2, 3, 6, 7}), __builtin_shuffle(t1, t3, MixLong4{2, 3, 6, 7})};
 }
 
-[[gnu::target("avx"), gnu::always_inline]] inline QuatLanes4 load4(const Quat* q)
+// Four quaternions of 32 bytes each from q (Quats, or the value side's doubles).
+[[gnu::target("avx"), gnu::always_inline]] inline QuatLanes4 load4(const void* q)
 {
+    const char* p = static_cast<const char*>(q);
     MixDouble4 r0, r1, r2, r3;  // a row each: one 32-byte load (one memcpy of all four is
-    std::memcpy(&r0, q, sizeof r0);  // done in 16-byte halves, which the loads then stall on)
-    std::memcpy(&r1, q + 1, sizeof r1);
-    std::memcpy(&r2, q + 2, sizeof r2);
-    std::memcpy(&r3, q + 3, sizeof r3);
+    std::memcpy(&r0, p, sizeof r0);  // done in 16-byte halves, which the loads then stall on)
+    std::memcpy(&r1, p + 32, sizeof r1);
+    std::memcpy(&r2, p + 64, sizeof r2);
+    std::memcpy(&r3, p + 96, sizeof r3);
     return transpose4(r0, r1, r2, r3);
 }
 
@@ -143,11 +271,11 @@ struct QuatLanes4 {
             a.z * b.w + a.w * b.z + a.x * b.y - a.y * b.x, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
 }
 
-[[gnu::target("avx")]] void premultiplyAvx(const Quat* a, Quat* b, std::size_t n)
+[[gnu::target("avx")]] void premultiplyAvx(const Quat* a, const double* b, Quat* out, std::size_t n)
 {
     std::size_t i = 0;
-    for (; i + 4 <= n; i += 4) store4(b + i, multiply4(load4(a + i), load4(b + i)));
-    for (; i < n; ++i) b[i] = multiply(a[i], b[i]);
+    for (; i + 4 <= n; i += 4) store4(out + i, multiply4(load4(a + i), load4(b + 4 * i)));
+    for (; i < n; ++i) out[i] = multiply(a[i], quatAt(b, i));
 }
 
 // mixSlerpToEnd(a, a * add) lane by lane: each lane's branch (a == b, the shortest path,
@@ -175,14 +303,14 @@ struct QuatLanes4 {
 
 // mixSlerpBatch's first pass four at a time: the dot, the branch and the sign (classify
 // above, lane by lane), the sign also as the bit to flip in b.
-[[gnu::target("avx")]] void classifyAvx(const Quat* a, const Quat* b, std::size_t n, double* c, unsigned char* kind,
+[[gnu::target("avx")]] void classifyAvx(const void* a, const double* b, std::size_t n, double* c, unsigned char* kind,
                                         std::uint64_t* flip)
 {
     const MixDouble4 zero{}, half = MixDouble4{} + 0.5, threshold = MixDouble4{} + 0.9995;
     const MixLong4 signBit = MixLong4{} + static_cast<long long>(std::uint64_t{1} << 63);
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
-        const QuatLanes4 p = load4(a + i), q = load4(b + i);
+        const QuatLanes4 p = load4(static_cast<const char*>(a) + sizeof(Quat) * i), q = load4(b + 4 * i);
         const MixLong4 equal = (p.x == q.x) & (p.y == q.y) & (p.z == q.z) & (p.w == q.w);
         const MixDouble4 dot = p.x * q.x + p.y * q.y + p.z * q.z + p.w * q.w;
         const MixLong4 negative = dot < zero;
@@ -194,32 +322,26 @@ struct QuatLanes4 {
         std::memcpy(flip + i, &bits, sizeof bits);
         for (int l = 0; l < 4; ++l) kind[i + l] = static_cast<unsigned char>(slerp[l] ? (negative[l] ? 2 : 1) : 0);
     }
-    for (; i < n; ++i) classifyOne(dot(a[i], b[i]), a[i] == b[i], c[i], kind[i]);
+    for (; i < n; ++i) {
+        const Quat p = quatFrom(a, i), q = quatAt(b, i);
+        classifyOne(dot(p, q), p == q, c[i], kind[i]);
+    }
 }
 
 // Its last pass, p s + q1 u, four at a time where all four are on the slerp branch; a group
 // of four with another branch in it (equal ends, the lerp branch, NaN) goes lane by lane.
-[[gnu::target("avx")]] void combineAvx(Quat* a, const Quat* b, double t, std::size_t n, const double* s, const double* u,
-                                       const unsigned char* kind, const std::uint64_t* flip)
+[[gnu::target("avx")]] void combineAvx(const void* a, const double* b, Quat* out, double t, std::size_t n, const double* s,
+                                       const double* u, const unsigned char* kind, const std::uint64_t* flip)
 {
-    const auto one = [&](std::size_t i) {
-        if (kind[i] == 0) {
-            a[i] = mixSlerp(a[i], b[i], t);
-            return;
-        }
-        const Quat q1 = kind[i] == 2 ? -b[i] : b[i];
-        const Quat& p = a[i];
-        a[i] = {p.x * s[i] + q1.x * u[i], p.y * s[i] + q1.y * u[i], p.z * s[i] + q1.z * u[i], p.w * s[i] + q1.w * u[i]};
-    };
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
         std::uint32_t k4;
         std::memcpy(&k4, kind + i, sizeof k4);
         if (((k4 - 0x01010101u) & ~k4 & 0x80808080u) != 0) {  // a kind 0 among the four
-            for (std::size_t l = 0; l < 4; ++l) one(i + l);
+            for (std::size_t l = 0; l < 4; ++l) combineOne(a, b, out, t, s, u, kind, i + l);
             continue;
         }
-        const QuatLanes4 p = load4(a + i), q = load4(b + i);
+        const QuatLanes4 p = load4(static_cast<const char*>(a) + sizeof(Quat) * i), q = load4(b + 4 * i);
         MixDouble4 sv, uv;
         MixLong4 f;
         std::memcpy(&sv, s + i, sizeof sv);
@@ -228,9 +350,9 @@ struct QuatLanes4 {
         // -x as the scalar form takes it: the sign bit flipped.
         const auto flipped = [&](MixDouble4 x) { return reinterpret_cast<MixDouble4>(reinterpret_cast<MixLong4>(x) ^ f); };
         const QuatLanes4 q1{flipped(q.x), flipped(q.y), flipped(q.z), flipped(q.w)};
-        store4(a + i, {p.x * sv + q1.x * uv, p.y * sv + q1.y * uv, p.z * sv + q1.z * uv, p.w * sv + q1.w * uv});
+        store4(out + i, {p.x * sv + q1.x * uv, p.y * sv + q1.y * uv, p.z * sv + q1.z * uv, p.w * sv + q1.w * uv});
     }
-    for (; i < n; ++i) one(i);
+    for (; i < n; ++i) combineOne(a, b, out, t, s, u, kind, i);
 }
 #endif
 
@@ -306,10 +428,14 @@ bool hasAvx()
 }  // namespace
 #endif
 
-void mixSlerpBatch(Quat* a, const Quat* b, double t, std::size_t n, SlerpBatch& w)
+namespace {
+
+// out[i] = mixSlerp(a_i, b_i, t), a being 32 bytes a quaternion (Quats or numbers; out
+// itself when in place: each group is read before it is written).
+void mixSlerpInto(const void* a, const double* b, Quat* out, double t, std::size_t n, SlerpBatch& w)
 {
     if (!(t > 0 && t < 1)) {  // the ends and odd factors: mixSlerp's own branches
-        for (std::size_t i = 0; i < n; ++i) a[i] = mixSlerp(a[i], b[i], t);
+        for (std::size_t i = 0; i < n; ++i) out[i] = mixSlerp(detail::quatFrom(a, i), detail::quatAt(b, i), t);
         return;
     }
     sized(w, n);
@@ -319,28 +445,32 @@ void mixSlerpBatch(Quat* a, const Quat* b, double t, std::size_t n, SlerpBatch& 
     if (hasAvx()) {
         detail::classifyAvx(a, b, n, c, kind, w.flip.data());
         detail::slerpWeightsBatch(c, t, s, u, n);
-        return detail::combineAvx(a, b, t, n, s, u, kind, w.flip.data());
+        return detail::combineAvx(a, b, out, t, n, s, u, kind, w.flip.data());
     }
 #endif
-    for (std::size_t i = 0; i < n; ++i) detail::classifyOne(dot(a[i], b[i]), a[i] == b[i], c[i], kind[i]);
-    detail::slerpWeightsBatch(c, t, s, u, n);
     for (std::size_t i = 0; i < n; ++i) {
-        if (kind[i] == 0) {
-            a[i] = mixSlerp(a[i], b[i], t);
-            continue;
-        }
-        const Quat q1 = kind[i] == 2 ? -b[i] : b[i];
-        const Quat& p = a[i];
-        a[i] = {p.x * s[i] + q1.x * u[i], p.y * s[i] + q1.y * u[i], p.z * s[i] + q1.z * u[i], p.w * s[i] + q1.w * u[i]};
+        const Quat p = detail::quatFrom(a, i), q = detail::quatAt(b, i);
+        detail::classifyOne(dot(p, q), p == q, c[i], kind[i]);
     }
+    detail::slerpWeightsBatch(c, t, s, u, n);
+    for (std::size_t i = 0; i < n; ++i) detail::combineOne(a, b, out, t, s, u, kind, i);
 }
 
-void premultiplyBatch(const Quat* a, Quat* b, std::size_t n)
+}  // namespace
+
+void mixSlerpBatch(Quat* a, const double* b, double t, std::size_t n, SlerpBatch& w) { mixSlerpInto(a, b, a, t, n, w); }
+
+void mixSlerpBatch(const double* a, const double* b, Quat* out, double t, std::size_t n, SlerpBatch& w)
+{
+    mixSlerpInto(a, b, out, t, n, w);
+}
+
+void premultiplyBatch(const Quat* a, const double* b, Quat* out, std::size_t n)
 {
 #if KINEMA_MIX_AVX
-    if (hasAvx()) return detail::premultiplyAvx(a, b, n);
+    if (hasAvx()) return detail::premultiplyAvx(a, b, out, n);
 #endif
-    for (std::size_t i = 0; i < n; ++i) b[i] = multiply(a[i], b[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = multiply(a[i], detail::quatAt(b, i));
 }
 
 void applyAdditiveBatch(Quat* a, const Quat* add, std::size_t n)
@@ -349,6 +479,47 @@ void applyAdditiveBatch(Quat* a, const Quat* add, std::size_t n)
     if (hasAvx()) return detail::applyAdditiveAvx(a, add, n);
 #endif
     for (std::size_t i = 0; i < n; ++i) a[i] = mixSlerpToEnd(a[i], multiply(a[i], add[i]));
+}
+
+namespace {
+
+template <class Normals, class Additives>
+void mixLanesOn(const Normals& normal, const Additives& additive, const LaneFrame& f, const double* rest, double* out,
+                std::size_t n)
+{
+#if KINEMA_MIX_AVX
+    if (hasAvx()) return detail::mixLanesAvx(normal, additive, f, rest, out, n);
+#endif
+    detail::mixLanesSse2(normal, additive, f, rest, out, n);
+}
+
+// The common graphs' part counts, fixed at compile time: N normal and A additive parts.
+template <std::size_t N, std::size_t A>
+bool mixLanesFixed(const LaneFrame& f, const double* rest, double* out, std::size_t n)
+{
+    if (f.normals != N || f.additives != A) return false;
+    const auto firstStarts = [](const LanePart* parts, std::size_t count) {
+        for (std::size_t k = 0; k < count; ++k)
+            if (parts[k].first != (k == 0)) return false;
+        return true;
+    };
+    if (!firstStarts(f.normal, N) || !firstStarts(f.additive, A)) return false;
+    detail::FixedParts<N> normal;
+    detail::FixedParts<A> additive;
+    for (std::size_t k = 0; k < N; ++k) normal.parts[k] = f.normal[k];
+    for (std::size_t k = 0; k < A; ++k) additive.parts[k] = f.additive[k];
+    mixLanesOn(normal, additive, f, rest, out, n);
+    return true;
+}
+
+}  // namespace
+
+void mixLanesBatch(const LaneFrame& f, const double* rest, double* out, std::size_t n)
+{
+    if (mixLanesFixed<1, 0>(f, rest, out, n) || mixLanesFixed<2, 0>(f, rest, out, n) ||
+        mixLanesFixed<1, 1>(f, rest, out, n) || mixLanesFixed<2, 1>(f, rest, out, n))
+        return;
+    mixLanesOn(detail::PartList{f.normal, f.normals}, detail::PartList{f.additive, f.additives}, f, rest, out, n);
 }
 
 void mixSlerpFromIdentityBatch(Quat* q, double t, std::size_t n, SlerpBatch& w)

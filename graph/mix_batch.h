@@ -21,17 +21,46 @@ struct SlerpBatch {
     std::vector<std::uint64_t> flip;  // the four-wide passes: b's sign bits to flip (kind 2)
 };
 
-// a[i] = mixSlerp(a[i], b[i], t) for i < n.
-void mixSlerpBatch(Quat* a, const Quat* b, double t, std::size_t n, SlerpBatch& scratch);
+// The value side b of each batch holds its quaternions as 4 doubles each (x, y, z, w,
+// as the playback runtime's sampled values hold them), so that the fused pass reads a
+// path's rotations where they were sampled; b_i is the one at b + 4 i.
+
+// a[i] = mixSlerp(a[i], b_i, t) for i < n.
+void mixSlerpBatch(Quat* a, const double* b, double t, std::size_t n, SlerpBatch& scratch);
+// out[i] = mixSlerp(a_i, b_i, t) for i < n, a held as b is (a path's rotations where they
+// were sampled, so that the first of a sum is not copied first).
+void mixSlerpBatch(const double* a, const double* b, Quat* out, double t, std::size_t n, SlerpBatch& scratch);
 // q[i] = mixSlerpFromIdentity(q[i], t) for i < n.
 void mixSlerpFromIdentityBatch(Quat* q, double t, std::size_t n, SlerpBatch& scratch);
 
 // The additive layer's quaternion steps, four at a time where the CPU has AVX, each equal
 // to its one-at-a-time form to the bit:
-// b[i] = multiply(a[i], b[i]) (a layer's delta from its reference: a = conj(reference));
-void premultiplyBatch(const Quat* a, Quat* b, std::size_t n);
+// out[i] = multiply(a[i], b_i) (a layer's delta from its reference: a = conj(reference));
+void premultiplyBatch(const Quat* a, const double* b, Quat* out, std::size_t n);
 // a[i] = mixSlerpToEnd(a[i], multiply(a[i], add[i])) (graph/mix.h's result: base * add).
 void applyAdditiveBatch(Quat* a, const Quat* add, std::size_t n);
+
+// The fused pass's translations and scales as one run of numbers: every path's values at
+// the same places (graph/evaluate_fused.cpp). Each number out[k] is what graph/mix.h's
+// accumulate, accumulateAdditive and result leave it, in their order of operations, two or
+// four numbers per register (each lane's result is the one-at-a-time form's to the bit).
+struct LanePart {
+    const double* x = nullptr;    // the path's numbers
+    const double* ref = nullptr;  // an additive path's reference, number by number
+    double factor = 0;            // a normal path's w / W, an additive one's w
+    bool first = false;           // it starts its sum
+};
+struct LaneFrame {
+    const LanePart* normal = nullptr;
+    std::size_t normals = 0;
+    const LanePart* additive = nullptr;
+    std::size_t additives = 0;
+    bool anyNormal = false;    // W != 0: the normal parts' sum stands, else the rest
+    bool fill = false;         // 0 < W < 1: mixed towards the rest by restShare = 1 - W
+    bool anyAdditive = false;  // the additive weights' sum > 0: the additive parts are added
+    double restShare = 0;
+};
+void mixLanesBatch(const LaneFrame& frame, const double* rest, double* out, std::size_t n);
 
 namespace detail {
 // s[i], u[i] = slerpWeights(c[i], t) for i < n (0 <= c[i] < 0.9995, 0 < t < 1), on the

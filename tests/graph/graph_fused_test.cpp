@@ -31,24 +31,34 @@ Quat randomQuat(std::mt19937_64& rng, double spread)
                           uniform(rng, -1, 1) + (spread < 1 ? 1.0 : 0.0)});
 }
 
-Clip trsClip(const Scene& scene, const std::string& name, double spread, std::uint64_t seed)
+// How a clip's tracks are built, which decides where the playback runtime puts their
+// values (model/playback_build.cpp): LINEAR rotations after every curve's numbers, CUBICSPLINE
+// ones among them in track order.
+enum class Rotations { Linear, Cubic, Alternating };
+enum class Order { PerNode, VectorsFirst };
+
+Clip trsClip(const Scene& scene, const std::string& name, double spread, std::uint64_t seed,
+             Rotations rotations = Rotations::Linear, Order order = Order::PerNode)
 {
     std::mt19937_64 rng(seed);
-    std::vector<Track> tracks;
+    std::vector<Track> vectors, turns;
     for (const Node& node : scene.nodes) {
         for (const TrackKind kind : {TrackKind::Translation, TrackKind::Scale}) {
             Track t = makeTrack(node.id, kind);
             for (auto& c : t.curves) c = line(0, uniform(rng, -2, 2), 2, uniform(rng, -2, 2));
-            tracks.push_back(std::move(t));
+            vectors.push_back(std::move(t));
         }
         Track r = makeTrack(node.id, TrackKind::QuatRotation);
         QuatCurve q;
-        q.interpolation = Interpolation::Linear;
+        const bool cubic = rotations == Rotations::Cubic || (rotations == Rotations::Alternating && node.id % 2 == 0);
+        q.interpolation = cubic ? Interpolation::Cubic : Interpolation::Linear;
         for (int k = 0; k < 5; ++k) q.keys.push_back({0.5 * k, randomQuat(rng, spread), {0, 0, 0, 0}, {0, 0, 0, 0}});
         r.rotation = q;
-        tracks.push_back(std::move(r));
+        if (order == Order::PerNode) vectors.push_back(std::move(r));
+        else turns.push_back(std::move(r));
     }
-    return clip(name, 2, std::move(tracks));
+    for (Track& r : turns) vectors.push_back(std::move(r));
+    return clip(name, 2, std::move(vectors));
 }
 
 Document rigDoc()
@@ -63,6 +73,11 @@ Document rigDoc()
     doc.clips.emplace_back(trsClip(scene, "wide2", 1, 2));
     doc.clips.emplace_back(trsClip(scene, "near", 0.02, 3));
     doc.clips.emplace_back(trsClip(scene, "layer", 0.3, 4));
+    // Clips whose values lie elsewhere: the fused pass gathers them (FusedLayout).
+    doc.clips.emplace_back(trsClip(scene, "cubic", 1, 5, Rotations::Cubic));
+    doc.clips.emplace_back(trsClip(scene, "cubic2", 0.3, 6, Rotations::Cubic));
+    doc.clips.emplace_back(trsClip(scene, "mixed", 1, 7, Rotations::Alternating, Order::VectorsFirst));
+    doc.clips.emplace_back(trsClip(scene, "mixed2", 0.3, 8, Rotations::Alternating, Order::VectorsFirst));
     return doc;
 }
 
@@ -82,10 +97,18 @@ bool sameBits(const Pose& a, const Pose& b, std::string& where)
     return true;
 }
 
-void expectFusedIsGeneral(const Document& doc, const BlendGraph& g, const char* what)
+// Which of the fused pass's readings a graph takes: its translations and scales mixed as
+// one run, its rotations read where they were sampled.
+struct InPlace {
+    bool vectors = true, rotations = true;
+};
+
+void expectFusedIsGeneral(const Document& doc, const BlendGraph& g, const char* what, InPlace layout = {})
 {
     const GraphEvaluator fused(doc, g), general(doc, g, GraphEvaluatorOptions{false});
     ASSERT_TRUE(fused.fused()) << what;
+    EXPECT_EQ(fused.fusedLayout().vectors, layout.vectors) << what;
+    EXPECT_EQ(fused.fusedLayout().rotations, layout.rotations) << what;
     ASSERT_FALSE(general.fused()) << what;
     GraphScratch s1, s2;
     Pose p1, p2;
@@ -125,6 +148,22 @@ TEST(GraphFused, SameBitsAsTheGeneralPass)
     {
         Build b;
         expectFusedIsGeneral(doc, b.out(b.clip("wide")), "single clip");
+    }
+    // The same graphs over clips whose values the pass gathers: a CUBICSPLINE rotation
+    // among the numbers breaks both runs; offsets that differ between paths break them
+    // too; rotations of both kinds in one clip leave the numbers a run.
+    {
+        Build b;
+        expectFusedIsGeneral(doc, b.out(b.additive(0.5, 0, b.timed(0.2, 1.3, false, b.clip("cubic"), b.clip("cubic2")), b.clip("cubic2"))),
+                             "cubic rotations", {false, false});
+        Build c;
+        expectFusedIsGeneral(doc, c.out(c.additive(0.7, 0.5, c.constant(0.3, c.clip("wide"), c.clip("cubic")), c.clip("layer"))),
+                             "linear and cubic clips", {false, false});
+        Build d;
+        expectFusedIsGeneral(doc, d.out(d.additive(0.5, 0, d.timed(0.2, 1.3, false, d.clip("mixed"), d.clip("mixed2")), d.clip("mixed2"))),
+                             "rotations of both kinds", {true, false});
+        Build e;
+        expectFusedIsGeneral(doc, e.out(e.clip("cubic")), "single cubic clip", {false, false});
     }
 }
 

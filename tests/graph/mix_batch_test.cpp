@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "graph/mix.h"
 #include "graph/mix_slerp.h"
 #include "model/rotation.h"
 
@@ -23,6 +24,14 @@ namespace {
 
 bool sameBits(const Quat& a, const Quat& b) { return std::memcmp(&a, &b, sizeof(Quat)) == 0; }
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// Quaternions as the batches' value side takes them: x, y, z, w each.
+std::vector<double> numbers(const std::vector<Quat>& q)
+{
+    std::vector<double> v;
+    for (const Quat& x : q) v.insert(v.end(), {x.x, x.y, x.z, x.w});
+    return v;
+}
 
 Quat randomUnit(std::mt19937_64& rng)
 {
@@ -101,11 +110,15 @@ TEST(MixBatch, MixSlerpBatchIsMixSlerpToTheBit)
     SlerpBatch scratch;
     for (std::size_t n : {1u, 3u, 4u, 6u, 17u, 800u, 1001u}) {
         const Pairs p = pairs(n, 100 + n, n == 1001 ? 29 : 8);
+        const std::vector<double> a4 = numbers(p.a), b = numbers(p.b);
         for (double t : kTimes) {
-            std::vector<Quat> a = p.a;
-            mixSlerpBatch(a.data(), p.b.data(), t, n, scratch);
-            for (std::size_t i = 0; i < n; ++i)
+            std::vector<Quat> a = p.a, out(n);
+            mixSlerpBatch(a.data(), b.data(), t, n, scratch);
+            mixSlerpBatch(a4.data(), b.data(), out.data(), t, n, scratch);  // from numbers, into another array
+            for (std::size_t i = 0; i < n; ++i) {
                 ASSERT_TRUE(sameBits(a[i], mixSlerp(p.a[i], p.b[i], t))) << "n " << n << " i " << i << " t " << t;
+                ASSERT_TRUE(sameBits(out[i], a[i])) << "n " << n << " i " << i << " t " << t;
+            }
         }
     }
 }
@@ -151,8 +164,8 @@ TEST(MixBatch, AdditiveStepsAreTheirOneAtATimeFormsToTheBit)
             default: add[i] = randomUnit(rng); break;
             }
         }
-        std::vector<Quat> product = add, applied = base;
-        premultiplyBatch(base.data(), product.data(), n);
+        std::vector<Quat> product(n), applied = base;
+        premultiplyBatch(base.data(), numbers(add).data(), product.data(), n);
         applyAdditiveBatch(applied.data(), add.data(), n);
         int lerps = 0;
         for (std::size_t i = 0; i < n; ++i) {
@@ -179,7 +192,7 @@ TEST(MixBatch, AdditiveStepsAreTheirOneAtATimeFormsToTheBit)
         values[i] = randomUnit(rng);
         refs[i] = conjugate(values[i]);
     }
-    premultiplyBatch(refs.data(), values.data(), 6);
+    premultiplyBatch(refs.data(), numbers(values).data(), values.data(), 6);
     for (const Quat& q : values) {
         EXPECT_NEAR(q.w, 1, 1e-15);
         EXPECT_NEAR(std::abs(q.x) + std::abs(q.y) + std::abs(q.z), 0, 1e-15);
@@ -200,7 +213,7 @@ TEST(MixBatch, MixSlerpBatchHoldsLibmsSlerpFlat)
     SlerpBatch scratch;
     for (double t : {0.1, 0.5, 0.77}) {
         std::vector<Quat> r = a;
-        mixSlerpBatch(r.data(), b.data(), t, n, scratch);
+        mixSlerpBatch(r.data(), numbers(b).data(), t, n, scratch);
         for (std::size_t i = 0; i < n; ++i) {
             const Quat e = slerpFlat(a[i], b[i], t);
             ASSERT_NEAR(r[i].x, e.x, 2e-15) << i;
@@ -209,6 +222,85 @@ TEST(MixBatch, MixSlerpBatchHoldsLibmsSlerpFlat)
             ASSERT_NEAR(r[i].w, e.w, 2e-15) << i;
         }
     }
+}
+
+// mixLanesBatch against graph/mix.h's one-number-at-a-time accumulate,
+// accumulateAdditive and result (what the general pass does per component), to the bit:
+// part counts the batch fixes at compile time and others, a first part in the middle (the
+// weights before it summing to 0), the fill (W below 1), W of 0 (the rest stands),
+// additive sums of 0 and below, and every tail of the two- and four-wide loops.
+struct LaneCase {
+    std::vector<double> normalWeights, additiveWeights;
+};
+
+TEST(MixBatch, LanesAreTheMixersOneNumberAtATime)
+{
+    const std::vector<LaneCase> cases = {
+        {{1}, {}},             {{0.7}, {}},           {{0.4, 0.6}, {}},      {{0.3f, 0.7f}, {}},
+        {{1}, {0.5}},          {{0.25, 0.75}, {1}},   {{0.5, 0.3}, {0.4}},   {{0.2, 0.3, 0.4}, {0.1, 0.6}},
+        {{}, {0.8}},           {{}, {0.5, 0.25}},     {{0.5, -0.5}, {0.3}},  {{0.5, -0.5, 0.6}, {}},
+        {{0.6}, {0.5, -0.5}},  {{1.5, -0.2}, {-0.3}}, {{0.1, 0.2, 0.3, 0.4, 0.5}, {0.2, 0.2, 0.2}},
+    };
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> u(-3, 3);
+    for (std::size_t n : {1u, 2u, 3u, 5u, 6u, 7u, 9u, 13u, 1000u}) {
+        for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+            const LaneCase& c = cases[ci];
+            std::vector<double> rest(n);
+            for (double& x : rest) x = u(rng);
+            std::vector<std::vector<double>> xs(c.normalWeights.size() + 2 * c.additiveWeights.size(), std::vector<double>(n));
+            for (auto& x : xs)
+                for (double& v : x) v = u(rng);
+            // The frame as the fused pass builds it (graph/evaluate_fused.cpp).
+            std::vector<LanePart> normal, additive;
+            double weight = 0, additiveWeight = 0;
+            for (std::size_t k = 0; k < c.normalWeights.size(); ++k) {
+                const double w = c.normalWeights[k];
+                LanePart p{xs[k].data(), nullptr, 0, weight == 0};
+                weight = p.first ? w : weight + w;
+                p.factor = w / weight;
+                normal.push_back(p);
+            }
+            for (std::size_t k = 0; k < c.additiveWeights.size(); ++k) {
+                const std::size_t at = c.normalWeights.size() + 2 * k;
+                additive.push_back({xs[at].data(), xs[at + 1].data(), c.additiveWeights[k], additiveWeight == 0});
+                additiveWeight += c.additiveWeights[k];
+            }
+            LaneFrame f;
+            f.normal = normal.data();
+            f.normals = normal.size();
+            f.additive = additive.data();
+            f.additives = additive.size();
+            f.anyNormal = weight != 0;
+            f.fill = weight > 0 && weight < 1;
+            f.anyAdditive = additiveWeight > 0;
+            f.restShare = 1 - weight;
+            std::vector<double> out(n);
+            mixLanesBatch(f, rest.data(), out.data(), n);
+            for (std::size_t i = 0; i < n; ++i) {
+                MixedScalar m;
+                for (std::size_t k = 0; k < c.normalWeights.size(); ++k) accumulate(m, xs[k][i], c.normalWeights[k]);
+                for (std::size_t k = 0; k < c.additiveWeights.size(); ++k) {
+                    const std::size_t at = c.normalWeights.size() + 2 * k;
+                    accumulateAdditive(m, xs[at][i] - xs[at + 1][i], c.additiveWeights[k]);
+                }
+                ASSERT_TRUE(sameBits(out[i], result(m, rest[i]))) << "case " << ci << " n " << n << " i " << i;
+            }
+        }
+    }
+    // By hand: 0.25 of 4 then 0.75 of 8 is 7; a layer of weight 0.5 adding 2 - 1 makes it 7.5.
+    const double a = 4, b = 8, x = 2, ref = 1, rest = 100;
+    const LanePart normal[] = {{&a, nullptr, 1, true}, {&b, nullptr, 0.75, false}};
+    const LanePart layer[] = {{&x, &ref, 0.5, true}};
+    LaneFrame f;
+    f.normal = normal;
+    f.normals = 2;
+    f.additive = layer;
+    f.additives = 1;
+    f.anyNormal = f.anyAdditive = true;
+    double out = 0;
+    mixLanesBatch(f, &rest, &out, 1);
+    EXPECT_EQ(out, 7.5);
 }
 
 }  // namespace
