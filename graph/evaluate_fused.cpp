@@ -303,22 +303,27 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     }
     if (start) std::memcpy(static_cast<void*>(qAccu), start, quatBytes);
 
-    for (const FusedStep& st : s.additive) {
-        // The deltas from the reference, conj(reference) * value.
-        premultiplyBatch(st.path->refRotationOps.data(), rotationsOf(st), st.first ? qAdd : qDelta, rots);
-        if (st.first) {
-            mixSlerpFromIdentityBatch(qAdd, st.w, rots, s.slerps);
-        } else {
-            for (std::uint32_t r = 0; r < rots; ++r) qAdd[r] = mixSlerp(qAdd[r], multiply(qAdd[r], qDelta[r]), st.w);
-        }
-    }
-
     // result for rotations, its steps one pass each: the rest-pose fill, then the additive
-    // layers' sum.
+    // layers' sum. The layers' sum is its own (qAdd), so it may come after the fill; one
+    // layer alone is summed and applied in one go.
     const double* restRotations = layout_.restRotations.data();
     if (sums.weight > 0 && sums.weight < 1) mixSlerpBatch(qAccu, restRotations, 1 - sums.weight, rots, s.slerps);
     if (sums.weight == 0) std::memcpy(static_cast<void*>(qAccu), restRotations, quatBytes);
-    if (sums.additiveWeight > 0) applyAdditiveBatch(qAccu, qAdd, rots);
+    if (s.additive.size() == 1 && sums.additiveWeight > 0) {
+        const FusedStep& st = s.additive[0];
+        applyLayerBatch(qAccu, st.path->refRotationOps.data(), rotationsOf(st), st.w, rots, qAdd, s.slerps);
+    } else {
+        for (const FusedStep& st : s.additive) {
+            // The deltas from the reference, conj(reference) * value.
+            premultiplyBatch(st.path->refRotationOps.data(), rotationsOf(st), st.first ? qAdd : qDelta, rots);
+            if (st.first) {
+                mixSlerpFromIdentityBatch(qAdd, st.w, rots, s.slerps);
+            } else {
+                for (std::uint32_t r = 0; r < rots; ++r) qAdd[r] = mixSlerp(qAdd[r], multiply(qAdd[r], qDelta[r]), st.w);
+            }
+        }
+        if (sums.additiveWeight > 0) applyAdditiveBatch(qAccu, qAdd, rots);
+    }
     for (std::uint32_t r = 0; r < rots; ++r) pose[shape.rotationNodes[r]].rotation = qAccu[r];
 }
 

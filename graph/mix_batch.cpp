@@ -278,27 +278,98 @@ struct QuatLanes4 {
     for (; i < n; ++i) out[i] = multiply(a[i], quatAt(b, i));
 }
 
-// mixSlerpToEnd(a, a * add) lane by lane: each lane's branch (a == b, the shortest path,
-// the lerp branch's normalisation) taken by selecting between the branches' results, all
-// computed.
+// mixSlerpToEnd(p, b) lane by lane: each lane's branch (p == b, the shortest path, the
+// lerp branch's normalisation) taken by selecting between the branches' results; the
+// normalisation is computed only when some lane takes it.
+[[gnu::target("avx"), gnu::always_inline]] inline QuatLanes4 toEnd4(const QuatLanes4& p, const QuatLanes4& b)
+{
+    const MixDouble4 zero{}, one = MixDouble4{} + 1.0, threshold = MixDouble4{} + 0.9995;
+    const MixLong4 equal = (p.x == b.x) & (p.y == b.y) & (p.z == b.z) & (p.w == b.w);
+    const MixDouble4 c = p.x * b.x + p.y * b.y + p.z * b.z + p.w * b.w;
+    const MixLong4 negative = c < zero;
+    const QuatLanes4 q{negative ? -b.x : b.x, negative ? -b.y : b.y, negative ? -b.z : b.z, negative ? -b.w : b.w};
+    const MixLong4 slerp = (negative ? -c : c) < threshold;
+    const MixLong4 lerp = ~(equal | slerp);
+    if (__builtin_ia32_movmskpd256(reinterpret_cast<MixDouble4>(lerp)) == 0) {
+        return {equal ? p.x : q.x, equal ? p.y : q.y, equal ? p.z : q.z, equal ? p.w : q.w};
+    }
+    const MixDouble4 f = one / __builtin_ia32_sqrtpd256(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    return {equal ? p.x : slerp ? q.x : q.x * f, equal ? p.y : slerp ? q.y : q.y * f,
+            equal ? p.z : slerp ? q.z : q.z * f, equal ? p.w : slerp ? q.w : q.w * f};
+}
+
+// mixSlerpToEnd(a, a * add), four at a time.
 [[gnu::target("avx")]] void applyAdditiveAvx(Quat* a, const Quat* add, std::size_t n)
 {
     std::size_t i = 0;
-    const MixDouble4 zero{}, one = MixDouble4{} + 1.0, threshold = MixDouble4{} + 0.9995;
     for (; i + 4 <= n; i += 4) {
         const QuatLanes4 p = load4(a + i);
-        const QuatLanes4 b = multiply4(p, load4(add + i));
-        const MixLong4 equal = (p.x == b.x) & (p.y == b.y) & (p.z == b.z) & (p.w == b.w);
-        const MixDouble4 c = p.x * b.x + p.y * b.y + p.z * b.z + p.w * b.w;
-        const MixLong4 negative = c < zero;
-        const QuatLanes4 q{negative ? -b.x : b.x, negative ? -b.y : b.y, negative ? -b.z : b.z, negative ? -b.w : b.w};
-        const MixLong4 slerp = (negative ? -c : c) < threshold;
-        const MixDouble4 f = one / __builtin_ia32_sqrtpd256(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-        const QuatLanes4 r{equal ? p.x : slerp ? q.x : q.x * f, equal ? p.y : slerp ? q.y : q.y * f,
-                           equal ? p.z : slerp ? q.z : q.z * f, equal ? p.w : slerp ? q.w : q.w * f};
-        store4(a + i, r);
+        store4(a + i, toEnd4(p, multiply4(p, load4(add + i))));
     }
     for (; i < n; ++i) a[i] = mixSlerpToEnd(a[i], multiply(a[i], add[i]));
+}
+
+// applyLayerBatch's first pass: the deltas d = ref * b_i, kept, and the branch test of
+// slerp(I, d, w) on each (dot(I, d) = d.w), four at a time, as classifyOne takes it.
+[[gnu::target("avx")]] void layerClassifyAvx(const Quat* ref, const double* b, Quat* d, std::size_t n, double* c,
+                                             unsigned char* kind, std::uint64_t* flip)
+{
+    const MixDouble4 zero{}, one = MixDouble4{} + 1.0, half = MixDouble4{} + 0.5, threshold = MixDouble4{} + 0.9995;
+    const MixLong4 signBit = MixLong4{} + static_cast<long long>(std::uint64_t{1} << 63);
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        const QuatLanes4 q = multiply4(load4(ref + i), load4(b + 4 * i));
+        store4(d + i, q);
+        const MixLong4 identity = (q.x == zero) & (q.y == zero) & (q.z == zero) & (q.w == one);
+        const MixLong4 negative = q.w < zero;
+        const MixDouble4 dw = negative ? -q.w : q.w;
+        const MixLong4 slerp = ~identity & (dw < threshold);
+        const MixDouble4 cv = slerp ? dw : half;
+        const MixLong4 bits = negative & signBit;
+        std::memcpy(c + i, &cv, sizeof cv);
+        std::memcpy(flip + i, &bits, sizeof bits);
+        for (int l = 0; l < 4; ++l) kind[i + l] = static_cast<unsigned char>(slerp[l] ? (negative[l] ? 2 : 1) : 0);
+    }
+    for (; i < n; ++i) {
+        d[i] = multiply(ref[i], quatAt(b, i));
+        classifyOne(d[i].w, d[i] == Quat{}, c[i], kind[i]);
+    }
+}
+
+// mixSlerpFromIdentity(d, t)'s last step for one delta: (q1 u, s + q1.w u) on the slerp
+// branch (q1 = d, negated for kind 2), the function itself on the others.
+Quat fromIdentityOne(const Quat& d, double t, double s, double u, unsigned char kind)
+{
+    if (kind == 0) return mixSlerpFromIdentity(d, t);
+    const Quat p = kind == 2 ? -d : d;
+    return {p.x * u, p.y * u, p.z * u, s + p.w * u};
+}
+
+// applyLayerBatch's last pass: each layer rotation from its delta and weights, applied
+// to a, four at a time where all four are on the slerp branch.
+[[gnu::target("avx")]] void layerApplyAvx(Quat* a, const Quat* d, double t, std::size_t n, const double* s,
+                                          const double* u, const unsigned char* kind, const std::uint64_t* flip)
+{
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        std::uint32_t k4;
+        std::memcpy(&k4, kind + i, sizeof k4);
+        if (((k4 - 0x01010101u) & ~k4 & 0x80808080u) != 0) {  // a kind 0 among the four
+            for (std::size_t l = i; l < i + 4; ++l) a[l] = mixSlerpToEnd(a[l], multiply(a[l], fromIdentityOne(d[l], t, s[l], u[l], kind[l])));
+            continue;
+        }
+        const QuatLanes4 q = load4(d + i);
+        MixDouble4 sv, uv;
+        MixLong4 f;
+        std::memcpy(&sv, s + i, sizeof sv);
+        std::memcpy(&uv, u + i, sizeof uv);
+        std::memcpy(&f, flip + i, sizeof f);
+        const auto flipped = [&](MixDouble4 x) { return reinterpret_cast<MixDouble4>(reinterpret_cast<MixLong4>(x) ^ f); };
+        const QuatLanes4 add{flipped(q.x) * uv, flipped(q.y) * uv, flipped(q.z) * uv, sv + flipped(q.w) * uv};
+        const QuatLanes4 p = load4(a + i);
+        store4(a + i, toEnd4(p, multiply4(p, add)));
+    }
+    for (; i < n; ++i) a[i] = mixSlerpToEnd(a[i], multiply(a[i], fromIdentityOne(d[i], t, s[i], u[i], kind[i])));
 }
 
 // mixSlerpBatch's first pass four at a time: the dot, the branch and the sign (classify
@@ -471,6 +542,21 @@ void premultiplyBatch(const Quat* a, const double* b, Quat* out, std::size_t n)
     if (hasAvx()) return detail::premultiplyAvx(a, b, out, n);
 #endif
     for (std::size_t i = 0; i < n; ++i) out[i] = multiply(a[i], detail::quatAt(b, i));
+}
+
+void applyLayerBatch(Quat* a, const Quat* ref, const double* b, double w, std::size_t n, Quat* delta, SlerpBatch& s)
+{
+#if KINEMA_MIX_AVX
+    if (hasAvx() && w > 0 && w < 1) {
+        sized(s, n);
+        detail::layerClassifyAvx(ref, b, delta, n, s.c.data(), s.kind.data(), s.flip.data());
+        detail::slerpWeightsBatch(s.c.data(), w, s.s.data(), s.u.data(), n);
+        return detail::layerApplyAvx(a, delta, w, n, s.s.data(), s.u.data(), s.kind.data(), s.flip.data());
+    }
+#endif
+    premultiplyBatch(ref, b, delta, n);
+    mixSlerpFromIdentityBatch(delta, w, n, s);
+    applyAdditiveBatch(a, delta, n);
 }
 
 void applyAdditiveBatch(Quat* a, const Quat* add, std::size_t n)

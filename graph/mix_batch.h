@@ -39,6 +39,9 @@ void mixSlerpFromIdentityBatch(Quat* q, double t, std::size_t n, SlerpBatch& scr
 void premultiplyBatch(const Quat* a, const double* b, Quat* out, std::size_t n);
 // a[i] = mixSlerpToEnd(a[i], multiply(a[i], add[i])) (graph/mix.h's result: base * add).
 void applyAdditiveBatch(Quat* a, const Quat* add, std::size_t n);
+// A frame's one additive layer, the three steps above in two passes (delta: n of scratch):
+// a[i] = mixSlerpToEnd(a[i], a[i] * mixSlerpFromIdentity(multiply(ref[i], b_i), w)).
+void applyLayerBatch(Quat* a, const Quat* ref, const double* b, double w, std::size_t n, Quat* delta, SlerpBatch& scratch);
 
 // The fused pass's translations and scales as one run of numbers: every path's values at
 // the same places (graph/evaluate_fused.cpp). Each number out[k] is what graph/mix.h's

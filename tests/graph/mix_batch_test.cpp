@@ -199,6 +199,44 @@ TEST(MixBatch, AdditiveStepsAreTheirOneAtATimeFormsToTheBit)
     }
 }
 
+// One additive layer's rotations in two passes (applyLayerBatch) against its three steps
+// one at a time: deltas of exactly the identity, deltas on the lerp branch of either sign
+// (the from-identity slerp's, and products on the final step's), NaN and zero values,
+// every tail of the four-wide loops, and layer weights at and outside (0, 1); 1e-9 puts
+// the final products on the lerp branch (the layer rotation all but the identity).
+TEST(MixBatch, OneLayerIsItsThreeStepsToTheBit)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    SlerpBatch scratch;
+    for (std::size_t n : {1u, 3u, 4u, 5u, 8u, 13u, 600u}) {
+        std::mt19937_64 rng(400 + n);
+        std::vector<Quat> base(n), ref(n), value(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            base[i] = randomUnit(rng);
+            ref[i] = conjugate(randomUnit(rng));
+            switch (i % 29) {  // specials, then whole groups of four on the slerp branch
+            case 1: value[i] = conjugate(ref[i]); break;  // a delta of the identity (to rounding)
+            case 2: value[i] = multiply(conjugate(ref[i]), nearIdentity(rng, 1e-3)); break;
+            case 3: value[i] = multiply(conjugate(ref[i]), -nearIdentity(rng, 1e-3)); break;
+            case 4: value[i] = randomUnit(rng); value[i].x = nan; break;
+            case 5: value[i] = Quat{0, 0, 0, 0}; break;
+            case 6: ref[i] = Quat{}; value[i] = Quat{}; break;  // exactly the identity
+            default: value[i] = randomUnit(rng); break;
+            }
+        }
+        if (n >= 8) base[7] = multiply(base[7], Quat{});  // a base the layer leaves alone
+        const std::vector<double> b = numbers(value);
+        for (double w : {0.5, 0.3, 1e-9, 1.0, 0.0, 1.5}) {
+            std::vector<Quat> a = base, delta(n);
+            applyLayerBatch(a.data(), ref.data(), b.data(), w, n, delta.data(), scratch);
+            for (std::size_t i = 0; i < n; ++i) {
+                const Quat add = mixSlerpFromIdentity(multiply(ref[i], value[i]), w);
+                ASSERT_TRUE(sameBits(a[i], mixSlerpToEnd(base[i], multiply(base[i], add)))) << "n " << n << " i " << i << " w " << w;
+            }
+        }
+    }
+}
+
 TEST(MixBatch, MixSlerpBatchHoldsLibmsSlerpFlat)
 {
     // Independent of mixSlerp: three.js's slerpFlat with libm's acos and sines
