@@ -17,6 +17,7 @@
 // and t; tests/conformance/slerp_test.cpp compares with three.js at 1e-12). t outside
 // (0, 1), which the mixer never asks, goes to slerpFlat itself.
 #include <cmath>
+#include <cstddef>
 
 #include "model/quat.h"
 #include "model/rotation.h"
@@ -44,11 +45,11 @@ inline constexpr MixDouble2 k2(double c) { return MixDouble2{c, c}; }
 // Each function below works on two independent values side by side (two nodes' slerps,
 // or one slerp in both lanes), so a pair costs the instructions of one.
 
-// The polynomials' coefficients, both lanes alike, highest power first (defined and
+// The polynomials' coefficients, both lanes alike, lowest power first (defined and
 // derived in graph/mix_slerp.cpp). Out of line on purpose: GCC builds an inline uniform
 // vector constant from a scalar load and a broadcast, two instructions per use; these
 // are read as one 16-byte operand.
-extern const MixDouble2 kAtanEven[6], kAtanOdd[5], kSinSeries[9], kCosSeries[9];
+extern const MixDouble2 kAtanEven[6], kAtanOdd[5], kSinSeries[7], kCosSeries[8];
 
 // A constant in every lane of V: for two lanes the 16-byte constant itself, for wider
 // vectors (graph/mix_batch.cpp) its value broadcast.
@@ -60,30 +61,47 @@ template <class V>
 }
 
 // The kernels below are written once for any vector of doubles V (two lanes here, four
-// in graph/mix_batch.cpp's AVX loop), with the same operations in the same order in each
-// lane, so every width gives the same bits. Always inlined: a wider V is only ever used
-// inside a function compiled for it.
+// and eight in graph/mix_batch.cpp's AVX and AVX-512 loops), with the same operations in
+// the same order in each lane, so every width gives the same bits. Always inlined: a
+// wider V is only ever used inside a function compiled for it.
+//
+// The polynomials are evaluated in Estrin's form (pairs a_k + a_k+1 x, then pairs of
+// those with x^2, then with x^4) rather than Horner's: the same number of operations
+// within one or two, but chains of dependent operations a third as long. The batched
+// slerps were bound by those chains, which the processor can overlap only so far
+// (docs/PERFORMANCE.md, "Blend mixing, sixth pass").
+
+// a[K] + a[K+1] x, or a[K] alone when it is the last.
+template <std::size_t K, std::size_t N, class V>
+[[gnu::always_inline]] inline V estrinPair(const MixDouble2 (&a)[N], V x)
+{
+    if constexpr (K + 1 < N) return lanes<V>(a[K]) + lanes<V>(a[K + 1]) * x;
+    else return lanes<V>(a[K]);
+}
+
+// a[0] + a[1] x + ... + a[N-1] x^(N-1), N = 5 .. 8, in Estrin's form from x, x^2 and x^4.
+template <std::size_t N, class V>
+[[gnu::always_inline]] inline V estrin(const MixDouble2 (&a)[N], V x, V x2, V x4)
+{
+    static_assert(N >= 5 && N <= 8);
+    const V low = estrinPair<0>(a, x) + estrinPair<2>(a, x) * x2;
+    if constexpr (N > 6) return low + (estrinPair<4>(a, x) + estrinPair<6>(a, x) * x2) * x4;
+    else return low + estrinPair<4>(a, x) * x4;
+}
 
 // atan(v) for 0 <= v <= tan(pi/8) as v + v^3 R(v^2), R(z) = E(z^2) + z O(z^2): the even
-// and odd powers are two independent chains.
+// and odd powers are two independent polynomials in w = z^2.
 template <class V>
 [[gnu::always_inline]] inline V atanSmall(V v)
 {
-    const V z = v * v, w = z * z;
-    V e = w * lanes<V>(kAtanEven[0]) + lanes<V>(kAtanEven[1]);
-    V o = w * lanes<V>(kAtanOdd[0]) + lanes<V>(kAtanOdd[1]);
-    e = e * w + lanes<V>(kAtanEven[2]);
-    o = o * w + lanes<V>(kAtanOdd[2]);
-    e = e * w + lanes<V>(kAtanEven[3]);
-    o = o * w + lanes<V>(kAtanOdd[3]);
-    e = e * w + lanes<V>(kAtanEven[4]);
-    o = o * w + lanes<V>(kAtanOdd[4]);
-    e = e * w + lanes<V>(kAtanEven[5]);
+    const V z = v * v, w = z * z, w2 = w * w, w4 = w2 * w2;
+    const V e = estrin(kAtanEven, w, w2, w4);
+    const V o = estrin(kAtanOdd, w, w2, w4);
     return v + v * z * (e + z * o);
 }
 
-// sin y and cos y for |y| <= pi/4 by their Taylor series to y^17 and y^16, as two chains
-// over y^2.
+// sin y and cos y for |y| <= pi/4: y S(y^2) and C(y^2), S and C polynomials of degree 6
+// and 7.
 template <class V>
 struct SinCosOf {
     V sin, cos;
@@ -91,14 +109,8 @@ struct SinCosOf {
 template <class V>
 [[gnu::always_inline]] inline SinCosOf<V> sinCosQuarter(V y)
 {
-    const V z = y * y;
-    V sn = z * lanes<V>(kSinSeries[0]) + lanes<V>(kSinSeries[1]);
-    V cs = z * lanes<V>(kCosSeries[0]) + lanes<V>(kCosSeries[1]);
-    for (int k = 2; k < 9; ++k) {  // unrolled by the compiler
-        sn = sn * z + lanes<V>(kSinSeries[k]);
-        cs = cs * z + lanes<V>(kCosSeries[k]);
-    }
-    return {sn * y, cs};
+    const V z = y * y, z2 = z * z, z4 = z2 * z2;
+    return {estrin(kSinSeries, z, z2, z4) * y, estrin(kCosSeries, z, z2, z4)};
 }
 
 // slerpFlat's weights sin((1-t) theta) / sin(theta) and sin(t theta) / sin(theta) for
