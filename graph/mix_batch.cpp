@@ -131,8 +131,9 @@ template <class V, class Normals, class Additives>
     std::array<double, 4> keep{};  // fixed parts: each normal one's 1 - factor
     if constexpr (Normals::fixed)
         for (std::size_t k = 0; k < normal.size(); ++k) keep[k] = 1 - normal[k].factor;
+    const bool restRead = fill || !anyNormal;  // else the rest is not used: not read either
     for (; i + lanes <= n; i += lanes) {
-        const V v = loadLanes<V>(rest + i);
+        const V v = restRead ? loadLanes<V>(rest + i) : V{};
         V r = v;
         if (anyNormal) {
             for (std::size_t k = 0; k < normal.size(); ++k) {
@@ -222,6 +223,17 @@ typedef double MixDouble8 __attribute__((vector_size(64)));
         std::memcpy(u + i, &k.t, sizeof k.t);
     }
     if (i < n) slerpWeightsBatchAvx(c + i, t, s + i, u + i, n - i);
+}
+
+// mixLanesBatch eight numbers a register.
+template <class Normals, class Additives>
+[[gnu::target("avx512f")]] void mixLanesAvx512(const Normals normal, const Additives additive, const LaneFrame& f,
+                                               const double* rest, double* __restrict out, std::size_t n)
+{
+    std::size_t i = mixLanesRun<MixDouble8>(normal, additive, f, rest, out, 0, n);
+    i = mixLanesRun<MixDouble4>(normal, additive, f, rest, out, i, n);
+    i = mixLanesRun<MixDouble2>(normal, additive, f, rest, out, i, n);
+    mixLanesRun<double>(normal, additive, f, rest, out, i, n);
 }
 
 // Four quaternions (x, y, z, w each) as four registers of one component each: a 4 x 4
@@ -574,6 +586,7 @@ void mixLanesOn(const Normals& normal, const Additives& additive, const LaneFram
                 std::size_t n)
 {
 #if KINEMA_MIX_AVX
+    if (detail::slerpWeightsBatchLanes() >= 8) return detail::mixLanesAvx512(normal, additive, f, rest, out, n);
     if (hasAvx()) return detail::mixLanesAvx(normal, additive, f, rest, out, n);
 #endif
     detail::mixLanesSse2(normal, additive, f, rest, out, n);
