@@ -309,9 +309,14 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     const double* restRotations = layout_.restRotations.data();
     if (sums.weight > 0 && sums.weight < 1) mixSlerpBatch(qAccu, restRotations, 1 - sums.weight, rots, s.slerps);
     if (sums.weight == 0) std::memcpy(static_cast<void*>(qAccu), restRotations, quatBytes);
-    if (s.additive.size() == 1 && sums.additiveWeight > 0) {
+    if (s.additive.size() == 1 && sums.additiveWeight > 0) {  // into the pose
         const FusedStep& st = s.additive[0];
-        applyLayerBatch(qAccu, st.path->refRotationOps.data(), rotationsOf(st), st.w, rots, qAdd, s.slerps);
+        QuatTargets to;
+        to.base = reinterpret_cast<unsigned char*>(&pose[0].rotation);
+        to.index = shape.rotationNodes.data();
+        to.stride = sizeof(NodePose);
+        applyLayerBatch(qAccu, st.path->refRotationOps.data(), rotationsOf(st), st.w, rots, qAdd, s.slerps, to);
+        return;
     } else {
         for (const FusedStep& st : s.additive) {
             // The deltas from the reference, conj(reference) * value.

@@ -255,6 +255,21 @@ struct QuatLanes4 {
             __builtin_shuffle(t0, t2, MixLong4{2, 3, 6, 7}), __builtin_shuffle(t1, t3, MixLong4{2, 3, 6, 7})};
 }
 
+// The four lanes' kinds (0, or 1 on the slerp branch, 2 with b negated) as four bytes, from
+// the lanes' sign masks: one byte of 1 per set bit of the slerp mask, plus one per lane
+// also negative.
+constexpr std::uint32_t spreadBits(unsigned m)
+{
+    return (m & 1u) | (m & 2u) << 7 | (m & 4u) << 14 | (m & 8u) << 21;
+}
+[[gnu::target("avx"), gnu::always_inline]] inline void storeKinds4(unsigned char* kind, MixLong4 slerp, MixLong4 negative)
+{
+    const auto m = static_cast<unsigned>(__builtin_ia32_movmskpd256(reinterpret_cast<MixDouble4>(slerp)));
+    const auto g = static_cast<unsigned>(__builtin_ia32_movmskpd256(reinterpret_cast<MixDouble4>(negative)));
+    const std::uint32_t k4 = spreadBits(m) + spreadBits(m & g);
+    std::memcpy(kind, &k4, sizeof k4);
+}
+
 // Four quaternions of 32 bytes each from q (Quats, or the value side's doubles).
 [[gnu::target("avx"), gnu::always_inline]] inline QuatLanes4 load4(const void* q)
 {
@@ -340,7 +355,7 @@ struct QuatLanes4 {
         const MixLong4 bits = negative & signBit;
         std::memcpy(c + i, &cv, sizeof cv);
         std::memcpy(flip + i, &bits, sizeof bits);
-        for (int l = 0; l < 4; ++l) kind[i + l] = static_cast<unsigned char>(slerp[l] ? (negative[l] ? 2 : 1) : 0);
+        storeKinds4(kind + i, slerp, negative);
     }
     for (; i < n; ++i) {
         d[i] = multiply(ref[i], quatAt(b, i));
@@ -359,15 +374,19 @@ Quat fromIdentityOne(const Quat& d, double t, double s, double u, unsigned char 
 
 // applyLayerBatch's last pass: each layer rotation from its delta and weights, applied
 // to a, four at a time where all four are on the slerp branch.
-[[gnu::target("avx")]] void layerApplyAvx(Quat* a, const Quat* d, double t, std::size_t n, const double* s,
-                                          const double* u, const unsigned char* kind, const std::uint64_t* flip)
+[[gnu::target("avx")]] void layerApplyAvx(const Quat* a, const Quat* d, double t, std::size_t n, const double* s,
+                                          const double* u, const unsigned char* kind, const std::uint64_t* flip,
+                                          const QuatTargets& to)
 {
+    const auto one = [&](std::size_t l) {
+        return mixSlerpToEnd(a[l], multiply(a[l], fromIdentityOne(d[l], t, s[l], u[l], kind[l])));
+    };
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
         std::uint32_t k4;
         std::memcpy(&k4, kind + i, sizeof k4);
         if (((k4 - 0x01010101u) & ~k4 & 0x80808080u) != 0) {  // a kind 0 among the four
-            for (std::size_t l = i; l < i + 4; ++l) a[l] = mixSlerpToEnd(a[l], multiply(a[l], fromIdentityOne(d[l], t, s[l], u[l], kind[l])));
+            for (std::size_t l = i; l < i + 4; ++l) to.put(l, one(l));
             continue;
         }
         const QuatLanes4 q = load4(d + i);
@@ -379,9 +398,11 @@ Quat fromIdentityOne(const Quat& d, double t, double s, double u, unsigned char 
         const auto flipped = [&](MixDouble4 x) { return reinterpret_cast<MixDouble4>(reinterpret_cast<MixLong4>(x) ^ f); };
         const QuatLanes4 add{flipped(q.x) * uv, flipped(q.y) * uv, flipped(q.z) * uv, sv + flipped(q.w) * uv};
         const QuatLanes4 p = load4(a + i);
-        store4(a + i, toEnd4(p, multiply4(p, add)));
+        const QuatLanes4 r = toEnd4(p, multiply4(p, add));
+        const QuatLanes4 rows = transpose4(r.x, r.y, r.z, r.w);
+        to.put4(i, rows.x, rows.y, rows.z, rows.w);
     }
-    for (; i < n; ++i) a[i] = mixSlerpToEnd(a[i], multiply(a[i], fromIdentityOne(d[i], t, s[i], u[i], kind[i])));
+    for (; i < n; ++i) to.put(i, one(i));
 }
 
 // mixSlerpBatch's first pass four at a time: the dot, the branch and the sign (classify
@@ -403,7 +424,7 @@ Quat fromIdentityOne(const Quat& d, double t, double s, double u, unsigned char 
         const MixLong4 bits = negative & signBit;
         std::memcpy(c + i, &cv, sizeof cv);
         std::memcpy(flip + i, &bits, sizeof bits);
-        for (int l = 0; l < 4; ++l) kind[i + l] = static_cast<unsigned char>(slerp[l] ? (negative[l] ? 2 : 1) : 0);
+        storeKinds4(kind + i, slerp, negative);
     }
     for (; i < n; ++i) {
         const Quat p = quatFrom(a, i), q = quatAt(b, i);
@@ -556,19 +577,20 @@ void premultiplyBatch(const Quat* a, const double* b, Quat* out, std::size_t n)
     for (std::size_t i = 0; i < n; ++i) out[i] = multiply(a[i], detail::quatAt(b, i));
 }
 
-void applyLayerBatch(Quat* a, const Quat* ref, const double* b, double w, std::size_t n, Quat* delta, SlerpBatch& s)
+void applyLayerBatch(const Quat* a, const Quat* ref, const double* b, double w, std::size_t n, Quat* delta,
+                     SlerpBatch& s, const QuatTargets& to)
 {
 #if KINEMA_MIX_AVX
     if (hasAvx() && w > 0 && w < 1) {
         sized(s, n);
         detail::layerClassifyAvx(ref, b, delta, n, s.c.data(), s.kind.data(), s.flip.data());
         detail::slerpWeightsBatch(s.c.data(), w, s.s.data(), s.u.data(), n);
-        return detail::layerApplyAvx(a, delta, w, n, s.s.data(), s.u.data(), s.kind.data(), s.flip.data());
+        return detail::layerApplyAvx(a, delta, w, n, s.s.data(), s.u.data(), s.kind.data(), s.flip.data(), to);
     }
 #endif
     premultiplyBatch(ref, b, delta, n);
     mixSlerpFromIdentityBatch(delta, w, n, s);
-    applyAdditiveBatch(a, delta, n);
+    for (std::size_t i = 0; i < n; ++i) to.put(i, mixSlerpToEnd(a[i], multiply(a[i], delta[i])));
 }
 
 void applyAdditiveBatch(Quat* a, const Quat* add, std::size_t n)

@@ -8,6 +8,7 @@
 // weights, then the combinations. docs/PERFORMANCE.md, "Blend mixing, fourth pass".
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "model/quat.h"
@@ -39,9 +40,29 @@ void mixSlerpFromIdentityBatch(Quat* q, double t, std::size_t n, SlerpBatch& scr
 void premultiplyBatch(const Quat* a, const double* b, Quat* out, std::size_t n);
 // a[i] = mixSlerpToEnd(a[i], multiply(a[i], add[i])) (graph/mix.h's result: base * add).
 void applyAdditiveBatch(Quat* a, const Quat* add, std::size_t n);
-// A frame's one additive layer, the three steps above in two passes (delta: n of scratch):
-// a[i] = mixSlerpToEnd(a[i], a[i] * mixSlerpFromIdentity(multiply(ref[i], b_i), w)).
-void applyLayerBatch(Quat* a, const Quat* ref, const double* b, double w, std::size_t n, Quat* delta, SlerpBatch& scratch);
+// Where a batch writes its quaternion i: at base + index[i] * stride bytes (the rotation of
+// pose node index[i], say), or at base + i * sizeof(Quat) without an index.
+struct QuatTargets {
+    unsigned char* base = nullptr;
+    const std::uint32_t* index = nullptr;
+    std::size_t stride = sizeof(Quat);
+    unsigned char* at(std::size_t i) const { return base + (index ? std::size_t{index[i]} : i) * stride; }
+    [[gnu::always_inline]] void put(std::size_t i, const Quat& q) const { std::memcpy(at(i), &q, sizeof q); }
+    // Four quaternions i .. i + 3, one 32-byte row each.
+    template <class Row>
+    [[gnu::always_inline]] void put4(std::size_t i, const Row& r0, const Row& r1, const Row& r2, const Row& r3) const
+    {
+        std::memcpy(at(i), &r0, sizeof r0);
+        std::memcpy(at(i + 1), &r1, sizeof r1);
+        std::memcpy(at(i + 2), &r2, sizeof r2);
+        std::memcpy(at(i + 3), &r3, sizeof r3);
+    }
+};
+
+// A frame's one additive layer, the three steps above in two passes (delta: n of scratch),
+// written where `to` says: mixSlerpToEnd(a[i], a[i] * mixSlerpFromIdentity(multiply(ref[i], b_i), w)).
+void applyLayerBatch(const Quat* a, const Quat* ref, const double* b, double w, std::size_t n, Quat* delta,
+                     SlerpBatch& scratch, const QuatTargets& to);
 
 // The fused pass's translations and scales as one run of numbers: every path's values at
 // the same places (graph/evaluate_fused.cpp). Each number out[k] is what graph/mix.h's

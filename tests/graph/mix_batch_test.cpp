@@ -226,12 +226,32 @@ TEST(MixBatch, OneLayerIsItsThreeStepsToTheBit)
         }
         if (n >= 8) base[7] = multiply(base[7], Quat{});  // a base the layer leaves alone
         const std::vector<double> b = numbers(value);
+        // Written in order into an array, and scattered (reversed) into the rotations of
+        // records, as the fused pass writes a pose's nodes.
+        struct Record {
+            double before;
+            Quat rotation;
+            double after;
+        };
+        std::vector<std::uint32_t> reversed(n);
+        for (std::size_t i = 0; i < n; ++i) reversed[i] = static_cast<std::uint32_t>(n - 1 - i);
         for (double w : {0.5, 0.3, 1e-9, 1.0, 0.0, 1.5}) {
-            std::vector<Quat> a = base, delta(n);
-            applyLayerBatch(a.data(), ref.data(), b.data(), w, n, delta.data(), scratch);
+            std::vector<Quat> out(n), delta(n);
+            std::vector<Record> records(n, Record{7, Quat{}, 9});
+            QuatTargets inOrder;
+            inOrder.base = reinterpret_cast<unsigned char*>(out.data());
+            applyLayerBatch(base.data(), ref.data(), b.data(), w, n, delta.data(), scratch, inOrder);
+            QuatTargets scattered;
+            scattered.base = reinterpret_cast<unsigned char*>(&records[0].rotation);
+            scattered.index = reversed.data();
+            scattered.stride = sizeof(Record);
+            applyLayerBatch(base.data(), ref.data(), b.data(), w, n, delta.data(), scratch, scattered);
             for (std::size_t i = 0; i < n; ++i) {
                 const Quat add = mixSlerpFromIdentity(multiply(ref[i], value[i]), w);
-                ASSERT_TRUE(sameBits(a[i], mixSlerpToEnd(base[i], multiply(base[i], add)))) << "n " << n << " i " << i << " w " << w;
+                const Quat expected = mixSlerpToEnd(base[i], multiply(base[i], add));
+                ASSERT_TRUE(sameBits(out[i], expected)) << "n " << n << " i " << i << " w " << w;
+                const Record& r = records[n - 1 - i];
+                ASSERT_TRUE(sameBits(r.rotation, expected) && r.before == 7 && r.after == 9) << "n " << n << " i " << i << " w " << w;
             }
         }
     }
