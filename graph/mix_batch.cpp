@@ -270,6 +270,43 @@ constexpr std::uint32_t spreadBits(unsigned m)
     std::memcpy(kind, &k4, sizeof k4);
 }
 
+// Whether one of the four kinds at `kind` is 0 (a lane the scalar form takes).
+inline bool anyKindZero4(const unsigned char* kind)
+{
+    std::uint32_t k4;
+    std::memcpy(&k4, kind, sizeof k4);
+    return ((k4 - 0x01010101u) & ~k4 & 0x80808080u) != 0;
+}
+
+// q with each lane negated where its kind is 2: -x as the scalar form takes it, the sign
+// bit flipped (the bits classify4 stored).
+[[gnu::target("avx"), gnu::always_inline]] inline QuatLanes4 flipped4(const QuatLanes4& q, const std::uint64_t* flip)
+{
+    MixLong4 f;
+    std::memcpy(&f, flip, sizeof f);
+    return {reinterpret_cast<MixDouble4>(reinterpret_cast<MixLong4>(q.x) ^ f),
+            reinterpret_cast<MixDouble4>(reinterpret_cast<MixLong4>(q.y) ^ f),
+            reinterpret_cast<MixDouble4>(reinterpret_cast<MixLong4>(q.z) ^ f),
+            reinterpret_cast<MixDouble4>(reinterpret_cast<MixLong4>(q.w) ^ f)};
+}
+
+// classifyOne for four lanes at once, from their dots and whether their ends are equal;
+// the sign also as the bit to flip in b.
+[[gnu::target("avx"), gnu::always_inline]] inline void classify4(MixDouble4 dot, MixLong4 equal, double* c,
+                                                                  unsigned char* kind, std::uint64_t* flip)
+{
+    const MixDouble4 zero{}, half = MixDouble4{} + 0.5, threshold = MixDouble4{} + 0.9995;
+    const MixLong4 signBit = MixLong4{} + static_cast<long long>(std::uint64_t{1} << 63);
+    const MixLong4 negative = dot < zero;
+    const MixDouble4 d = negative ? -dot : dot;
+    const MixLong4 slerp = ~equal & (d < threshold);
+    const MixDouble4 cv = slerp ? d : half;
+    const MixLong4 bits = negative & signBit;
+    std::memcpy(c, &cv, sizeof cv);
+    std::memcpy(flip, &bits, sizeof bits);
+    storeKinds4(kind, slerp, negative);
+}
+
 // Four quaternions of 32 bytes each from q (Quats, or the value side's doubles).
 [[gnu::target("avx"), gnu::always_inline]] inline QuatLanes4 load4(const void* q)
 {
@@ -341,21 +378,13 @@ constexpr std::uint32_t spreadBits(unsigned m)
 [[gnu::target("avx")]] void layerClassifyAvx(const Quat* ref, const double* b, Quat* d, std::size_t n, double* c,
                                              unsigned char* kind, std::uint64_t* flip)
 {
-    const MixDouble4 zero{}, one = MixDouble4{} + 1.0, half = MixDouble4{} + 0.5, threshold = MixDouble4{} + 0.9995;
-    const MixLong4 signBit = MixLong4{} + static_cast<long long>(std::uint64_t{1} << 63);
+    const MixDouble4 zero{}, one = MixDouble4{} + 1.0;
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
         const QuatLanes4 q = multiply4(load4(ref + i), load4(b + 4 * i));
         store4(d + i, q);
         const MixLong4 identity = (q.x == zero) & (q.y == zero) & (q.z == zero) & (q.w == one);
-        const MixLong4 negative = q.w < zero;
-        const MixDouble4 dw = negative ? -q.w : q.w;
-        const MixLong4 slerp = ~identity & (dw < threshold);
-        const MixDouble4 cv = slerp ? dw : half;
-        const MixLong4 bits = negative & signBit;
-        std::memcpy(c + i, &cv, sizeof cv);
-        std::memcpy(flip + i, &bits, sizeof bits);
-        storeKinds4(kind + i, slerp, negative);
+        classify4(q.w, identity, c + i, kind + i, flip + i);
     }
     for (; i < n; ++i) {
         d[i] = multiply(ref[i], quatAt(b, i));
@@ -383,20 +412,13 @@ Quat fromIdentityOne(const Quat& d, double t, double s, double u, unsigned char 
     };
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
-        std::uint32_t k4;
-        std::memcpy(&k4, kind + i, sizeof k4);
-        if (((k4 - 0x01010101u) & ~k4 & 0x80808080u) != 0) {  // a kind 0 among the four
+        if (anyKindZero4(kind + i)) {
             for (std::size_t l = i; l < i + 4; ++l) to.put(l, one(l));
             continue;
         }
-        const QuatLanes4 q = load4(d + i);
-        MixDouble4 sv, uv;
-        MixLong4 f;
-        std::memcpy(&sv, s + i, sizeof sv);
-        std::memcpy(&uv, u + i, sizeof uv);
-        std::memcpy(&f, flip + i, sizeof f);
-        const auto flipped = [&](MixDouble4 x) { return reinterpret_cast<MixDouble4>(reinterpret_cast<MixLong4>(x) ^ f); };
-        const QuatLanes4 add{flipped(q.x) * uv, flipped(q.y) * uv, flipped(q.z) * uv, sv + flipped(q.w) * uv};
+        const QuatLanes4 q = flipped4(load4(d + i), flip + i);
+        const MixDouble4 sv = loadLanes<MixDouble4>(s + i), uv = loadLanes<MixDouble4>(u + i);
+        const QuatLanes4 add{q.x * uv, q.y * uv, q.z * uv, sv + q.w * uv};
         const QuatLanes4 p = load4(a + i);
         const QuatLanes4 r = toEnd4(p, multiply4(p, add));
         const QuatLanes4 rows = transpose4(r.x, r.y, r.z, r.w);
@@ -410,21 +432,11 @@ Quat fromIdentityOne(const Quat& d, double t, double s, double u, unsigned char 
 [[gnu::target("avx")]] void classifyAvx(const void* a, const double* b, std::size_t n, double* c, unsigned char* kind,
                                         std::uint64_t* flip)
 {
-    const MixDouble4 zero{}, half = MixDouble4{} + 0.5, threshold = MixDouble4{} + 0.9995;
-    const MixLong4 signBit = MixLong4{} + static_cast<long long>(std::uint64_t{1} << 63);
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
         const QuatLanes4 p = load4(static_cast<const char*>(a) + sizeof(Quat) * i), q = load4(b + 4 * i);
         const MixLong4 equal = (p.x == q.x) & (p.y == q.y) & (p.z == q.z) & (p.w == q.w);
-        const MixDouble4 dot = p.x * q.x + p.y * q.y + p.z * q.z + p.w * q.w;
-        const MixLong4 negative = dot < zero;
-        const MixDouble4 d = negative ? -dot : dot;
-        const MixLong4 slerp = ~equal & (d < threshold);
-        const MixDouble4 cv = slerp ? d : half;
-        const MixLong4 bits = negative & signBit;
-        std::memcpy(c + i, &cv, sizeof cv);
-        std::memcpy(flip + i, &bits, sizeof bits);
-        storeKinds4(kind + i, slerp, negative);
+        classify4(p.x * q.x + p.y * q.y + p.z * q.z + p.w * q.w, equal, c + i, kind + i, flip + i);
     }
     for (; i < n; ++i) {
         const Quat p = quatFrom(a, i), q = quatAt(b, i);
@@ -439,21 +451,12 @@ Quat fromIdentityOne(const Quat& d, double t, double s, double u, unsigned char 
 {
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
-        std::uint32_t k4;
-        std::memcpy(&k4, kind + i, sizeof k4);
-        if (((k4 - 0x01010101u) & ~k4 & 0x80808080u) != 0) {  // a kind 0 among the four
+        if (anyKindZero4(kind + i)) {
             for (std::size_t l = 0; l < 4; ++l) combineOne(a, b, out, t, s, u, kind, i + l);
             continue;
         }
-        const QuatLanes4 p = load4(static_cast<const char*>(a) + sizeof(Quat) * i), q = load4(b + 4 * i);
-        MixDouble4 sv, uv;
-        MixLong4 f;
-        std::memcpy(&sv, s + i, sizeof sv);
-        std::memcpy(&uv, u + i, sizeof uv);
-        std::memcpy(&f, flip + i, sizeof f);
-        // -x as the scalar form takes it: the sign bit flipped.
-        const auto flipped = [&](MixDouble4 x) { return reinterpret_cast<MixDouble4>(reinterpret_cast<MixLong4>(x) ^ f); };
-        const QuatLanes4 q1{flipped(q.x), flipped(q.y), flipped(q.z), flipped(q.w)};
+        const QuatLanes4 p = load4(static_cast<const char*>(a) + sizeof(Quat) * i), q1 = flipped4(load4(b + 4 * i), flip + i);
+        const MixDouble4 sv = loadLanes<MixDouble4>(s + i), uv = loadLanes<MixDouble4>(u + i);
         store4(out + i, {p.x * sv + q1.x * uv, p.y * sv + q1.y * uv, p.z * sv + q1.z * uv, p.w * sv + q1.w * uv});
     }
     for (; i < n; ++i) combineOne(a, b, out, t, s, u, kind, i);
