@@ -256,6 +256,7 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
         }
     }
 
+    if (rots == 0) return;
     // Rotations: one pass per path over its rotations, through the batched slerps; sums
     // by op index in the scratch. A path's rotations are read where they were sampled, or
     // gathered first (FusedLayout).

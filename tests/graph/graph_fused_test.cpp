@@ -61,6 +61,19 @@ Clip trsClip(const Scene& scene, const std::string& name, double spread, std::ui
     return clip(name, 2, std::move(vectors));
 }
 
+// Translations alone: no rotation for the pass to mix.
+Clip slideClip(const Scene& scene, const std::string& name, std::uint64_t seed)
+{
+    std::mt19937_64 rng(seed);
+    std::vector<Track> tracks;
+    for (const Node& node : scene.nodes) {
+        Track t = makeTrack(node.id, TrackKind::Translation);
+        for (auto& c : t.curves) c = line(0, uniform(rng, -2, 2), 2, uniform(rng, -2, 2));
+        tracks.push_back(std::move(t));
+    }
+    return clip(name, 2, std::move(tracks));
+}
+
 Document rigDoc()
 {
     Document doc;
@@ -78,6 +91,8 @@ Document rigDoc()
     doc.clips.emplace_back(trsClip(scene, "cubic2", 0.3, 6, Rotations::Cubic));
     doc.clips.emplace_back(trsClip(scene, "mixed", 1, 7, Rotations::Alternating, Order::VectorsFirst));
     doc.clips.emplace_back(trsClip(scene, "mixed2", 0.3, 8, Rotations::Alternating, Order::VectorsFirst));
+    doc.clips.emplace_back(slideClip(scene, "slide", 9));
+    doc.clips.emplace_back(slideClip(scene, "slide2", 10));
     return doc;
 }
 
@@ -164,6 +179,26 @@ TEST(GraphFused, SameBitsAsTheGeneralPass)
                              "rotations of both kinds", {true, false});
         Build e;
         expectFusedIsGeneral(doc, e.out(e.clip("cubic")), "single cubic clip", {false, false});
+        Build f;
+        expectFusedIsGeneral(doc, f.out(f.additive(0.5, 0, f.timed(0.2, 1.3, false, f.clip("slide"), f.clip("slide2")), f.clip("slide2"))),
+                             "translations alone", {true, false});
+    }
+}
+
+TEST(GraphFused, AGraphOverNoSceneNodeGivesAnEmptyPose)
+{
+    // Every track on a node the scene lacks: no op to mix, no node to write.
+    Document doc = rigDoc();
+    Scene empty;
+    doc.scene = empty;
+    Build b;
+    const GraphEvaluator g(doc, b.out(b.additive(0.5, 0, b.timed(0.2, 1.3, false, b.clip("wide"), b.clip("wide2")), b.clip("layer"))));
+    ASSERT_TRUE(g.fused());
+    GraphScratch s;
+    Pose p;
+    for (double t : {0.0, 0.5, 1.0}) {
+        g.evaluate(t, s, p);
+        EXPECT_TRUE(p.nodes.empty());
     }
 }
 
