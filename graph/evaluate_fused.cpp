@@ -8,7 +8,6 @@
 // so the results are those of the general pass to the bit (tests/graph/
 // graph_fused_test.cpp compares them).
 #include <algorithm>
-#include <array>
 #include <cstring>
 #include <set>
 #include <utility>
@@ -27,49 +26,6 @@ struct FrameSums {
     double weight = 0, additiveWeight = 0;
 };
 
-struct VectorFrame {
-    bool anyNormal = false, fill = false, anyAdditive = false;
-    double restShare = 0;
-};
-
-// Every path's contribution to translation or scale j and the result, in the order
-// accumulate, accumulateAdditive and result take them (graph/mix.h). v holds the rest.
-template <class Normals, class Additives>
-[[gnu::always_inline]] inline glm::dvec3 mixVector(const Normals& normal, const Additives& additive,
-                                                   const VectorFrame& f, std::uint32_t j, const glm::dvec3& v)
-{
-    glm::dvec3 r = v;
-    if (f.anyNormal) {
-        for (const VectorPart& n : normal) {
-            const glm::dvec3 x = vec3At(n.values + n.offsets[j]);
-            r = n.first ? x : detail::lerp(r, x, n.factor);
-        }
-    }
-    if (f.fill) r = detail::lerp(r, v, f.restShare);
-    if (f.anyAdditive) {
-        glm::dvec3 add(0.0);
-        for (const VectorPart& a : additive) {
-            const glm::dvec3 d = vec3At(a.values + a.offsets[j]) - a.refs[j];
-            add = (a.first ? glm::dvec3(0.0) : add) + d * a.factor;
-        }
-        r = r + add;
-    }
-    return r;
-}
-
-// The pass over all translations and scales; with N normal and A additive paths fixed at
-// compile time (the common graphs), their parts stay in registers.
-template <class Normals, class Additives>
-void mixVectors(const Normals& normal, const Additives& additive, const VectorFrame& f, const std::uint32_t* targets,
-                std::uint32_t count, NodePose* pose)
-{
-    for (std::uint32_t j = 0; j < count; ++j) {
-        NodePose& n = pose[targets[j] >> 1];
-        glm::dvec3& v = (targets[j] & 1) ? n.scale : n.translation;
-        v = mixVector(normal, additive, f, j, v);
-    }
-}
-
 // Translations and scales placed from numbers: op j's at values + offsets[j].
 void placeVectors(const double* values, const std::uint32_t* offsets, const std::uint32_t* targets, std::uint32_t count,
                   NodePose* pose)
@@ -78,19 +34,6 @@ void placeVectors(const double* values, const std::uint32_t* offsets, const std:
         NodePose& n = pose[targets[j] >> 1];
         ((targets[j] & 1) ? n.scale : n.translation) = vec3At(values + offsets[j]);
     }
-}
-
-template <std::size_t N, std::size_t A>
-bool mixVectorsFixed(const std::vector<VectorPart>& normal, const std::vector<VectorPart>& additive,
-                     const VectorFrame& f, const std::uint32_t* targets, std::uint32_t count, NodePose* pose)
-{
-    if (normal.size() != N || additive.size() != A) return false;
-    std::array<VectorPart, N> n;
-    std::array<VectorPart, A> a;
-    for (std::size_t k = 0; k < N; ++k) n[k] = normal[k];
-    for (std::size_t k = 0; k < A; ++k) a[k] = additive[k];
-    mixVectors(n, a, f, targets, count, pose);
-    return true;
 }
 
 }  // namespace
@@ -123,7 +66,10 @@ void GraphEvaluator::layOutFused()
             if (!same(p)) return false;
         return true;
     };
-    // Translations and scales: one run, distinct slots of 3, the same in every path.
+    // Translations and scales: one run, distinct slots of 3, the same in every path; else
+    // each path's are gathered into a run in op order.
+    l.vectorLanes = 3 * vecs;
+    for (std::uint32_t j = 0; j < vecs; ++j) l.vectorSlots.push_back(3 * j);
     if (vecs > 0 && everyPath([&](const GraphPath& p) { return p.vectorOffsets == shape.vectorOffsets; })) {
         const std::uint32_t begin = *std::min_element(shape.vectorOffsets.begin(), shape.vectorOffsets.end());
         std::vector<char> taken(vecs, 0);
@@ -136,22 +82,23 @@ void GraphEvaluator::layOutFused()
         if (run) {
             l.vectors = true;
             l.vectorBegin = begin;
-            l.vectorLanes = 3 * vecs;
-            l.restLanes.assign(l.vectorLanes, 0.0);
-            for (std::uint32_t j = 0; j < vecs; ++j) {
-                const std::uint32_t slot = shape.vectorOffsets[j] - begin, target = shape.vectorTargets[j];
-                const NodePose& rest = rest_.nodes[target >> 1];
-                const glm::dvec3& v = (target & 1) ? rest.scale : rest.translation;
-                l.vectorSlots.push_back(slot);
-                for (int c = 0; c < 3; ++c) l.restLanes[slot + static_cast<std::uint32_t>(c)] = v[c];
-            }
-            for (GraphPath& p : paths_) {
-                if (!p.additive) continue;
-                p.refLanes.assign(l.vectorLanes, 0.0);
-                for (std::uint32_t j = 0; j < vecs; ++j)
-                    for (int c = 0; c < 3; ++c) p.refLanes[l.vectorSlots[j] + static_cast<std::uint32_t>(c)] = p.refVectorOps[j][c];
-            }
+            for (std::uint32_t j = 0; j < vecs; ++j) l.vectorSlots[j] = shape.vectorOffsets[j] - begin;
         }
+    }
+    // Each number's rest, and each additive path's reference, at its place in the run.
+    const auto inRun = [&](std::vector<double>& lanes, std::uint32_t j, const glm::dvec3& v) {
+        for (int c = 0; c < 3; ++c) lanes[l.vectorSlots[j] + static_cast<std::uint32_t>(c)] = v[c];
+    };
+    l.restLanes.assign(l.vectorLanes, 0.0);
+    for (std::uint32_t j = 0; j < vecs; ++j) {
+        const std::uint32_t target = shape.vectorTargets[j];
+        const NodePose& rest = rest_.nodes[target >> 1];
+        inRun(l.restLanes, j, (target & 1) ? rest.scale : rest.translation);
+    }
+    for (GraphPath& p : paths_) {
+        if (!p.additive) continue;
+        p.refLanes.assign(l.vectorLanes, 0.0);
+        for (std::uint32_t j = 0; j < vecs; ++j) inRun(p.refLanes, j, p.refVec[p.ops[j].track]);
     }
     // Rotations: op r at the run's start + 4 r, in every path.
     l.rotations = rots > 0 && everyPath([&](const GraphPath& p) {
@@ -206,54 +153,43 @@ void GraphEvaluator::evaluateFused(double t, GraphScratch& s, Pose& out) const
     const std::uint32_t vecs = shape.kindEnd[MixOp::Scale];  // translations, then scales
     const auto rots = static_cast<std::uint32_t>(shape.rotationOffsets.size());
     NodePose* pose = out.nodes.data();
-    VectorFrame f;
+    LaneFrame f;
     f.anyNormal = sums.weight != 0;
     f.fill = sums.weight > 0 && sums.weight < 1;
     f.anyAdditive = sums.additiveWeight > 0;
     f.restShare = 1 - sums.weight;
     const std::uint32_t* targets = shape.vectorTargets.data();
     const bool alone = s.normal.size() == 1 && s.additive.empty() && !f.fill;  // one clip playing: its values
-    if (layout_.vectors) {
-        // The run of numbers mixed in one pass (or one clip's own), then placed.
-        const double* mixed = s.normal.empty() ? nullptr : s.normal[0].values + layout_.vectorBegin;
-        if (!alone) {
-            s.normalLanes.clear();
-            s.additiveLanes.clear();
-            for (const FusedStep& st : s.normal) s.normalLanes.push_back({st.values + layout_.vectorBegin, nullptr, st.t, st.first});
-            for (const FusedStep& st : s.additive)
-                s.additiveLanes.push_back({st.values + layout_.vectorBegin, st.path->refLanes.data(), st.w, st.first});
-            LaneFrame lanes;
-            lanes.normal = s.normalLanes.data();
-            lanes.normals = s.normalLanes.size();
-            lanes.additive = s.additiveLanes.data();
-            lanes.additives = s.additiveLanes.size();
-            lanes.anyNormal = f.anyNormal;
-            lanes.fill = f.fill;
-            lanes.anyAdditive = f.anyAdditive;
-            lanes.restShare = f.restShare;
-            s.vectorLanes.resize(layout_.vectorLanes);
-            mixLanesBatch(lanes, layout_.restLanes.data(), s.vectorLanes.data(), layout_.vectorLanes);
-            mixed = s.vectorLanes.data();
-        }
-        placeVectors(mixed, layout_.vectorSlots.data(), targets, vecs, pose);
-    } else {
-        const auto part = [](const FusedStep& st, double factor) {
-            return VectorPart{st.values, st.path->vectorOffsets.data(), st.path->refVectorOps.data(), factor, st.first};
+    if (alone) {
+        const FusedStep& st = s.normal[0];
+        if (layout_.vectors)
+            placeVectors(st.values + layout_.vectorBegin, layout_.vectorSlots.data(), targets, vecs, pose);
+        else
+            placeVectors(st.values, st.path->vectorOffsets.data(), targets, vecs, pose);
+    } else if (vecs > 0) {
+        // Each path's run of numbers, where it was sampled or gathered (the k-th of the
+        // frame's paths into the k-th part of the scratch), mixed in one pass, then placed.
+        const std::size_t lanes = layout_.vectorLanes;
+        if (!layout_.vectors) s.vectorGather.resize(lanes * (s.normal.size() + s.additive.size()));
+        const auto runOf = [&](const FusedStep& st, std::size_t k) -> const double* {
+            if (layout_.vectors) return st.values + layout_.vectorBegin;
+            double* g = s.vectorGather.data() + k * lanes;
+            const std::uint32_t* offsets = st.path->vectorOffsets.data();
+            for (std::uint32_t j = 0; j < vecs; ++j) std::memcpy(g + 3 * j, st.values + offsets[j], 3 * sizeof(double));
+            return g;
         };
-        s.normalVectors.clear();
-        s.additiveVectors.clear();
-        for (const FusedStep& st : s.normal) s.normalVectors.push_back(part(st, st.t));
-        for (const FusedStep& st : s.additive) s.additiveVectors.push_back(part(st, st.w));
-        const auto& nv = s.normalVectors;
-        const auto& av = s.additiveVectors;
-        if (alone) {
-            placeVectors(nv[0].values, nv[0].offsets, targets, vecs, pose);
-        } else if (!mixVectorsFixed<1, 0>(nv, av, f, targets, vecs, pose) &&
-                   !mixVectorsFixed<2, 0>(nv, av, f, targets, vecs, pose) &&
-                   !mixVectorsFixed<1, 1>(nv, av, f, targets, vecs, pose) &&
-                   !mixVectorsFixed<2, 1>(nv, av, f, targets, vecs, pose)) {
-            mixVectors(nv, av, f, targets, vecs, pose);
-        }
+        s.normalLanes.clear();
+        s.additiveLanes.clear();
+        for (const FusedStep& st : s.normal) s.normalLanes.push_back({runOf(st, s.normalLanes.size()), nullptr, st.t, st.first});
+        for (const FusedStep& st : s.additive)
+            s.additiveLanes.push_back({runOf(st, s.normal.size() + s.additiveLanes.size()), st.path->refLanes.data(), st.w, st.first});
+        f.normal = s.normalLanes.data();
+        f.normals = s.normalLanes.size();
+        f.additive = s.additiveLanes.data();
+        f.additives = s.additiveLanes.size();
+        s.vectorLanes.resize(lanes);
+        mixLanesBatch(f, layout_.restLanes.data(), s.vectorLanes.data(), lanes);
+        placeVectors(s.vectorLanes.data(), layout_.vectorSlots.data(), targets, vecs, pose);
     }
 
     if (rots == 0) return;

@@ -213,7 +213,6 @@ void GraphEvaluator::buildPaths(std::size_t node, GraphPath context)
             if (rotation) p.rotationNodes.push_back(op.node);
             if (!rotation) p.vectorTargets.push_back(2 * op.node + (op.kind == MixOp::Scale ? 1 : 0));
             if (p.additive && rotation) p.refRotationOps.push_back(p.refQuatInverse[op.track]);
-            if (p.additive && !rotation) p.refVectorOps.push_back(p.refVec[op.track]);
         }
         paths_.push_back(std::move(p));
     }

@@ -41,28 +41,20 @@ struct FusedStep {
     bool first = false;  // it starts its sum (accumulate's weight == 0 case)
 };
 
-// One path's part in a frame's translations and scales, read once before the fused
-// pass's loop over them (the layout that gathers them; FusedLayout).
-struct VectorPart {
-    const double* values = nullptr;
-    const std::uint32_t* offsets = nullptr;
-    const glm::dvec3* refs = nullptr;  // additive: GraphPath::refVectorOps
-    double factor = 0;                 // a normal path's w / W, an additive one's w
-    bool first = false;
-};
-
 // How the fused pass reads the paths' sampled values. Clips of one rig built alike put
 // each property at the same place in every path's values; then
 // - vectors: every path's translations and scales fill values[vectorBegin, + vectorLanes)
 //   at the same offsets, and the pass mixes that run as one array of numbers
-//   (mixLanesBatch) before it places them;
+//   (mixLanesBatch) before it places them (otherwise each path's are gathered into a
+//   run in op order first);
 // - rotations: every path's rotation op r is the quaternion at rotationBegin + 4 r, and
 //   the slerps read them where they were sampled.
 // Otherwise the pass gathers them by op. Either way the results are the same, to the bit.
+// vectorSlots, restLanes and the additive paths' refLanes are placed in the run either way.
 struct FusedLayout {
     bool vectors = false;
     std::uint32_t vectorBegin = 0, vectorLanes = 0;
-    std::vector<std::uint32_t> vectorSlots;  // per vector op: its offset - vectorBegin
+    std::vector<std::uint32_t> vectorSlots;  // per vector op: its numbers' place in the run
     std::vector<double> restLanes;           // per number of the run: its target's rest value
     bool rotations = false;
     std::uint32_t rotationBegin = 0;
@@ -77,9 +69,9 @@ struct GraphScratch {
     std::vector<std::vector<std::pair<std::string, MixedScalar>>> properties;
     // The fused evaluation's paths of the frame, and its sums by rotation op.
     std::vector<FusedStep> normal, additive;
-    std::vector<VectorPart> normalVectors, additiveVectors;
     std::vector<LanePart> normalLanes, additiveLanes;
-    std::vector<double> vectorLanes;  // the mixed run of translations and scales
+    std::vector<double> vectorLanes;   // the mixed run of translations and scales
+    std::vector<double> vectorGather;  // the frame's paths' runs, where they are gathered
     std::vector<double> quatValues;   // one path's rotations, gathered (x, y, z, w each)
     std::vector<Quat> quatAccu, quatAdd, quatIn;
     SlerpBatch slerps;
@@ -124,8 +116,7 @@ struct GraphPath {
     std::vector<glm::dvec3> refVec;           // per track, additive translation/scale reference
     std::vector<Quat> refQuatInverse;         // per track, conj(normalize(reference rotation))
     std::vector<Quat> refRotationOps;         // additive: the same per rotation op, in op order
-    std::vector<glm::dvec3> refVectorOps;     // additive: refVec per translation and scale op
-    std::vector<double> refLanes;             // additive, FusedLayout::vectors: the same per number of the run
+    std::vector<double> refLanes;             // additive: refVec per number of the fused pass's run
     // Per translation and scale op (kinds Translation, Scale): its offset in the sampled
     // values and its target, 2 * node + (1 for a scale); per rotation op, its offset and
     // node.

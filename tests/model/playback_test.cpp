@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <random>
 
@@ -156,16 +157,30 @@ void expectSamePose(const Pose& expected, const Pose& actual, double t)
     }
 }
 
+// The runtime against applyClip over the rest pose at each time, in the order given (the
+// cursors see forward play, reversals and jumps as the list makes them).
+void expectPlaysAsApplyClip(const Scene& scene, const Clip& clip, const std::vector<double>& times)
+{
+    const ClipBinding binding = bindClip(scene, clip);
+    const PlaybackClip playback(scene, clip);
+    PlaybackContext context;
+    for (double t : times) {
+        Pose expected = restPose(scene);
+        applyClip(clip, binding, t, expected);
+        Pose actual = restPose(scene);
+        samplePlayback(playback, t, context);
+        applyPlayback(playback, context, actual);
+        expectSamePose(expected, actual, t);
+        if (::testing::Test::HasFailure()) return;
+    }
+}
+
 class PlaybackAgainstModel : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(PlaybackAgainstModel, EveryTrackKindAtTimesPlayedEveryWay)
 {
     const Scene scene = sceneOf(6);
     const Clip clip = everyKindOfTrack(GetParam());
-    const ClipBinding binding = bindClip(scene, clip);
-    const PlaybackClip playback(scene, clip);
-    PlaybackContext context;
-
     std::vector<double> times;
     for (double t = -0.5; t < 5; t += 1.0 / 60) times.push_back(t);                // forward
     for (double t = 5; t > -0.5; t -= 1.0 / 24) times.push_back(t);                // backward
@@ -179,16 +194,7 @@ TEST_P(PlaybackAgainstModel, EveryTrackKindAtTimesPlayedEveryWay)
     times.push_back(std::numeric_limits<double>::quiet_NaN());
     times.push_back(1e300);
     times.push_back(-1e300);
-
-    for (double t : times) {
-        Pose expected = restPose(scene);
-        applyClip(clip, binding, t, expected);
-        Pose actual = restPose(scene);
-        samplePlayback(playback, t, context);
-        applyPlayback(playback, context, actual);
-        expectSamePose(expected, actual, t);
-        if (HasFailure()) return;
-    }
+    expectPlaysAsApplyClip(scene, clip, times);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, PlaybackAgainstModel, ::testing::Values(1u, 2u, 3u, 4u, 5u));
@@ -210,48 +216,41 @@ TEST(Playback, TracksSharingATargetPlayAsApplyClip)
         for (auto& c : t.curves) c = randomCurve(rng, 7, 0.1, 0.5, true);
         return t;
     };
+    // The track with the curves at `which` emptied (no keys).
+    const auto keyless = [](Track t, std::initializer_list<std::size_t> which) {
+        for (std::size_t i : which) t.curves[i] = Curve{};
+        return t;
+    };
     clip.tracks.emplace_back(curves(1, TrackKind::Translation));
-    Track later = curves(1, TrackKind::Translation);
-    later.curves[1] = Curve{};
-    later.curves[2] = Curve{};
-    clip.tracks.emplace_back(later);
+    clip.tracks.emplace_back(keyless(curves(1, TrackKind::Translation), {1, 2}));
     Track two = curves(1, TrackKind::Translation);
     two.curves.resize(2);
     clip.tracks.emplace_back(two);
     clip.tracks.emplace_back(curves(1, TrackKind::Scale));
     Track nothing = makeTrack(1, TrackKind::Scale);  // no keys: leaves the scale alone
     clip.tracks.emplace_back(nothing);
-    Track partScale = curves(1, TrackKind::Scale);
-    partScale.curves[0] = Curve{};
-    clip.tracks.emplace_back(partScale);
+    clip.tracks.emplace_back(keyless(curves(1, TrackKind::Scale), {0}));
 
     Track quat = makeTrack(2, TrackKind::QuatRotation);
     quat.rotation = randomQuatCurve(rng, 9, Interpolation::Linear);
     clip.tracks.emplace_back(std::move(quat));
-    Track zyx = curves(2, TrackKind::EulerRotation);
+    Track zyx = keyless(curves(2, TrackKind::EulerRotation), {1});
     zyx.order = EulerOrder::ZYX;
-    zyx.curves[1] = Curve{};
     clip.tracks.emplace_back(zyx);
-    Track xyz = curves(2, TrackKind::EulerRotation);
-    xyz.curves[0] = Curve{};
-    xyz.curves[2] = Curve{};
-    clip.tracks.emplace_back(xyz);
+    clip.tracks.emplace_back(keyless(curves(2, TrackKind::EulerRotation), {0, 2}));
 
     Track euler = curves(3, TrackKind::EulerRotation);
     clip.tracks.emplace_back(euler);
     Track cubic = makeTrack(3, TrackKind::QuatRotation);
     cubic.rotation = randomQuatCurve(rng, 6, Interpolation::Cubic);
     clip.tracks.emplace_back(std::move(cubic));
-    Track yxz = curves(3, TrackKind::EulerRotation);
+    Track yxz = keyless(curves(3, TrackKind::EulerRotation), {2});
     yxz.order = EulerOrder::YXZ;
-    yxz.curves[2] = Curve{};
     clip.tracks.emplace_back(yxz);
 
     clip.tracks.emplace_back(curves(2, TrackKind::Weights, 2));
-    Track weights = curves(2, TrackKind::Weights, 3);
-    weights.curves[0] = Curve{};
-    weights.curves[2] = Curve{};  // no earlier weight 2: the rest (none: 0)
-    clip.tracks.emplace_back(weights);
+    // No earlier weight 2: the rest (none: 0).
+    clip.tracks.emplace_back(keyless(curves(2, TrackKind::Weights, 3), {0, 2}));
     Track opacity = curves(3, TrackKind::Property, 1);
     opacity.property = ".material.opacity";
     clip.tracks.emplace_back(opacity);
@@ -262,25 +261,15 @@ TEST(Playback, TracksSharingATargetPlayAsApplyClip)
     keylessOther.property = ".material.roughness";
     clip.tracks.emplace_back(keylessOther);
 
-    const ClipBinding binding = bindClip(scene, clip);
-    const PlaybackClip playback(scene, clip);
-    PlaybackContext context;
     std::vector<double> times;
     for (double t = -0.5; t < 4.5; t += 1.0 / 60) times.push_back(t);
     std::uniform_real_distribution<double> u(-1, 5);
     for (int i = 0; i < 200; ++i) times.push_back(u(rng));
-    for (double t : times) {
-        Pose expected = restPose(scene);
-        applyClip(clip, binding, t, expected);
-        Pose actual = restPose(scene);
-        samplePlayback(playback, t, context);
-        applyPlayback(playback, context, actual);
-        expectSamePose(expected, actual, t);
-        if (HasFailure()) return;
-    }
+    expectPlaysAsApplyClip(scene, clip, times);
+    if (HasFailure()) return;
     // Not the rest: the later translation's y is the earlier track's.
     Pose atOne = restPose(scene);
-    applyClip(clip, binding, 1.0, atOne);
+    applyClip(clip, bindClip(scene, clip), 1.0, atOne);
     EXPECT_NE(atOne.nodes[0].translation.y, scene.nodes[0].translation.y);
 }
 
